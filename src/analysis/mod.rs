@@ -1,0 +1,72 @@
+//! Pure-numerics analysis of simulation frames (SPEC §6). No I/O, no
+//! dependencies, deterministic.
+//!
+//! # Files
+//!
+//! * [`binning`]: [`Bins`], uniform half-open bins along y (`y == hi` goes
+//!   to the last bin).
+//! * [`velocity_profile`]: per-bin mean x-velocity, time-averaged over a
+//!   ring buffer of frames ([`WindowedProfile`]), returned as v/v0.
+//! * [`tbl_bounds`](mod@tbl_bounds): TBL boundaries and thickness from the v/v0 profile
+//!   (first threshold crossing from each end, linear interpolation between
+//!   neighbouring non-empty bin centres).
+//! * [`density_profile`](mod@density_profile): exact sphere–slab volumes and the solid-fraction
+//!   profile.
+//! * [`savitzky_golay`](mod@savitzky_golay): Savitzky–Golay coefficients and smoothing (display
+//!   copy of the density profile, order 3, window 7).
+//! * [`gaussian_fit`]: Levenberg–Marquardt fit of ρ_b − a·exp(−(y−y0)²/2s²),
+//!   giving ρ_TBL = ρ_b − a, or an explicit [`FitFailure`].
+//! * [`clusters`]: connected components of the interaction graph, wear
+//!   particles and body connectivity.
+//! * [`regime`]: shear-band / mixed / large-particles label per frame and a
+//!   tracker of changes and time per regime.
+//! * [`moving_average`]: exact trailing moving average and steady-state
+//!   mean of scalar series (h_TBL/H over time).
+//! * `linalg`, `levenberg_marquardt`, `gaussian_model` (private): small
+//!   dense solver, fixed-size LM, and the dip model with its initial guess.
+//!
+//! # Conventions
+//!
+//! * Reduced units E = ρ = L = 1: heights and radii in L, velocities in
+//!   L/T with T = L/√(E/ρ), densities in ρ (a solid fraction × ρ).
+//! * Profiles are binned in **normalised height y/H** (dimensionless,
+//!   [`Bins::normalised`]: 0 = bottom of the bottom layer, 1 = top of the
+//!   top layer, 400 bins in the paper), so TBL bounds and thickness come
+//!   out directly as fractions of H (h_TBL/H). Velocities are normalised
+//!   by the imposed top velocity v0 ([`WindowedProfile::normalised`]).
+//! * Empty bins are `None`, never 0; a failed fit is an `Err`, never a
+//!   number.
+
+pub mod binning;
+pub mod clusters;
+pub mod density_profile;
+pub mod gaussian_fit;
+mod gaussian_model;
+mod levenberg_marquardt;
+mod linalg;
+pub mod moving_average;
+pub mod regime;
+pub mod savitzky_golay;
+pub mod tbl_bounds;
+#[cfg(test)]
+mod test_rng;
+pub mod velocity_profile;
+
+pub use binning::Bins;
+pub use clusters::{find_clusters, BodyTag, Cluster, ClusterReport};
+pub use density_profile::{
+    accumulate_solid_volume, density_profile, solid_fraction_profile, solid_volume_profile,
+    sphere_slab_volume,
+};
+pub use gaussian_fit::{
+    fit_gaussian_dip, fit_gaussian_dip_binned, FitFailure, GaussianFit, GaussianFitOptions,
+};
+pub use moving_average::{moving_average_series, steady_mean, MovingAverage};
+pub use regime::{
+    classify, ParseRegimeError, Regime, RegimeInput, RegimeThresholds, RegimeTracker,
+};
+pub use savitzky_golay::{savitzky_golay, savitzky_golay_coefficients, SgError};
+pub use tbl_bounds::{
+    tbl_bounds, tbl_bounds_default, TblBounds, DEFAULT_LOWER_THRESHOLD, DEFAULT_UPPER_THRESHOLD,
+};
+pub use velocity_profile::{accumulate_velocity, WindowedProfile};

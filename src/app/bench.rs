@@ -1,0 +1,55 @@
+//! `thirdbody bench`: throughput of the simulation step on a scene.
+
+use super::cli::BenchArgs;
+use super::{load_scene, set_threads, PackingCache};
+use crate::scene::build_scene;
+use crate::sim::StepTimers;
+use std::time::Instant;
+
+/// Builds the scene (packings from the cache), warms up, times `--steps` steps, prints
+/// the stage times, the memory per particle and, last, `particle-steps/s: <number>`.
+pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
+    let threads = set_threads(args.scene.threads)?;
+    let (config, name) = load_scene(
+        args.scene.scene.as_deref(),
+        &args.scene.set,
+        args.scene.seed,
+    )?;
+    let mut cache = PackingCache::default_location();
+    let mut scene = build_scene(&config, &mut cache, &mut |_| {})?;
+    let sim = &mut scene.sim;
+    sim.run(50)?;
+    sim.timers = StepTimers::default();
+    let builds0 = sim.neighbours.builds;
+    let t0 = Instant::now();
+    sim.run(args.steps)?;
+    let wall = t0.elapsed().as_secs_f64();
+    let n = sim.len();
+    let rate = n as f64 * args.steps as f64 / wall;
+    let t = sim.timers;
+    let per = |d: std::time::Duration| d.as_secs_f64() / args.steps as f64 * 1e3;
+    println!(
+        "scene: {name} ({}), {n} particles, {threads} threads",
+        config.name
+    );
+    println!(
+        "steps: {}, wall {:.3} s, {:.1} steps/s, list builds {} ({:.1} entries/particle)",
+        args.steps,
+        wall,
+        args.steps as f64 / wall,
+        sim.neighbours.builds - builds0,
+        sim.neighbours.stats().per_particle
+    );
+    println!(
+        "per step: neighbours {:.3} ms, forces {:.3} ms, integration {:.3} ms",
+        per(t.neighbours),
+        per(t.forces),
+        per(t.integration)
+    );
+    println!(
+        "memory: {:.0} bytes/particle",
+        sim.memory_bytes() as f64 / n.max(1) as f64
+    );
+    println!("particle-steps/s: {rate:.4e}");
+    Ok(())
+}

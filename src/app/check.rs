@@ -1,0 +1,51 @@
+//! `thirdbody check`: the derived quantities of scene files.
+
+use super::cli::CheckArgs;
+use super::load_scene;
+use crate::scene::Derived;
+
+/// Prints the derived quantities of each scene; fails at the first invalid one.
+pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
+    for path in &args.scenes {
+        let (config, name) = load_scene(Some(path), &args.set, None)?;
+        let d = Derived::of(&config)?;
+        println!("{name}: {}", config.name);
+        println!("  d*                       {:.6e} L", d.critical_length);
+        println!("  γ                        {:.6e} E·L", d.surface_energy);
+        println!(
+            "  d_m = 4γE/σ_m²           {:.6e} L ({:.3} d0)",
+            d.max_pair_diameter,
+            d.max_pair_diameter / config.particles.diameter
+        );
+        println!("  δ_e (two d0 particles)   {:.6e} L", d.elastic_limit_d0);
+        println!("  δ_f = 4γ/σ_m             {:.6e} L", d.fracture_distance);
+        println!(
+            "  pairs over d_m           {:.2}% (rule: {})",
+            100.0 * d.large_pair_fraction,
+            config.material.large_pair_rule.as_str()
+        );
+        println!("  dt                       {:.6e} L/√(E/ρ)", d.dt);
+        println!("  particles                {}", d.particles);
+        println!(
+            "  steps                    {} (frame every {})",
+            d.steps, d.frame_steps
+        );
+        println!(
+            "  estimated wall time      {}",
+            human_duration(d.estimated_seconds)
+        );
+    }
+    Ok(())
+}
+
+/// "1 h 02 min", "3 min 05 s", "12 s".
+pub fn human_duration(seconds: f64) -> String {
+    let s = seconds.max(0.0).round() as u64;
+    if s >= 3600 {
+        format!("{} h {:02} min", s / 3600, (s % 3600) / 60)
+    } else if s >= 60 {
+        format!("{} min {:02} s", s / 60, s % 60)
+    } else {
+        format!("{s} s")
+    }
+}

@@ -1,0 +1,227 @@
+//! `thirdbody run`: build the scene, step it, write frames as the run goes.
+
+use super::check::human_duration;
+use super::cli::RunArgs;
+use super::{load_scene, set_threads, PackingCache};
+use crate::frame::{Frame, FrameContent};
+use crate::output::{series_columns, series_row, timestamp, RunDir, SeriesWriter};
+use crate::scene::{build_scene, PackingProgress};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOutcome {
+    /// The run folder.
+    pub dir: PathBuf,
+    /// "completed" or "interrupted".
+    pub status: String,
+    /// Steps done.
+    pub steps: u64,
+}
+
+fn interrupt_flag() -> Arc<AtomicBool> {
+    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let f = flag.clone();
+        // SIGINT and SIGTERM: finish the current step, write the last frame, exit.
+        let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
+        flag
+    })
+    .clone()
+}
+
+/// Runs a scene as the command line asks. A blow-up ends the run with an error after
+/// the rows already written are flushed and `status.json` records what happened.
+pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
+    let threads = set_threads(args.scene.threads)?;
+    let mut overrides = args.scene.set.clone();
+    if let Some(d) = args.distance {
+        overrides.push(format!("run = {{ distance = {d:?} }}"));
+    }
+    if let Some(s) = args.steps {
+        overrides.push(format!("run = {{ steps = {s} }}"));
+    }
+    let (config, source) = load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    let quiet = args.quiet;
+    let say = |s: String| {
+        if !quiet {
+            eprintln!("{s}");
+        }
+    };
+    say(format!(
+        "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
+        env!("CARGO_PKG_VERSION"),
+        config.name,
+        config.seed
+    ));
+    let mut cache = PackingCache::default_location();
+    let spinner = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new_spinner()
+    };
+    let trace = std::env::var_os("THIRDBODY_TRACE_PACKING").is_some();
+    let mut on_packing = |p: PackingProgress| {
+        if trace {
+            eprintln!(
+                "packing stage {} step {} fraction {:.4} KE {:.3e} stress diag {:+.2e} {:+.2e} {:+.2e}",
+                p.stage, p.steps, p.fraction, p.kinetic_energy,
+                p.stress_diagonal[0], p.stress_diagonal[1], p.stress_diagonal[2]
+            );
+        }
+        spinner.set_message(format!(
+            "generating packing: stage {} step {} mean stress {:+.2e} E",
+            p.stage, p.steps, p.mean_stress
+        ));
+        spinner.tick();
+    };
+    let t_build = Instant::now();
+    let mut scene = build_scene(&config, &mut cache, &mut on_packing)?;
+    spinner.finish_and_clear();
+    for (k, r) in scene.packings.iter().enumerate() {
+        say(format!(
+            "packing {k}: {} steps{}, solid fraction {:.4}, coordination {:.2} (contacts {:.2}), mean stress {:+.2e} E",
+            r.steps,
+            if cache.hits > 0 { " (cached)" } else { "" },
+            r.fraction,
+            r.coordination,
+            r.contact_coordination,
+            r.mean_stress
+        ));
+        say(format!(
+            "  stress tensor [E]: [{:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}]",
+            r.stress[0][0], r.stress[0][1], r.stress[0][2],
+            r.stress[1][0], r.stress[1][1], r.stress[1][2],
+            r.stress[2][0], r.stress[2][1], r.stress[2][2]
+        ));
+        if !r.converged {
+            eprintln!(
+                "warning: packing {k} did not reach the stress tolerance {:.1e} E within {} steps (mean stress {:+.2e} E)",
+                config.packing.stress_tolerance, config.packing.max_steps, r.mean_stress
+            );
+        }
+    }
+    if scene.large_pair_fraction > 0.0 {
+        eprintln!(
+            "warning: {:.1}% of size pairs exceed d_m = {:.3e} L; large-pair rule `{}` applies",
+            100.0 * scene.large_pair_fraction,
+            config.material()?.max_pair_diameter(),
+            config.material.large_pair_rule.as_str()
+        );
+    }
+    let dir = RunDir::create(args.out.as_deref(), &config.name)?;
+    dir.write("config.toml", &config.to_toml())?;
+    let meta = serde_json::json!({
+        "program": "thirdbody",
+        "version": env!("CARGO_PKG_VERSION"),
+        "command_line": command_line,
+        "scene_source": source,
+        "seed": config.seed,
+        "threads": threads,
+        "started": timestamp(),
+        "particles": scene.sim.len(),
+        "dt": scene.sim.settings.dt,
+        "run_steps": scene.run_steps,
+        "frame_steps": scene.frame_steps,
+        "large_pair_fraction": scene.large_pair_fraction,
+        "setup_seconds": t_build.elapsed().as_secs_f64(),
+        "packings": scene.packings.iter().map(|r| serde_json::json!({
+            "steps": r.steps, "fraction": r.fraction, "coordination": r.coordination,
+            "contact_coordination": r.contact_coordination, "mean_stress": r.mean_stress,
+            "stress": r.stress, "converged": r.converged,
+        })).collect::<Vec<_>>(),
+    });
+    dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
+    say(format!(
+        "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
+        scene.sim.len(),
+        scene.sim.settings.dt,
+        scene.run_steps,
+        scene.frame_steps,
+        dir.path.display()
+    ));
+
+    let content = FrameContent::default();
+    let first = Frame::capture(&mut scene.sim, &scene.kind, content);
+    let mut series = SeriesWriter::create(&dir.file("series.csv"), &series_columns(&first))?;
+    series.write(&series_row(&first))?;
+
+    let interrupted = interrupt_flag();
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(scene.run_steps)
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {pos}/{len} steps · {per_sec} · ETA {eta} {msg}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> "),
+    );
+    let t0 = Instant::now();
+    let start_step = scene.sim.step;
+    let mut status = "completed".to_string();
+    let mut failure = None;
+    while scene.sim.step - start_step < scene.run_steps {
+        if interrupted.load(Ordering::SeqCst) {
+            status = "interrupted".into();
+            break;
+        }
+        if let Err(e) = scene.sim.step() {
+            status = "blew-up".into();
+            failure = Some(e);
+            break;
+        }
+        let done = scene.sim.step - start_step;
+        if done % scene.frame_steps == 0 || done == scene.run_steps {
+            let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
+            series.write(&series_row(&frame))?;
+            if let Some(s) = &frame.sliding {
+                bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", s.distance, s.p_t_top));
+            }
+        }
+        if done % 64 == 0 {
+            bar.set_position(done);
+        }
+    }
+    bar.finish_and_clear();
+    let wall = t0.elapsed().as_secs_f64();
+    let steps = scene.sim.step - start_step;
+    let rate = scene.sim.len() as f64 * steps as f64 / wall.max(1e-9);
+    let t = scene.sim.timers;
+    let outcome = serde_json::json!({
+        "status": status,
+        "message": failure.as_ref().map(|e| e.to_string()),
+        "steps": steps,
+        "time": scene.sim.time,
+        "wall_seconds": wall,
+        "particle_steps_per_second": rate,
+        "stage_seconds": {
+            "neighbours": t.neighbours.as_secs_f64(),
+            "forces": t.forces.as_secs_f64(),
+            "integration": t.integration.as_secs_f64(),
+        },
+        "finished": timestamp(),
+    });
+    dir.write("status.json", &serde_json::to_string_pretty(&outcome)?)?;
+    if let Some(e) = failure {
+        anyhow::bail!("{e}\n(outputs so far are in {})", dir.path.display());
+    }
+    say(format!(
+        "{status}: {steps} steps in {} ({:.3e} particle-steps/s); outputs in {}",
+        human_duration(wall),
+        rate,
+        dir.path.display()
+    ));
+    Ok(RunOutcome {
+        dir: dir.path,
+        status,
+        steps,
+    })
+}

@@ -1,0 +1,117 @@
+//! Configuration errors: each names the file, the key, the value and what is accepted.
+
+use thiserror::Error;
+
+/// A scene file could not be used.
+#[derive(Debug, Error)]
+pub enum ConfigError {
+    /// The text is not valid TOML or does not match the schema (unknown key, wrong type).
+    #[error("{file}: {message}")]
+    Parse {
+        /// File name (or "<embedded default>").
+        file: String,
+        /// What the parser said, with the key.
+        message: String,
+    },
+    /// A value outside its accepted range.
+    #[error("{file}: key `{key}` = {value} is out of range: accepted {accepted}")]
+    Range {
+        /// File name.
+        file: String,
+        /// Dotted key.
+        key: String,
+        /// The value given.
+        value: String,
+        /// The accepted range, with unit.
+        accepted: String,
+    },
+    /// A `--set key=value` override that cannot be applied.
+    #[error("{file}: override `{assignment}`: {message}")]
+    Override {
+        /// File name.
+        file: String,
+        /// The assignment as given.
+        assignment: String,
+        /// Why it failed.
+        message: String,
+    },
+    /// Keys that exclude each other, or a missing part.
+    #[error("{file}: {message}")]
+    Conflict {
+        /// File name.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// Collects range checks for one file.
+pub(crate) struct Checker<'a> {
+    pub(crate) file: &'a str,
+}
+
+impl Checker<'_> {
+    /// Fails unless `lo < value < hi` (open) or `lo ≤ value ≤ hi` (closed), per flags.
+    pub(crate) fn range(
+        &self,
+        key: &str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        closed_lo: bool,
+        closed_hi: bool,
+        unit: &str,
+    ) -> Result<(), ConfigError> {
+        let ok_lo = if closed_lo { value >= lo } else { value > lo };
+        let ok_hi = if closed_hi { value <= hi } else { value < hi };
+        if value.is_finite() && ok_lo && ok_hi {
+            return Ok(());
+        }
+        let fmt = |v: f64| {
+            if v.is_infinite() {
+                "∞".to_string()
+            } else {
+                format!("{v}")
+            }
+        };
+        Err(ConfigError::Range {
+            file: self.file.to_string(),
+            key: key.to_string(),
+            value: format!("{value}"),
+            accepted: format!(
+                "{}{}, {}{}{}",
+                if closed_lo { "[" } else { "(" },
+                fmt(lo),
+                fmt(hi),
+                if closed_hi { "]" } else { ")" },
+                if unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {unit}")
+                }
+            ),
+        })
+    }
+
+    /// Fails unless `value ≥ lo`, for integers.
+    pub(crate) fn at_least(&self, key: &str, value: u64, lo: u64) -> Result<(), ConfigError> {
+        if value >= lo {
+            Ok(())
+        } else {
+            Err(ConfigError::Range {
+                file: self.file.to_string(),
+                key: key.to_string(),
+                value: value.to_string(),
+                accepted: format!("integers ≥ {lo}"),
+            })
+        }
+    }
+
+    /// A conflict error.
+    pub(crate) fn conflict(&self, message: impl Into<String>) -> ConfigError {
+        ConfigError::Conflict {
+            file: self.file.to_string(),
+            message: message.into(),
+        }
+    }
+}

@@ -1,0 +1,58 @@
+//! Scene files: TOML schema (serde, unknown keys refused), `--set key=value` overrides,
+//! and validation with errors naming the file, the key, the value and the accepted range.
+//!
+//! This module parses text; reading files is the caller's business.
+
+mod error;
+mod overrides;
+mod scene;
+mod sections;
+mod validate;
+
+pub use error::ConfigError;
+pub use overrides::apply_override;
+pub use scene::*;
+pub use sections::*;
+
+/// The embedded default scene (`configs/default.toml`).
+pub const DEFAULT_SCENE: &str = include_str!("../../configs/default.toml");
+
+impl SceneConfig {
+    /// Parses a scene from TOML text, applies `key=value` overrides in order, and
+    /// validates it. `file` names the source in error messages.
+    pub fn parse(text: &str, file: &str, overrides: &[String]) -> Result<Self, ConfigError> {
+        let parse_err = |e: toml::de::Error| ConfigError::Parse {
+            file: file.to_string(),
+            message: e.to_string().trim_end().to_string(),
+        };
+        let config: SceneConfig = if overrides.is_empty() {
+            toml::from_str(text).map_err(parse_err)?
+        } else {
+            let mut value: toml::Table = toml::from_str(text).map_err(parse_err)?;
+            for o in overrides {
+                apply_override(&mut value, o, file)?;
+            }
+            // Round-trip through text so errors carry the key and line.
+            let text = toml::to_string(&value).map_err(|e| ConfigError::Parse {
+                file: file.to_string(),
+                message: e.to_string(),
+            })?;
+            toml::from_str(&text).map_err(|e| ConfigError::Parse {
+                file: format!("{file} (after --set overrides)"),
+                message: e.to_string().trim_end().to_string(),
+            })?
+        };
+        config.validate(file)?;
+        Ok(config)
+    }
+
+    /// The embedded default scene with overrides.
+    pub fn default_scene(overrides: &[String]) -> Result<Self, ConfigError> {
+        Self::parse(DEFAULT_SCENE, "<embedded default scene>", overrides)
+    }
+
+    /// The effective configuration as TOML (every field, defaults included).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
+    }
+}

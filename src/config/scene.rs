@@ -1,0 +1,139 @@
+//! The scene file: top level and the geometry parts a scene may declare.
+
+use super::sections::*;
+use serde::{Deserialize, Serialize};
+
+/// Current scene file format version.
+pub const SCENE_VERSION: u32 = 1;
+
+/// A scene file. Exactly one geometry part is declared: `[sliding]` (the paper's
+/// system), `[bulk]` (a periodic bulk packing) or `[box]` with `[[particle]]` entries
+/// (explicit particles, for small test scenes). Nothing a scene does not declare is built.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneConfig {
+    /// Format version; must be 1.
+    pub version: u32,
+    /// Scene name (run folder prefix). Default "scene".
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// Free-text description.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Random seed of the packings and agitation. Default 1.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// Target material.
+    #[serde(default)]
+    pub material: MaterialConfig,
+    /// Size distribution.
+    #[serde(default)]
+    pub particles: ParticlesConfig,
+    /// Time step and neighbour search.
+    #[serde(default)]
+    pub integration: IntegrationConfig,
+    /// Packing generation.
+    #[serde(default)]
+    pub packing: PackingConfig,
+    /// Run length.
+    #[serde(default)]
+    pub run: RunConfig,
+    /// Output cadence.
+    #[serde(default)]
+    pub output: OutputConfig,
+    /// The paper's sliding system.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sliding: Option<SlidingConfig>,
+    /// A periodic bulk packing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bulk: Option<BulkConfig>,
+    /// The box of an explicit-particle scene.
+    #[serde(default, rename = "box", skip_serializing_if = "Option::is_none")]
+    pub domain: Option<BoxConfig>,
+    /// Explicit particles.
+    #[serde(default, rename = "particle", skip_serializing_if = "Vec::is_empty")]
+    pub particle: Vec<ParticleConfig>,
+}
+
+fn default_name() -> String {
+    "scene".to_string()
+}
+fn default_seed() -> u64 {
+    1
+}
+
+/// `[sliding]`: two bodies, one fixed, one dragged at constant velocity under a normal
+/// pressure (SPEC §5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SlidingConfig {
+    /// Box length L_x (periodic, sliding direction) [L]. Default 1.
+    pub length: f64,
+    /// Initial height H of the two halves together [L]. Default 1.
+    pub height: f64,
+    /// Thickness B along z (periodic) [L]. Default 0.03 (3 d0).
+    pub thickness: f64,
+    /// Thickness of each rigid layer, relative to d0 [-]. Default 1.5.
+    pub rigid_layer: f64,
+    /// Normal pressure p_N on the top body [E]. Default 0.01.
+    pub pressure: f64,
+    /// Sliding velocity v of the top body [√(E/ρ)]. Default 0.1.
+    pub velocity: f64,
+}
+
+impl Default for SlidingConfig {
+    fn default() -> Self {
+        SlidingConfig {
+            length: 1.0,
+            height: 1.0,
+            thickness: 0.03,
+            rigid_layer: 1.5,
+            pressure: 0.01,
+            velocity: 0.1,
+        }
+    }
+}
+
+/// `[bulk]`: a periodic packing with no bodies and no loads, optionally agitated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BulkConfig {
+    /// Box lengths [L_x, L_y, L_z] [L]. Default [0.1, 0.1, 0.1].
+    pub size: [f64; 3],
+    /// Standard deviation of random initial velocities per component [√(E/ρ)]; the net
+    /// momentum is removed. Default 0.
+    pub agitation: f64,
+}
+
+impl Default for BulkConfig {
+    fn default() -> Self {
+        BulkConfig {
+            size: [0.1, 0.1, 0.1],
+            agitation: 0.0,
+        }
+    }
+}
+
+/// `[box]`: the box of an explicit-particle scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxConfig {
+    /// Box lengths [L].
+    pub size: [f64; 3],
+    /// Periodicity per axis. Default all false.
+    #[serde(default)]
+    pub periodic: [bool; 3],
+}
+
+/// `[[particle]]`: one explicit particle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleConfig {
+    /// Centre [L].
+    pub position: [f64; 3],
+    /// Radius [L].
+    pub radius: f64,
+    /// Initial velocity [√(E/ρ)]. Default zero.
+    #[serde(default)]
+    pub velocity: [f64; 3],
+}

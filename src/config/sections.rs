@@ -1,0 +1,156 @@
+//! The sections of a scene file shared by every scene: material, particle sizes,
+//! integration, packing, run length and output cadence. Every field documents its unit
+//! (reduced units: E = ρ = L = 1) and its default.
+
+use crate::model::LargePairRule;
+use serde::{Deserialize, Serialize};
+
+/// `[material]`: the target material (SPEC §2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MaterialConfig {
+    /// Tensile strength σ_m [E]. Default 0.1.
+    pub strength: f64,
+    /// Surface energy γ [E·L]. Give this or `critical_length`, not both.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub surface_energy: Option<f64>,
+    /// Critical length d* = 32γE/σ_m² [L]; γ is derived from it. Default 0.1 when neither
+    /// it nor `surface_energy` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_length: Option<f64>,
+    /// Restitution coefficient η [-], in [0, 1]. Default 0.95.
+    pub restitution: f64,
+    /// Rule for pairs with r_i + r_j > d_m: "strength" (default), "energy" or "range".
+    pub large_pair_rule: LargePairRule,
+}
+
+impl Default for MaterialConfig {
+    fn default() -> Self {
+        MaterialConfig {
+            strength: 0.1,
+            surface_energy: None,
+            critical_length: None,
+            restitution: 0.95,
+            large_pair_rule: LargePairRule::Strength,
+        }
+    }
+}
+
+/// `[particles]`: the size distribution (SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ParticlesConfig {
+    /// Mode d0 of the log-normal diameter distribution [L]. Default 0.01.
+    pub diameter: f64,
+    /// Standard deviation of the diameters, relative to d0 [-]; 0 = monodisperse.
+    /// Default 0.1.
+    pub size_std: f64,
+    /// Lower truncation of the diameters, relative to d0 [-]. Default 0.75.
+    pub size_min: f64,
+    /// Upper truncation of the diameters, relative to d0 [-]. Default 1.25.
+    pub size_max: f64,
+    /// Particle material density [ρ]. Default 1.
+    pub density: f64,
+}
+
+impl Default for ParticlesConfig {
+    fn default() -> Self {
+        ParticlesConfig {
+            diameter: 0.01,
+            size_std: 0.1,
+            size_min: 0.75,
+            size_max: 1.25,
+            density: 1.0,
+        }
+    }
+}
+
+/// `[integration]`: time step and neighbour search (SPEC §3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IntegrationConfig {
+    /// C_dt in dt = C_dt·√(m_min/k_max) [-]. Default 0.1.
+    pub dt_factor: f64,
+    /// Verlet skin, relative to d0 [-]. Default 0.3.
+    pub skin: f64,
+    /// Blow-up threshold: largest displacement in one step, relative to d0 [-].
+    /// Default 0.1.
+    pub max_step_displacement: f64,
+    /// Sort the free particles spatially every this many neighbour-list builds
+    /// (0 = never). Default 10.
+    pub sort_every: u64,
+}
+
+impl Default for IntegrationConfig {
+    fn default() -> Self {
+        IntegrationConfig {
+            dt_factor: 0.1,
+            skin: 0.3,
+            max_step_displacement: 0.1,
+            sort_every: 10,
+        }
+    }
+}
+
+/// `[packing]`: generation of stress-free random packings (SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PackingConfig {
+    /// Solid fraction used to choose the particle count: N = φ·V_box/⟨v⟩ [-].
+    /// Default 0.64.
+    pub fraction: f64,
+    /// Solid fraction at insertion (random positions, overlaps allowed) [-]. Default 0.3.
+    pub insertion_fraction: f64,
+    /// Accepted |mean stress| of the delivered packing [E]. Default 1e-5.
+    pub stress_tolerance: f64,
+    /// Largest number of relaxation steps before giving up [-]. Default 200000.
+    pub max_steps: u64,
+}
+
+impl Default for PackingConfig {
+    fn default() -> Self {
+        PackingConfig {
+            fraction: 0.64,
+            insertion_fraction: 0.3,
+            stress_tolerance: 1e-5,
+            max_steps: 200_000,
+        }
+    }
+}
+
+/// `[run]`: how long to run. Give at most one of `distance`, `steps`, `time`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct RunConfig {
+    /// Sliding distance [L] (sliding scenes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub distance: Option<f64>,
+    /// Number of steps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<u64>,
+    /// Simulated time [L/√(E/ρ)].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time: Option<f64>,
+}
+
+/// `[output]`: what is written and how often.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputConfig {
+    /// Frame interval in simulated time [L/√(E/ρ)]; a frame is a row of `series.csv` and
+    /// a snapshot for the measurements. Default 0.5 (a sliding distance of 0.05 L at
+    /// v = 0.1). Ignored when `frame_steps` is given.
+    pub frame_time: f64,
+    /// Frame interval in steps (overrides `frame_time`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frame_steps: Option<u64>,
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        OutputConfig {
+            frame_time: 0.5,
+            frame_steps: None,
+        }
+    }
+}

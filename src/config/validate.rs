@@ -1,0 +1,336 @@
+//! Range checks of a parsed scene.
+
+use super::error::Checker;
+use super::{ConfigError, SceneConfig, SCENE_VERSION};
+use crate::model::{Material, PairLaw};
+
+const INF: f64 = f64::INFINITY;
+
+impl SceneConfig {
+    /// Checks every value against its accepted range and the parts against each other.
+    pub fn validate(&self, file: &str) -> Result<(), ConfigError> {
+        let c = Checker { file };
+        if self.version != SCENE_VERSION {
+            return Err(ConfigError::Range {
+                file: file.to_string(),
+                key: "version".into(),
+                value: self.version.to_string(),
+                accepted: format!("{SCENE_VERSION}"),
+            });
+        }
+        let m = &self.material;
+        c.range("material.strength", m.strength, 0.0, 1.0, false, false, "E")?;
+        if let Some(g) = m.surface_energy {
+            c.range("material.surface_energy", g, 0.0, INF, false, false, "E·L")?;
+        }
+        if let Some(d) = m.critical_length {
+            c.range("material.critical_length", d, 0.0, INF, false, false, "L")?;
+        }
+        if m.surface_energy.is_some() && m.critical_length.is_some() {
+            return Err(c.conflict(
+                "give either material.surface_energy or material.critical_length, not both",
+            ));
+        }
+        c.range(
+            "material.restitution",
+            m.restitution,
+            0.0,
+            1.0,
+            true,
+            true,
+            "",
+        )?;
+
+        let p = &self.particles;
+        c.range(
+            "particles.diameter",
+            p.diameter,
+            0.0,
+            INF,
+            false,
+            false,
+            "L",
+        )?;
+        c.range(
+            "particles.size_std",
+            p.size_std,
+            0.0,
+            0.5,
+            true,
+            false,
+            "× d0",
+        )?;
+        c.range(
+            "particles.size_min",
+            p.size_min,
+            0.0,
+            1.0,
+            false,
+            true,
+            "× d0",
+        )?;
+        c.range(
+            "particles.size_max",
+            p.size_max,
+            1.0,
+            INF,
+            true,
+            false,
+            "× d0",
+        )?;
+        c.range("particles.density", p.density, 0.0, INF, false, false, "ρ")?;
+
+        let i = &self.integration;
+        c.range(
+            "integration.dt_factor",
+            i.dt_factor,
+            0.0,
+            2.0,
+            false,
+            true,
+            "",
+        )?;
+        c.range("integration.skin", i.skin, 0.0, 5.0, false, true, "× d0")?;
+        c.range(
+            "integration.max_step_displacement",
+            i.max_step_displacement,
+            0.0,
+            1.0,
+            false,
+            true,
+            "× d0",
+        )?;
+
+        let k = &self.packing;
+        c.range("packing.fraction", k.fraction, 0.0, 0.74, false, true, "")?;
+        c.range(
+            "packing.insertion_fraction",
+            k.insertion_fraction,
+            0.0,
+            k.fraction,
+            false,
+            true,
+            "(up to packing.fraction)",
+        )?;
+        c.range(
+            "packing.stress_tolerance",
+            k.stress_tolerance,
+            0.0,
+            INF,
+            false,
+            false,
+            "E",
+        )?;
+        c.at_least("packing.max_steps", k.max_steps, 1)?;
+
+        let r = &self.run;
+        let given = [r.distance.is_some(), r.steps.is_some(), r.time.is_some()];
+        if given.iter().filter(|&&g| g).count() > 1 {
+            return Err(c.conflict("give at most one of run.distance, run.steps, run.time"));
+        }
+        if let Some(d) = r.distance {
+            c.range("run.distance", d, 0.0, INF, false, false, "L")?;
+            if self.sliding.is_none() {
+                return Err(c.conflict("run.distance needs a [sliding] scene"));
+            }
+        }
+        if let Some(t) = r.time {
+            c.range("run.time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
+        }
+        if let Some(s) = r.steps {
+            c.at_least("run.steps", s, 1)?;
+        }
+        c.range(
+            "output.frame_time",
+            self.output.frame_time,
+            0.0,
+            INF,
+            false,
+            false,
+            "L/√(E/ρ)",
+        )?;
+        if let Some(s) = self.output.frame_steps {
+            c.at_least("output.frame_steps", s, 1)?;
+        }
+
+        let parts = [
+            self.sliding.is_some(),
+            self.bulk.is_some(),
+            self.domain.is_some() || !self.particle.is_empty(),
+        ];
+        match parts.iter().filter(|&&g| g).count() {
+            1 => {}
+            0 => {
+                return Err(c.conflict(
+                    "declare one geometry part: [sliding], [bulk], or [box] with [[particle]]",
+                ))
+            }
+            _ => {
+                return Err(c.conflict(
+                    "declare only one geometry part: [sliding], [bulk], or [box] with [[particle]]",
+                ))
+            }
+        }
+
+        let d0 = p.diameter;
+        // Largest interaction distance centre to centre, which must stay below half of
+        // every periodic length (minimum image).
+        let material = self.material().map_err(|e| ConfigError::Range {
+            file: file.to_string(),
+            key: "material".into(),
+            value: format!("{m:?}"),
+            accepted: e.to_string(),
+        })?;
+        let law = PairLaw::new(&material);
+        let (r_min, r_max) = (0.5 * p.size_min * d0, 0.5 * p.size_max * d0);
+        let reach = 2.0 * r_max + law.max_cutoff(r_min, r_max);
+        let periodic_ok = |key: &str, len: f64| {
+            if reach <= 0.5 * len + 1e-12 * len {
+                Ok(())
+            } else {
+                Err(ConfigError::Range {
+                    file: file.to_string(),
+                    key: key.to_string(),
+                    value: format!("{len}"),
+                    accepted: format!(
+                        "at least twice the largest interaction distance {reach:.4e} L \
+                         (2 r_max + δ_cut; periodic minimum image)"
+                    ),
+                })
+            }
+        };
+        if let Some(s) = &self.sliding {
+            c.range("sliding.length", s.length, 0.0, INF, false, false, "L")?;
+            c.range("sliding.height", s.height, 0.0, INF, false, false, "L")?;
+            c.range(
+                "sliding.thickness",
+                s.thickness,
+                0.0,
+                INF,
+                false,
+                false,
+                "L",
+            )?;
+            let half_layers = 0.25 * s.height / d0;
+            c.range(
+                "sliding.rigid_layer",
+                s.rigid_layer,
+                0.0,
+                half_layers,
+                false,
+                false,
+                "× d0 (below a quarter of the height)",
+            )?;
+            c.range("sliding.pressure", s.pressure, 0.0, 1.0, true, false, "E")?;
+            c.range(
+                "sliding.velocity",
+                s.velocity,
+                0.0,
+                1.0,
+                true,
+                false,
+                "√(E/ρ)",
+            )?;
+            periodic_ok("sliding.length", s.length)?;
+            periodic_ok("sliding.thickness", s.thickness)?;
+            periodic_ok("sliding.height", 0.5 * s.height)?;
+        }
+        if let Some(b) = &self.bulk {
+            for (a, name) in ["bulk.size.0 (x)", "bulk.size.1 (y)", "bulk.size.2 (z)"]
+                .iter()
+                .enumerate()
+            {
+                c.range(name, b.size[a], 0.0, INF, false, false, "L")?;
+                periodic_ok(name, b.size[a])?;
+            }
+            c.range(
+                "bulk.agitation",
+                b.agitation,
+                0.0,
+                INF,
+                true,
+                false,
+                "√(E/ρ)",
+            )?;
+        }
+        if !self.particle.is_empty() || self.domain.is_some() {
+            let Some(bx) = &self.domain else {
+                return Err(c.conflict("[[particle]] entries need a [box]"));
+            };
+            if self.particle.is_empty() {
+                return Err(c.conflict("[box] needs at least one [[particle]]"));
+            }
+            for a in 0..3 {
+                c.range(
+                    &format!("box.size.{a}"),
+                    bx.size[a],
+                    0.0,
+                    INF,
+                    false,
+                    false,
+                    "L",
+                )?;
+            }
+            for (n, q) in self.particle.iter().enumerate() {
+                c.range(
+                    &format!("particle.{n}.radius"),
+                    q.radius,
+                    0.0,
+                    INF,
+                    false,
+                    false,
+                    "L",
+                )?;
+                for a in 0..3 {
+                    c.range(
+                        &format!("particle.{n}.position.{a}"),
+                        q.position[a],
+                        -INF,
+                        INF,
+                        false,
+                        false,
+                        "L",
+                    )?;
+                    c.range(
+                        &format!("particle.{n}.velocity.{a}"),
+                        q.velocity[a],
+                        -INF,
+                        INF,
+                        false,
+                        false,
+                        "√(E/ρ)",
+                    )?;
+                }
+            }
+            let max_r = self.particle.iter().map(|q| q.radius).fold(0.0, f64::max);
+            let min_r = self.particle.iter().map(|q| q.radius).fold(INF, f64::min);
+            let reach = 2.0 * max_r + law.max_cutoff(min_r, max_r);
+            for a in 0..3 {
+                if bx.periodic[a] && reach > 0.5 * bx.size[a] {
+                    return Err(ConfigError::Range {
+                        file: file.to_string(),
+                        key: format!("box.size.{a}"),
+                        value: format!("{}", bx.size[a]),
+                        accepted: format!("at least {:.4e} L on a periodic axis", 2.0 * reach),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The material this scene describes (γ from d* if needed; d* = 0.1 when neither
+    /// is given).
+    pub fn material(&self) -> Result<Material, crate::model::MaterialError> {
+        let m = &self.material;
+        match (m.surface_energy, m.critical_length) {
+            (Some(g), _) => Material::new(m.strength, g, m.restitution, m.large_pair_rule),
+            (None, d) => Material::from_critical_length(
+                m.strength,
+                d.unwrap_or(0.1),
+                m.restitution,
+                m.large_pair_rule,
+            ),
+        }
+    }
+}

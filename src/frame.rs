@@ -1,0 +1,166 @@
+//! Frames: read-only snapshots of a running simulation, the only thing outputs, views and
+//! measurements see of it.
+
+use crate::scene::{SceneKind, BOTTOM, TOP};
+use crate::sim::Simulation;
+use glam::DVec3;
+
+/// What a frame carries beyond its scalars.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FrameContent {
+    /// Per-particle arrays (positions, velocities, radii, initial heights, bodies).
+    pub particles: bool,
+    /// Interacting pairs (gap ≤ δ_cut), for cluster detection.
+    pub pairs: bool,
+}
+
+/// Per-particle data of a frame, in stable id order.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FrameParticles {
+    /// Centres [L] (wrapped into the periodic box).
+    pub position: Vec<DVec3>,
+    /// Velocities [√(E/ρ)].
+    pub velocity: Vec<DVec3>,
+    /// Radii [L].
+    pub radius: Vec<f64>,
+    /// Initial heights [L].
+    pub initial_height: Vec<f64>,
+    /// Body index (0 bottom, 1 top for sliding scenes) or [`crate::sim::FREE`].
+    pub body: Vec<u8>,
+}
+
+/// Quantities of the sliding system, averaged over the frame interval where stated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlidingState {
+    /// Sliding distance: x-displacement of the top body [L].
+    pub distance: f64,
+    /// Current height H: bottom of the bottom layer to top of the top layer [L].
+    pub height: f64,
+    /// Imposed velocity v0 [√(E/ρ)].
+    pub velocity: f64,
+    /// Imposed pressure [E].
+    pub imposed_pressure: f64,
+    /// Top body x-velocity [√(E/ρ)].
+    pub top_velocity_x: f64,
+    /// Tangential stress on the top body −F_x/A, mean over the interval [E].
+    pub p_t_top: f64,
+    /// Tangential stress on the bottom body F_x/A, mean over the interval [E].
+    pub p_t_bottom: f64,
+    /// Normal stress on the top body F_y/A (particles pushing it up), mean [E].
+    pub p_n: f64,
+    /// Normal stress on the bottom body −F_y/A, mean [E].
+    pub p_n_bottom: f64,
+    /// Initial bulk solid fraction ρ0 [-].
+    pub initial_density: f64,
+}
+
+/// A snapshot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Step number.
+    pub step: u64,
+    /// Simulated time [L/√(E/ρ)].
+    pub time: f64,
+    /// Time step [L/√(E/ρ)].
+    pub dt: f64,
+    /// Box lengths [L] (y: current height for sliding scenes).
+    pub lengths: DVec3,
+    /// Kinetic energy of the free particles [E·L³].
+    pub kinetic_energy: f64,
+    /// Steps the interval averages are taken over.
+    pub averaged_steps: u64,
+    /// Sliding quantities, for sliding scenes.
+    pub sliding: Option<SlidingState>,
+    /// Per-particle data, when requested.
+    pub particles: Option<FrameParticles>,
+    /// Interacting pairs by particle id, each once (i < j), when requested.
+    pub pairs: Option<Vec<(u32, u32)>>,
+}
+
+impl Frame {
+    /// Takes a snapshot, consuming the simulation's interval averages of body forces.
+    pub fn capture(sim: &mut Simulation, kind: &SceneKind, content: FrameContent) -> Frame {
+        let (means, averaged_steps) = sim.take_body_force_means();
+        let area = sim.domain.area_xz();
+        let sliding = match *kind {
+            SceneKind::Sliding {
+                pressure,
+                velocity,
+                initial_height,
+                initial_density,
+            } => {
+                let top = &sim.bodies[TOP];
+                Some(SlidingState {
+                    distance: top.displacement.x,
+                    height: initial_height + top.displacement.y,
+                    velocity,
+                    imposed_pressure: pressure,
+                    top_velocity_x: top.velocity.x,
+                    p_t_top: -means[TOP].x / area,
+                    p_t_bottom: means[BOTTOM].x / area,
+                    p_n: means[TOP].y / area,
+                    p_n_bottom: -means[BOTTOM].y / area,
+                    initial_density,
+                })
+            }
+            _ => None,
+        };
+        let mut lengths = sim.domain.lengths;
+        if let Some(s) = &sliding {
+            lengths.y = s.height;
+        }
+        let particles = content.particles.then(|| snapshot_particles(sim));
+        let pairs = content.pairs.then(|| interacting_pairs(sim));
+        Frame {
+            step: sim.step,
+            time: sim.time,
+            dt: sim.settings.dt,
+            lengths,
+            kinetic_energy: sim.kinetic_energy(),
+            averaged_steps,
+            sliding,
+            particles,
+            pairs,
+        }
+    }
+}
+
+fn snapshot_particles(sim: &Simulation) -> FrameParticles {
+    let p = &sim.particles;
+    let n = p.len();
+    let mut out = FrameParticles {
+        position: vec![DVec3::ZERO; n],
+        velocity: vec![DVec3::ZERO; n],
+        radius: vec![0.0; n],
+        initial_height: vec![0.0; n],
+        body: vec![0; n],
+    };
+    for i in 0..n {
+        let k = p.id[i] as usize;
+        out.position[k] = sim.domain.wrap(p.position[i]);
+        out.velocity[k] = p.velocity[i];
+        out.radius[k] = p.radius[i];
+        out.initial_height[k] = p.initial_height[i];
+        out.body[k] = p.body[i];
+    }
+    out
+}
+
+/// Pairs within interaction range (gap ≤ δ_cut), by id, each once, sorted.
+fn interacting_pairs(sim: &Simulation) -> Vec<(u32, u32)> {
+    let p = &sim.particles;
+    let mut pairs = Vec::new();
+    for i in 0..p.len() {
+        for &j in sim.neighbours.of(i) {
+            let j = j as usize;
+            let (a, b) = (p.id[i].min(p.id[j]), p.id[i].max(p.id[j]));
+            let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
+            let gap = d.length() - p.radius[i] - p.radius[j];
+            if gap <= sim.law.constants(p.radius[i], p.radius[j]).cutoff {
+                pairs.push((a, b));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    pairs
+}

@@ -1,0 +1,299 @@
+//! Builds a runnable scene from its configuration: only the parts it declares.
+
+use super::{
+    assemble_sliding, generate_packing, time_step, Packing, PackingProgress, PackingReport,
+    PackingSpec, SizeDistribution, SlidingSetup,
+};
+use crate::config::SceneConfig;
+use crate::model::{large_pair_fraction, PairLaw};
+use crate::sim::{BlowUp, Domain, Particles, Simulation, SimulationSettings};
+use glam::DVec3;
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+use thiserror::Error;
+
+/// Where packings come from: generated, or from a cache the caller keeps.
+pub trait PackingSource {
+    /// The packing of `spec` (generated if not available).
+    fn packing(
+        &mut self,
+        spec: &PackingSpec,
+        progress: &mut dyn FnMut(PackingProgress),
+    ) -> Result<Packing, BlowUp>;
+}
+
+/// Generates every packing afresh.
+pub struct GeneratePackings;
+
+impl PackingSource for GeneratePackings {
+    fn packing(
+        &mut self,
+        spec: &PackingSpec,
+        progress: &mut dyn FnMut(PackingProgress),
+    ) -> Result<Packing, BlowUp> {
+        generate_packing(spec, progress)
+    }
+}
+
+/// What kind of system a scene holds, with what its measurements need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SceneKind {
+    /// The sliding system: bodies 0 (bottom, fixed) and 1 (top, driven).
+    Sliding {
+        /// Imposed normal pressure p_N [E].
+        pressure: f64,
+        /// Sliding velocity v [√(E/ρ)].
+        velocity: f64,
+        /// Initial height H0 [L].
+        initial_height: f64,
+        /// Initial bulk solid fraction ρ0/ρ of the packings [-].
+        initial_density: f64,
+    },
+    /// A periodic bulk packing.
+    Bulk,
+    /// Explicit particles.
+    Particles,
+}
+
+/// A scene ready to run.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// Scene name.
+    pub name: String,
+    /// The simulation.
+    pub sim: Simulation,
+    /// What it is.
+    pub kind: SceneKind,
+    /// Steps of the run.
+    pub run_steps: u64,
+    /// Steps between frames.
+    pub frame_steps: u64,
+    /// Reports of the packings it was built from.
+    pub packings: Vec<PackingReport>,
+    /// Fraction of size pairs beyond the validity limit d_m.
+    pub large_pair_fraction: f64,
+}
+
+/// Why a scene could not be built.
+#[derive(Debug, Error)]
+pub enum SceneError {
+    /// The material is invalid.
+    #[error("material: {0}")]
+    Material(#[from] crate::model::MaterialError),
+    /// A packing blew up while relaxing.
+    #[error("packing generation: {0}")]
+    Packing(#[from] BlowUp),
+}
+
+/// The size distribution of a scene.
+pub fn size_distribution(config: &SceneConfig) -> SizeDistribution {
+    let p = &config.particles;
+    SizeDistribution {
+        mode: p.diameter,
+        relative_std: p.size_std,
+        min: p.size_min,
+        max: p.size_max,
+    }
+}
+
+/// The packing specifications a scene needs (none for explicit particles).
+pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneError> {
+    let material = config.material()?;
+    let base = |lengths: DVec3, movable: [bool; 3], stream: u64| PackingSpec {
+        lengths,
+        movable,
+        sizes: size_distribution(config),
+        density: config.particles.density,
+        material,
+        fraction: config.packing.fraction,
+        insertion_fraction: config.packing.insertion_fraction,
+        stress_tolerance: config.packing.stress_tolerance,
+        max_steps: config.packing.max_steps,
+        dt_factor: config.integration.dt_factor,
+        skin: config.integration.skin * config.particles.diameter,
+        sort_every: config.integration.sort_every,
+        seed: config.seed,
+        stream,
+    };
+    if let Some(s) = &config.sliding {
+        let whole = DVec3::new(s.length, s.height, s.thickness);
+        Ok(vec![base(whole, [true; 3], 1)])
+    } else if let Some(b) = &config.bulk {
+        Ok(vec![base(DVec3::from_array(b.size), [true; 3], 3)])
+    } else {
+        Ok(Vec::new())
+    }
+}
+
+/// The time step of a scene: dt = C_dt √(m_min/k_max) over the radii that can occur.
+pub fn scene_time_step(config: &SceneConfig) -> Result<f64, SceneError> {
+    let law = PairLaw::new(&config.material()?);
+    let (r_min, r_max) = radius_bounds(config);
+    Ok(time_step(
+        config.integration.dt_factor,
+        &law,
+        config.particles.density,
+        r_min,
+        r_max,
+    ))
+}
+
+/// Smallest and largest radius that can occur in the scene [L].
+pub fn radius_bounds(config: &SceneConfig) -> (f64, f64) {
+    if config.particle.is_empty() {
+        size_distribution(config).radius_bounds()
+    } else {
+        let rs = config.particle.iter().map(|p| p.radius);
+        (
+            rs.clone().fold(f64::INFINITY, f64::min),
+            rs.fold(0.0, f64::max),
+        )
+    }
+}
+
+/// Steps of the run and between frames, from the `[run]` and `[output]` sections.
+/// Without a run length: 1 L of sliding, or 10 000 steps.
+pub fn run_and_frame_steps(config: &SceneConfig, dt: f64) -> (u64, u64) {
+    let run = if let Some(s) = config.run.steps {
+        s
+    } else if let Some(t) = config.run.time {
+        (t / dt).ceil() as u64
+    } else if let Some(s) = &config.sliding {
+        let d = config.run.distance.unwrap_or(1.0);
+        if s.velocity > 0.0 {
+            (d / (s.velocity * dt)).ceil() as u64
+        } else {
+            10_000
+        }
+    } else {
+        10_000
+    };
+    let frame = config
+        .output
+        .frame_steps
+        .unwrap_or_else(|| (config.output.frame_time / dt).round().max(1.0) as u64);
+    (run.max(1), frame.max(1))
+}
+
+/// Builds the scene.
+pub fn build_scene(
+    config: &SceneConfig,
+    packings: &mut dyn PackingSource,
+    progress: &mut dyn FnMut(PackingProgress),
+) -> Result<Scene, SceneError> {
+    let material = config.material()?;
+    let law = PairLaw::new(&material);
+    let dt = scene_time_step(config)?;
+    let d0 = config.particles.diameter;
+    let settings = SimulationSettings {
+        dt,
+        skin: config.integration.skin * d0,
+        reference_diameter: d0,
+        max_step_displacement: config.integration.max_step_displacement,
+        sort_every: config.integration.sort_every,
+        global_damping: 0.0,
+    };
+    let specs = packing_specs(config)?;
+    let mut made = Vec::new();
+    for spec in &specs {
+        made.push(packings.packing(spec, progress)?);
+    }
+    let reports = made.iter().map(|p| p.report).collect();
+    let (sim, kind) = if let Some(s) = &config.sliding {
+        let setup = SlidingSetup {
+            rigid_layer: s.rigid_layer * d0,
+            pressure: s.pressure,
+            velocity: s.velocity,
+            density: config.particles.density,
+        };
+        // The top half's lateral offset: a quarter to three quarters of L_x, seeded.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
+        rng.set_stream(7);
+        let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
+        let (particles, bodies, height) = assemble_sliding(&made[0], offset, &setup);
+        let domain = Domain::new(
+            DVec3::new(made[0].lengths.x, height, made[0].lengths.z),
+            [true, false, true],
+        );
+        let initial_density = made[0].report.fraction;
+        let sim = Simulation::new(particles, domain, law, bodies, settings);
+        (
+            sim,
+            SceneKind::Sliding {
+                pressure: s.pressure,
+                velocity: s.velocity,
+                initial_height: height,
+                initial_density,
+            },
+        )
+    } else if let Some(b) = &config.bulk {
+        let packing = &made[0];
+        let mut particles = Particles::default();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
+        rng.set_stream(4);
+        let normal = Normal::new(0.0, b.agitation.max(0.0)).ok();
+        for (p, &r) in packing.positions.iter().zip(&packing.radii) {
+            let v = match (&normal, b.agitation > 0.0) {
+                (Some(n), true) => {
+                    DVec3::new(n.sample(&mut rng), n.sample(&mut rng), n.sample(&mut rng))
+                }
+                _ => DVec3::ZERO,
+            };
+            particles.push(*p, v, r, config.particles.density);
+        }
+        remove_net_momentum(&mut particles);
+        let domain = Domain::new(packing.lengths, [true; 3]);
+        (
+            Simulation::new(particles, domain, law, Vec::new(), settings),
+            SceneKind::Bulk,
+        )
+    } else {
+        let mut particles = Particles::default();
+        for q in &config.particle {
+            particles.push(
+                DVec3::from_array(q.position),
+                DVec3::from_array(q.velocity),
+                q.radius,
+                config.particles.density,
+            );
+        }
+        let (bx, periodic) = match &config.domain {
+            Some(b) => (DVec3::from_array(b.size), b.periodic),
+            None => (DVec3::ONE, [false; 3]),
+        };
+        (
+            Simulation::new(
+                particles,
+                Domain::new(bx, periodic),
+                law,
+                Vec::new(),
+                settings,
+            ),
+            SceneKind::Particles,
+        )
+    };
+    let radii: Vec<f64> = sim.particles.radius.clone();
+    let (run_steps, frame_steps) = run_and_frame_steps(config, dt);
+    Ok(Scene {
+        name: config.name.clone(),
+        large_pair_fraction: large_pair_fraction(&radii, material.max_pair_diameter()),
+        sim,
+        kind,
+        run_steps,
+        frame_steps,
+        packings: reports,
+    })
+}
+
+/// Subtracts the mass-weighted mean velocity.
+fn remove_net_momentum(p: &mut Particles) {
+    let m: f64 = p.mass.iter().sum();
+    if m <= 0.0 {
+        return;
+    }
+    let mom: DVec3 = p.mass.iter().zip(&p.velocity).map(|(m, v)| *m * *v).sum();
+    let mean = mom / m;
+    for v in &mut p.velocity {
+        *v -= mean;
+    }
+}

@@ -1,0 +1,84 @@
+//! Quantities derived from a scene configuration without building it (`thirdbody check`).
+
+use super::{packing_specs, run_and_frame_steps, scene_time_step, size_distribution, SceneError};
+use crate::config::SceneConfig;
+use crate::model::large_pair_fraction;
+use rand::SeedableRng;
+
+/// Nominal throughput used for wall-time estimates: particle-steps per second on a
+/// 2-core machine (measured with `thirdbody bench`, see the README).
+pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 2.0e7;
+
+/// Derived quantities of a scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Derived {
+    /// Critical length d* = 32γE/σ_m² [L].
+    pub critical_length: f64,
+    /// Surface energy γ [E·L].
+    pub surface_energy: f64,
+    /// Validity limit d_m = 4γE/σ_m² [L].
+    pub max_pair_diameter: f64,
+    /// δ_e of two particles of diameter d0 [L].
+    pub elastic_limit_d0: f64,
+    /// δ_f = 4γ/σ_m [L].
+    pub fracture_distance: f64,
+    /// Fraction of size pairs with r_i + r_j > d_m (large-pair rule applies) [-].
+    pub large_pair_fraction: f64,
+    /// Time step [L/√(E/ρ)].
+    pub dt: f64,
+    /// Particle count (estimated from the target solid fraction for packings).
+    pub particles: u64,
+    /// Steps of the run.
+    pub steps: u64,
+    /// Steps between frames.
+    pub frame_steps: u64,
+    /// Estimated wall time of the run at the nominal throughput [s].
+    pub estimated_seconds: f64,
+}
+
+impl Derived {
+    /// Computes the derived quantities.
+    pub fn of(config: &SceneConfig) -> Result<Derived, SceneError> {
+        let material = config.material()?;
+        let dt = scene_time_step(config)?;
+        let (steps, frame_steps) = run_and_frame_steps(config, dt);
+        let d0 = config.particles.diameter;
+        // Radii sample for counts and the large-pair fraction.
+        let radii: Vec<f64> = if config.particle.is_empty() {
+            let sizes = size_distribution(config);
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
+            (0..4000).map(|_| 0.5 * sizes.sample(&mut rng)).collect()
+        } else {
+            config.particle.iter().map(|p| p.radius).collect()
+        };
+        let particles = if config.particle.is_empty() {
+            let mean_volume = radii
+                .iter()
+                .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r)
+                .sum::<f64>()
+                / radii.len() as f64;
+            packing_specs(config)?
+                .iter()
+                .map(|s| {
+                    (s.fraction * s.lengths.x * s.lengths.y * s.lengths.z / mean_volume).round()
+                        as u64
+                })
+                .sum()
+        } else {
+            config.particle.len() as u64
+        };
+        Ok(Derived {
+            critical_length: material.critical_length(),
+            surface_energy: material.surface_energy,
+            max_pair_diameter: material.max_pair_diameter(),
+            elastic_limit_d0: material.elastic_distance(d0),
+            fracture_distance: material.fracture_distance(),
+            large_pair_fraction: large_pair_fraction(&radii, material.max_pair_diameter()),
+            dt,
+            particles,
+            steps,
+            frame_steps,
+            estimated_seconds: particles as f64 * steps as f64 / NOMINAL_PARTICLE_STEPS_PER_SECOND,
+        })
+    }
+}

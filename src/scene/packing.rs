@@ -1,0 +1,464 @@
+//! Random packings relaxed to zero mean stress (SPEC §4).
+//!
+//! Algorithm (seeded, reproducible):
+//! 1. Draw diameters until the solid volume reaches `fraction`·V of the target box.
+//! 2. Insert them at uniformly random positions in a box enlarged along the movable axes
+//!    to the solid fraction `insertion_fraction` (overlaps allowed).
+//! 3. Stage A, cohesion off: a damped simulation (pair damping at η = 0 plus a global
+//!    viscous drag of rate 2π c/L, c = √(E/ρ), which damps the box's fundamental
+//!    mode critically) while the movable box axes shrink together (never grow), until
+//!    the pressure reaches 0.8 of a small positive target P_A = max(10·tolerance, 1e-3 E)
+//!    with the kinetic energy below the elastic energy at P_A: jammed and at rest.
+//! 4. Stage B, the full cohesive law: each movable axis follows its own normal stress
+//!    to zero; it ends when every movable σ_aa and the mean stress are below the
+//!    tolerance and the kinetic energy is below the elastic energy of the tolerance
+//!    stress (tolerance²/2E per unit volume).
+//!
+//! Switching cohesion on puts the packing in tension (≈ 1e-2 E for σ_m = 0.1 E): it
+//! contracts by about a percent. An axis held fixed keeps that tension (measured with
+//! L_x, L_z fixed: σ_xx ≈ σ_zz ≈ +4.7e-3 E while σ_yy ≈ −8.8e-3 E at zero mean
+//! stress), which is why the sliding system is cut from one packing with every axis
+//! free rather than stacked from two boxes of imposed L_x.
+
+use super::SizeDistribution;
+use crate::model::{Material, PairLaw};
+use crate::sim::{virial_stress, BlowUp, Domain, Particles, Simulation, SimulationSettings};
+use glam::DVec3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Version of the generation algorithm; part of the cache key.
+pub const PACKING_ALGORITHM_VERSION: u32 = 6;
+
+/// Everything that determines a packing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PackingSpec {
+    /// Target box lengths [L].
+    pub lengths: DVec3,
+    /// Box axes allowed to move during relaxation.
+    pub movable: [bool; 3],
+    /// Diameter distribution.
+    pub sizes: SizeDistribution,
+    /// Particle density [ρ].
+    pub density: f64,
+    /// The material whose cohesive law the packing must be stress-free under.
+    pub material: Material,
+    /// Solid fraction choosing the particle count [-].
+    pub fraction: f64,
+    /// Solid fraction at insertion [-].
+    pub insertion_fraction: f64,
+    /// Accepted |mean stress| [E].
+    pub stress_tolerance: f64,
+    /// Step budget.
+    pub max_steps: u64,
+    /// Time step factor C_dt [-].
+    pub dt_factor: f64,
+    /// Verlet skin [L].
+    pub skin: f64,
+    /// Spatial sort interval in list builds.
+    pub sort_every: u64,
+    /// Random seed.
+    pub seed: u64,
+    /// Random stream (independent packings from one seed, e.g. the two halves).
+    pub stream: u64,
+}
+
+/// What the relaxation reached.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PackingReport {
+    /// Final contact stress tensor, tension positive [E] (rows).
+    pub stress: [[f64; 3]; 3],
+    /// Mean stress tr(σ)/3 [E].
+    pub mean_stress: f64,
+    /// Solid volume fraction [-].
+    pub fraction: f64,
+    /// Mean number of interacting neighbours per particle (gap ≤ δ_cut) [-].
+    pub coordination: f64,
+    /// Mean number of overlapping neighbours per particle (gap < 0) [-].
+    pub contact_coordination: f64,
+    /// Relaxation steps used.
+    pub steps: u64,
+    /// True when the tolerance was reached within the step budget.
+    pub converged: bool,
+}
+
+/// A relaxed packing in a periodic box.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Packing {
+    /// Box lengths [L].
+    pub lengths: DVec3,
+    /// Centres, wrapped into the box [L].
+    pub positions: Vec<DVec3>,
+    /// Radii [L].
+    pub radii: Vec<f64>,
+    /// Relaxation report.
+    pub report: PackingReport,
+}
+
+/// Progress of a packing generation.
+#[derive(Debug, Clone, Copy)]
+pub struct PackingProgress {
+    /// Steps so far.
+    pub steps: u64,
+    /// Stage: 'A' (jamming, no cohesion) or 'B' (cohesive, zero stress).
+    pub stage: char,
+    /// Current mean stress [E].
+    pub mean_stress: f64,
+    /// Current solid fraction [-].
+    pub fraction: f64,
+    /// Kinetic energy [E·L³].
+    pub kinetic_energy: f64,
+    /// Diagonal of the stress tensor [E].
+    pub stress_diagonal: [f64; 3],
+}
+
+impl PackingSpec {
+    /// A stable textual key of every parameter (floats by their bits) and the algorithm
+    /// version, hashed with FNV-1a 64: the cache key.
+    pub fn key(&self) -> String {
+        let mut text = format!("v{PACKING_ALGORITHM_VERSION}");
+        let mut f = |x: f64| text.push_str(&format!(":{:016x}", x.to_bits()));
+        for a in 0..3 {
+            f(self.lengths[a]);
+        }
+        f(self.sizes.mode);
+        f(self.sizes.relative_std);
+        f(self.sizes.min);
+        f(self.sizes.max);
+        f(self.density);
+        f(self.material.youngs_modulus);
+        f(self.material.strength);
+        f(self.material.surface_energy);
+        f(self.material.restitution);
+        f(self.fraction);
+        f(self.insertion_fraction);
+        f(self.stress_tolerance);
+        f(self.dt_factor);
+        f(self.skin);
+        text.push_str(&format!(
+            ":{:?}:{}:{}:{}:{}:{}",
+            self.movable,
+            self.material.large_pair_rule.as_str(),
+            self.max_steps,
+            self.sort_every,
+            self.seed,
+            self.stream
+        ));
+        format!("{:016x}", fnv1a(text.as_bytes()))
+    }
+}
+
+/// FNV-1a 64-bit hash.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+/// Time step dt = C_dt·√(m_min/k_max) for radii in [r_min, r_max] [L/√(E/ρ)].
+pub fn time_step(dt_factor: f64, law: &PairLaw, density: f64, r_min: f64, r_max: f64) -> f64 {
+    let m_min = density * 4.0 / 3.0 * std::f64::consts::PI * r_min.powi(3);
+    dt_factor * (m_min / law.max_stiffness(r_max)).sqrt()
+}
+
+/// Generates a packing. `progress` is called every few hundred steps.
+pub fn generate_packing(
+    spec: &PackingSpec,
+    progress: &mut dyn FnMut(PackingProgress),
+) -> Result<Packing, BlowUp> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
+    rng.set_stream(spec.stream);
+    let target_volume = spec.fraction * spec.lengths.x * spec.lengths.y * spec.lengths.z;
+    let mut radii = Vec::new();
+    let mut solid = 0.0;
+    loop {
+        let r = 0.5 * spec.sizes.sample(&mut rng);
+        let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+        if solid + 0.5 * v > target_volume && !radii.is_empty() {
+            break;
+        }
+        radii.push(r);
+        solid += v;
+    }
+    let movable = spec.movable.iter().filter(|&&m| m).count().max(1) as f64;
+    let box_volume = spec.lengths.x * spec.lengths.y * spec.lengths.z;
+    let grow = (solid / spec.insertion_fraction / box_volume).powf(1.0 / movable);
+    let mut lengths = spec.lengths;
+    for a in 0..3 {
+        if spec.movable[a] {
+            lengths[a] *= grow;
+        }
+    }
+    let mut particles = Particles::default();
+    for &r in &radii {
+        let p = DVec3::new(
+            rng.random::<f64>() * lengths.x,
+            rng.random::<f64>() * lengths.y,
+            rng.random::<f64>() * lengths.z,
+        );
+        particles.push(p, DVec3::ZERO, r, spec.density);
+    }
+    let (r_min, r_max) = spec.sizes.radius_bounds();
+    let law_full = PairLaw::new(&spec.material).with_restitution(0.0);
+    let dt = time_step(spec.dt_factor, &law_full, spec.density, r_min, r_max);
+    let l_max = (0..3)
+        .filter(|&a| spec.movable[a])
+        .map(|a| spec.lengths[a])
+        .fold(0.0, f64::max)
+        .max(spec.sizes.mode);
+    let settings = SimulationSettings {
+        dt,
+        skin: spec.skin,
+        reference_diameter: spec.sizes.mode,
+        max_step_displacement: 0.5,
+        sort_every: spec.sort_every,
+        global_damping: 2.0 * std::f64::consts::PI / l_max,
+    };
+    let domain = Domain::new(lengths, [true; 3]);
+    let mut sim = Simulation::new(
+        particles,
+        domain,
+        law_full.without_cohesion(),
+        Vec::new(),
+        settings,
+    );
+    let tol = spec.stress_tolerance;
+    let p_jam = (10.0 * tol).max(1e-3);
+    // Box control: strain rate = (P − P*)/(K τ), K ≈ E, τ = 2 L/c, at most 0.1 c/L.
+    let tau = 2.0 * l_max;
+    let rate_max = 0.1 / l_max;
+    let control_every = 10u64;
+    let mut stage = 'A';
+    let mut stage_steps = 0u64;
+    let mut mean_stress;
+    let mut converged = false;
+    let solid_volume = sim.particles.solid_volume();
+    loop {
+        sim.run(control_every)?;
+        stage_steps += control_every;
+        let volume = sim.domain.volume();
+        let sigma = virial_stress(
+            &sim.particles,
+            &sim.neighbours,
+            &sim.law,
+            &sim.domain,
+            volume,
+        );
+        mean_stress = (sigma.x_axis.x + sigma.y_axis.y + sigma.z_axis.z) / 3.0;
+        let pressure = -mean_stress;
+        let target = if stage == 'A' { p_jam } else { 0.0 };
+        let ke = sim.kinetic_energy();
+        if sim.step % 500 == 0 {
+            progress(PackingProgress {
+                steps: sim.step,
+                stage,
+                mean_stress,
+                fraction: solid_volume / volume,
+                kinetic_energy: ke,
+                stress_diagonal: [sigma.x_axis.x, sigma.y_axis.y, sigma.z_axis.z],
+            });
+        }
+        // Quasi-static: kinetic energy below the elastic energy of the target stress.
+        let quiet = |p: f64| ke < 0.5 * p * p * volume;
+        let diagonal = [sigma.x_axis.x, sigma.y_axis.y, sigma.z_axis.z];
+        if stage == 'A' && pressure >= 0.8 * p_jam && quiet(p_jam) {
+            stage = 'B';
+            stage_steps = 0;
+            sim.set_law(law_full);
+            continue;
+        }
+        let worst = (0..3)
+            .filter(|&a| spec.movable[a])
+            .map(|a| diagonal[a].abs())
+            .fold(mean_stress.abs(), f64::max);
+        if stage == 'B' && stage_steps >= 20 * control_every && worst < tol && quiet(tol) {
+            converged = true;
+            break;
+        }
+        if sim.step >= spec.max_steps {
+            break;
+        }
+        // Stage A: every movable axis at the same rate, relative pressure error, so the
+        // box compresses at the full rate until the pressure approaches P_A. Stage B:
+        // each movable axis on its own normal stress (σ_aa → 0), rate −σ_aa/(K τ) with
+        // K ≈ E (the packing's uniaxial stiffness is of order E).
+        let mut s = DVec3::ONE;
+        for a in 0..3 {
+            if spec.movable[a] {
+                let rate = if stage == 'A' {
+                    // Compress while below P_A, never expand: a packing that has
+                    // jammed stays jammed while the damping quiets it.
+                    -rate_max * (1.0 - pressure / target).clamp(0.0, 1.0)
+                } else {
+                    (-diagonal[a] / tau).clamp(-rate_max, rate_max)
+                };
+                s[a] = (rate * dt * control_every as f64).exp();
+            }
+        }
+        let scaled = sim.domain.lengths * s;
+        sim.domain.set_lengths(scaled);
+        for x in sim.particles.position.iter_mut() {
+            *x *= s;
+        }
+    }
+    sim.rebuild();
+    sim.evaluate_forces();
+    let volume = sim.domain.volume();
+    let sigma = virial_stress(
+        &sim.particles,
+        &sim.neighbours,
+        &sim.law,
+        &sim.domain,
+        volume,
+    );
+    let stress = [
+        [sigma.x_axis.x, sigma.y_axis.x, sigma.z_axis.x],
+        [sigma.x_axis.y, sigma.y_axis.y, sigma.z_axis.y],
+        [sigma.x_axis.z, sigma.y_axis.z, sigma.z_axis.z],
+    ];
+    let (coordination, contact_coordination) = coordination(&sim);
+    Ok(Packing {
+        lengths: sim.domain.lengths,
+        positions: sim.particles.position.clone(),
+        radii: sim.particles.radius.clone(),
+        report: PackingReport {
+            stress,
+            mean_stress: (stress[0][0] + stress[1][1] + stress[2][2]) / 3.0,
+            fraction: solid_volume / volume,
+            coordination,
+            contact_coordination,
+            steps: sim.step,
+            converged,
+        },
+    })
+}
+
+/// Mean interacting and overlapping neighbours per particle.
+fn coordination(sim: &Simulation) -> (f64, f64) {
+    let p = &sim.particles;
+    let (mut interacting, mut overlapping) = (0usize, 0usize);
+    for i in 0..p.len() {
+        for &j in sim.neighbours.of(i) {
+            let j = j as usize;
+            let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
+            let gap = d.length() - p.radius[i] - p.radius[j];
+            if gap <= sim.law.constants(p.radius[i], p.radius[j]).cutoff {
+                interacting += 1;
+            }
+            if gap < 0.0 {
+                overlapping += 1;
+            }
+        }
+    }
+    // Each pair is listed once and counts for both particles.
+    let n = p.len().max(1) as f64;
+    (2.0 * interacting as f64 / n, 2.0 * overlapping as f64 / n)
+}
+
+impl Packing {
+    /// Serialises to bytes (little endian, with a magic header and an FNV-1a checksum),
+    /// bit-exact.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut b = Vec::with_capacity(64 + 32 * self.radii.len());
+        b.extend_from_slice(b"TBPACK01");
+        b.extend_from_slice(&(self.radii.len() as u64).to_le_bytes());
+        let put = |x: f64, b: &mut Vec<u8>| b.extend_from_slice(&x.to_le_bytes());
+        for a in 0..3 {
+            put(self.lengths[a], &mut b);
+        }
+        let r = &self.report;
+        for row in &r.stress {
+            for &v in row {
+                put(v, &mut b);
+            }
+        }
+        for v in [
+            r.mean_stress,
+            r.fraction,
+            r.coordination,
+            r.contact_coordination,
+        ] {
+            put(v, &mut b);
+        }
+        b.extend_from_slice(&r.steps.to_le_bytes());
+        b.push(r.converged as u8);
+        for (p, &rad) in self.positions.iter().zip(&self.radii) {
+            put(p.x, &mut b);
+            put(p.y, &mut b);
+            put(p.z, &mut b);
+            put(rad, &mut b);
+        }
+        let sum = fnv1a(&b);
+        b.extend_from_slice(&sum.to_le_bytes());
+        b
+    }
+
+    /// Reads bytes written by [`Packing::to_bytes`]; None when corrupt.
+    pub fn from_bytes(bytes: &[u8]) -> Option<Packing> {
+        if bytes.len() < 16 + 8 || &bytes[..8] != b"TBPACK01" {
+            return None;
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        if fnv1a(body).to_le_bytes() != sum {
+            return None;
+        }
+        let mut r = Reader { bytes: body, at: 8 };
+        let n = r.u64()? as usize;
+        let lengths = DVec3::new(r.f64()?, r.f64()?, r.f64()?);
+        let mut stress = [[0.0; 3]; 3];
+        for row in stress.iter_mut() {
+            for v in row.iter_mut() {
+                *v = r.f64()?;
+            }
+        }
+        let mean_stress = r.f64()?;
+        let fraction = r.f64()?;
+        let coordination = r.f64()?;
+        let contact_coordination = r.f64()?;
+        let steps = r.u64()?;
+        let converged = *body.get(r.at)? != 0;
+        r.at += 1;
+        if body.len() != r.at + 32 * n {
+            return None;
+        }
+        let mut positions = Vec::with_capacity(n);
+        let mut radii = Vec::with_capacity(n);
+        for _ in 0..n {
+            positions.push(DVec3::new(r.f64()?, r.f64()?, r.f64()?));
+            radii.push(r.f64()?);
+        }
+        Some(Packing {
+            lengths,
+            positions,
+            radii,
+            report: PackingReport {
+                stress,
+                mean_stress,
+                fraction,
+                coordination,
+                contact_coordination,
+                steps,
+                converged,
+            },
+        })
+    }
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Reader<'_> {
+    fn u64(&mut self) -> Option<u64> {
+        let v = u64::from_le_bytes(self.bytes.get(self.at..self.at + 8)?.try_into().ok()?);
+        self.at += 8;
+        Some(v)
+    }
+    fn f64(&mut self) -> Option<f64> {
+        self.u64().map(f64::from_bits)
+    }
+}

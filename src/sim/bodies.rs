@@ -1,0 +1,42 @@
+//! Rigid bodies: groups of particles that move together (SPEC §5).
+
+use glam::DVec3;
+
+/// How a rigid body moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BodyKind {
+    /// Immovable: its particles count with infinite mass in the damping.
+    Fixed,
+    /// Translates only: x-velocity imposed, z fixed, y free under the particle forces and
+    /// a compressive pressure on its x–z area: M a_y = F_y − p·L_x·L_z.
+    Driven {
+        /// Imposed x-velocity v [√(E/ρ)].
+        velocity_x: f64,
+        /// Imposed normal pressure p_N, pushing the body towards −y [E].
+        pressure: f64,
+    },
+}
+
+/// A rigid body: the particles whose `body` index is this body's index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidBody {
+    /// Name used in outputs ("bottom", "top").
+    pub name: String,
+    /// How it moves.
+    pub kind: BodyKind,
+    /// Total mass M [ρL³].
+    pub mass: f64,
+    /// Current velocity [√(E/ρ)].
+    pub velocity: DVec3,
+    /// Displacement since the start of the run [L].
+    pub displacement: DVec3,
+    /// Total force of the other particles on the body at the last evaluation [E·L²].
+    pub force: DVec3,
+}
+
+impl RigidBody {
+    /// True when the body never moves.
+    pub fn is_fixed(&self) -> bool {
+        matches!(self.kind, BodyKind::Fixed)
+    }
+}

@@ -1,0 +1,20 @@
+//! The simulation engine: particle state, neighbour search, forces, rigid bodies and the
+//! velocity-Verlet step. Knows nothing of files, viewers or command lines.
+
+mod blowup;
+mod bodies;
+mod domain;
+mod forces;
+mod neighbours;
+mod particles;
+mod reduce;
+mod simulation;
+
+pub use blowup::BlowUp;
+pub use bodies::{BodyKind, RigidBody};
+pub use domain::Domain;
+pub use forces::{pair_potential_energy, virial_stress};
+pub use neighbours::{NeighbourList, NeighbourStats};
+pub use particles::{Particles, FREE};
+pub use reduce::{chunked_max, chunked_sum, CHUNK};
+pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};

@@ -1,0 +1,389 @@
+//! Verlet neighbour list built from a cell grid, with particles sorted by cell (SPEC §3).
+//!
+//! At every build the particles are sorted by cell (x-major), so each cell, and each slab
+//! of whole x-columns of cells, is a contiguous index range. The list is a half list:
+//! each pair (closer than r_i + r_j + reach, reach = δ_cut,max + skin) appears once, in
+//! the row of its owner, the particle that comes first in slab order: in the same slab
+//! the lower index, across a slab boundary the one in the slab to the left (x periodic).
+//! Slabs are at least one list cutoff wide, so a pair owned by slab k touches only slabs
+//! k and k + 1; with an even number of slabs, all even (then all odd) slabs can be
+//! processed in parallel without two threads writing the same particle, and the order in
+//! which each particle's force is summed does not depend on the number of threads. Pairs
+//! within the same rigid body are left out (their forces cancel).
+
+use super::{Domain, Particles, FREE};
+use glam::DVec3;
+use rayon::prelude::*;
+use std::ops::Range;
+
+/// The neighbour list, the cell grid and the slabs it was built with.
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourList {
+    /// Row offsets into `list`, one per particle plus one.
+    pub offsets: Vec<u32>,
+    /// Neighbour indices (half list: pairs once, in the owner's row).
+    pub list: Vec<u32>,
+    /// Positions at the last build, to measure displacements against [L].
+    pub built_positions: Vec<DVec3>,
+    /// Number of builds so far.
+    pub builds: u64,
+    /// Particle index ranges of the slabs (one slab when the box is too short in x for
+    /// four; then the work is done by one thread).
+    pub slabs: Vec<Range<usize>>,
+    grid: Grid,
+}
+
+/// Size figures of the current list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NeighbourStats {
+    /// Listed pairs.
+    pub pairs: usize,
+    /// Pairs per particle.
+    pub per_particle: f64,
+    /// Builds so far.
+    pub builds: u64,
+    /// Slabs.
+    pub slabs: usize,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Grid {
+    origin: DVec3,
+    width: DVec3,
+    dims: [usize; 3],
+    /// Start of each cell's index range (cells + 1 entries), particles sorted by cell.
+    start: Vec<u32>,
+    /// Cell of each particle in the sorted order.
+    cell_of: Vec<u32>,
+    /// Slab of each x-column.
+    slab_of_column: Vec<u32>,
+    slabs: usize,
+}
+
+impl Grid {
+    /// Lays out a grid of cells at least `min_width` wide covering the particles.
+    fn layout(&mut self, positions: &[DVec3], domain: &Domain, min_width: f64) {
+        let n = positions.len().max(1);
+        for a in 0..3 {
+            let (lo, extent) = if domain.periodic[a] {
+                (0.0, domain.lengths[a])
+            } else {
+                let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+                for p in positions {
+                    lo = lo.min(p[a]);
+                    hi = hi.max(p[a]);
+                }
+                if !(lo.is_finite() && hi.is_finite()) {
+                    (lo, hi) = (0.0, 0.0);
+                }
+                (lo, (hi - lo).max(min_width))
+            };
+            let cap = (4 * n).max(8);
+            let count = ((extent / min_width).floor() as usize).clamp(1, cap);
+            self.dims[a] = count;
+            self.origin[a] = lo;
+            self.width[a] = extent / count as f64;
+        }
+        // Keep the number of cells proportional to the particles.
+        while self.dims.iter().product::<usize>() > 8 * n + 64 {
+            let a = (0..3).max_by_key(|&a| self.dims[a]).unwrap_or(0);
+            if self.dims[a] == 1 {
+                break;
+            }
+            let extent = self.width[a] * self.dims[a] as f64;
+            self.dims[a] /= 2;
+            self.width[a] = extent / self.dims[a] as f64;
+        }
+        // Slabs: whole x-columns; an even number ≥ 4 when periodic in x, or one.
+        let nx = self.dims[0];
+        self.slab_of_column.clear();
+        if domain.periodic[0] && nx >= 4 {
+            let slabs = nx - nx % 2;
+            self.slabs = slabs;
+            self.slab_of_column
+                .extend((0..nx).map(|c| c.min(slabs - 1) as u32));
+        } else {
+            self.slabs = 1;
+            self.slab_of_column.resize(nx, 0);
+        }
+    }
+
+    #[inline]
+    fn coords(&self, p: DVec3) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for a in 0..3 {
+            // Truncation equals floor for non-negative values; negatives and NaN go to
+            // cell 0 (`as` saturates NaN to 0).
+            let v = ((p[a] - self.origin[a]) / self.width[a]) as i64;
+            c[a] = (v.max(0) as usize).min(self.dims[a] - 1);
+        }
+        c
+    }
+
+    #[inline]
+    fn index(&self, c: [usize; 3]) -> usize {
+        (c[0] * self.dims[1] + c[1]) * self.dims[2] + c[2]
+    }
+
+    /// Neighbouring cell coordinates along axis `a` (itself included), wrapped on
+    /// periodic axes and without duplicates.
+    #[inline]
+    fn axis_neighbours(&self, a: usize, c: usize, periodic: bool, out: &mut [usize; 3]) -> usize {
+        let n = self.dims[a];
+        let mut k = 0;
+        for d in [-1i64, 0, 1] {
+            let v = c as i64 + d;
+            let v = if periodic {
+                v.rem_euclid(n as i64) as usize
+            } else if v < 0 || v >= n as i64 {
+                continue;
+            } else {
+                v as usize
+            };
+            if !out[..k].contains(&v) {
+                out[k] = v;
+                k += 1;
+            }
+        }
+        k
+    }
+}
+
+impl NeighbourList {
+    /// Lays out the grid for `positions` (wrapped) and returns the stable cell order:
+    /// new index k holds old particle `order[k]`. The caller permutes the particles,
+    /// then calls [`NeighbourList::build`].
+    pub fn sort_order(
+        &mut self,
+        positions: &[DVec3],
+        domain: &Domain,
+        min_width: f64,
+    ) -> Vec<usize> {
+        let g = &mut self.grid;
+        g.layout(positions, domain, min_width);
+        let cells = g.dims.iter().product::<usize>();
+        let cell: Vec<u32> = positions
+            .iter()
+            .map(|&p| g.index(g.coords(p)) as u32)
+            .collect();
+        g.start.clear();
+        g.start.resize(cells + 1, 0);
+        for &c in &cell {
+            g.start[c as usize + 1] += 1;
+        }
+        for k in 0..cells {
+            g.start[k + 1] += g.start[k];
+        }
+        let mut next = g.start.clone();
+        let mut order = vec![0usize; positions.len()];
+        for (i, &c) in cell.iter().enumerate() {
+            let slot = &mut next[c as usize];
+            order[*slot as usize] = i;
+            *slot += 1;
+        }
+        g.cell_of.clear();
+        g.cell_of.extend(order.iter().map(|&o| cell[o]));
+        order
+    }
+
+    /// Builds the half list. Particles must be in the order given by the last
+    /// [`NeighbourList::sort_order`], positions wrapped.
+    pub fn build(&mut self, particles: &Particles, domain: &Domain, reach: f64) {
+        let pos = &particles.position;
+        let rad = &particles.radius;
+        let body = &particles.body;
+        let n = pos.len();
+        let grid = &self.grid;
+        let column_cells = grid.dims[1] * grid.dims[2];
+        self.slabs.clear();
+        for s in 0..grid.slabs {
+            let first_col = grid
+                .slab_of_column
+                .iter()
+                .position(|&k| k as usize == s)
+                .unwrap_or(0);
+            let last_col = grid
+                .slab_of_column
+                .iter()
+                .rposition(|&k| k as usize == s)
+                .unwrap_or(0);
+            let lo = grid.start[first_col * column_cells] as usize;
+            let hi = grid.start[(last_col + 1) * column_cells] as usize;
+            self.slabs.push(lo..hi);
+        }
+        let slabs = grid.slabs;
+        let (ny, nz) = (grid.dims[1], grid.dims[2]);
+        // One task per x-column of cells; rows come out in particle order.
+        let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..grid.dims[0])
+            .into_par_iter()
+            .map(|cx| {
+                let lo = grid.start[cx * column_cells] as usize;
+                let hi = grid.start[(cx + 1) * column_cells] as usize;
+                let mut counts = Vec::with_capacity(hi - lo);
+                let mut js: Vec<u32> = Vec::with_capacity((hi - lo) * 8);
+                let mut ax = [[0usize; 3]; 3];
+                let mut an = [0usize; 3];
+                an[0] = grid.axis_neighbours(0, cx, domain.periodic[0], &mut ax[0]);
+                let own_slab = grid.slab_of_column[cx] as usize;
+                // (cell start, cell end, all: true when every member is a partner,
+                // false when only higher indices are).
+                let mut stencil: Vec<(usize, usize, bool)> = Vec::with_capacity(27);
+                for cy in 0..ny {
+                    an[1] = grid.axis_neighbours(1, cy, domain.periodic[1], &mut ax[1]);
+                    for cz in 0..nz {
+                        an[2] = grid.axis_neighbours(2, cz, domain.periodic[2], &mut ax[2]);
+                        let cell = grid.index([cx, cy, cz]);
+                        let (cs, ce) = (grid.start[cell] as usize, grid.start[cell + 1] as usize);
+                        if cs == ce {
+                            continue;
+                        }
+                        stencil.clear();
+                        for &nx in &ax[0][..an[0]] {
+                            let slab = grid.slab_of_column[nx] as usize;
+                            // Same slab: higher indices; the next slab: all; the
+                            // previous slab owns the pair.
+                            let all = if slab == own_slab {
+                                false
+                            } else if slab == (own_slab + 1) % slabs {
+                                true
+                            } else {
+                                continue;
+                            };
+                            for &ny_ in &ax[1][..an[1]] {
+                                for &nz_ in &ax[2][..an[2]] {
+                                    let c = grid.index([nx, ny_, nz_]);
+                                    let (s, e) =
+                                        (grid.start[c] as usize, grid.start[c + 1] as usize);
+                                    if s < e {
+                                        stencil.push((s, e, all));
+                                    }
+                                }
+                            }
+                        }
+                        for i in cs..ce {
+                            let before = js.len();
+                            let xi = pos[i];
+                            let ri = rad[i] + reach;
+                            let bi = body[i];
+                            for &(s, e, all) in &stencil {
+                                let s = if all { s } else { s.max(i + 1) };
+                                if s >= e {
+                                    continue;
+                                }
+                                // Branch-free append: write every candidate, keep those
+                                // within reach and not in the same body.
+                                js.reserve(e - s);
+                                for j in s..e {
+                                    let d = domain.minimum_image(pos[j] - xi);
+                                    let cut = ri + rad[j];
+                                    let keep = (d.length_squared() < cut * cut)
+                                        & (bi == FREE || body[j] != bi);
+                                    let len = js.len();
+                                    // SAFETY: capacity reserved above for every candidate.
+                                    unsafe {
+                                        js.as_mut_ptr().add(len).write(j as u32);
+                                        js.set_len(len + keep as usize);
+                                    }
+                                }
+                            }
+                            counts.push((js.len() - before) as u32);
+                        }
+                    }
+                }
+                (counts, js)
+            })
+            .collect();
+        self.offsets.clear();
+        self.offsets.reserve(n + 1);
+        self.offsets.push(0);
+        self.list.clear();
+        let mut total = 0u32;
+        for (counts, js) in &chunks {
+            for &k in counts {
+                total += k;
+                self.offsets.push(total);
+            }
+            self.list.extend_from_slice(js);
+        }
+        self.built_positions.clear();
+        self.built_positions.extend_from_slice(pos);
+        self.builds += 1;
+    }
+
+    /// Neighbours of particle i (the pairs it owns).
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> &[u32] {
+        &self.list[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+    }
+
+    /// Size figures.
+    pub fn stats(&self) -> NeighbourStats {
+        let n = self.offsets.len().saturating_sub(1).max(1);
+        NeighbourStats {
+            pairs: self.list.len(),
+            per_particle: self.list.len() as f64 / n as f64,
+            builds: self.builds,
+            slabs: self.slabs.len(),
+        }
+    }
+
+    /// Bytes held by the list and grid.
+    pub fn memory_bytes(&self) -> usize {
+        4 * (self.offsets.capacity()
+            + self.list.capacity()
+            + self.grid.start.capacity()
+            + self.grid.cell_of.capacity())
+            + 24 * self.built_positions.capacity()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Brute-force check: every pair within reach is listed exactly once, and every
+    /// listed pair is owned by a slab that is its own or the one to the left.
+    #[test]
+    fn finds_every_pair_within_reach_once() {
+        for (lengths, periodic) in [
+            (DVec3::new(0.2, 0.3, 0.03), [true, false, true]),
+            (DVec3::new(0.05, 0.06, 0.04), [true, true, true]),
+            (DVec3::new(0.2, 0.2, 0.2), [false, false, false]),
+        ] {
+            let mut p = Particles::default();
+            let domain = Domain::new(lengths, periodic);
+            let mut state = 12345u64;
+            let mut rnd = || {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            for _ in 0..400 {
+                let x = DVec3::new(rnd() * lengths.x, rnd() * lengths.y, rnd() * lengths.z);
+                p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
+            }
+            let reach = 0.003;
+            let mut nl = NeighbourList::default();
+            let order = nl.sort_order(&p.position, &domain, 0.012 + reach);
+            p.permute(&order);
+            nl.build(&p, &domain, reach);
+            let mut listed = std::collections::BTreeSet::new();
+            for i in 0..p.len() {
+                for &j in nl.of(i) {
+                    let key = (i.min(j as usize), i.max(j as usize));
+                    assert!(listed.insert(key), "pair {key:?} listed twice");
+                }
+            }
+            for i in 0..p.len() {
+                for j in i + 1..p.len() {
+                    let d = domain.minimum_image(p.position[j] - p.position[i]);
+                    let within = d.length() < p.radius[i] + p.radius[j] + reach;
+                    assert_eq!(within, listed.contains(&(i, j)), "pair ({i}, {j})");
+                }
+            }
+            let covered: usize = nl.slabs.iter().map(|s| s.len()).sum();
+            assert_eq!(covered, p.len());
+        }
+    }
+}

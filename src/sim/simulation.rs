@@ -1,0 +1,424 @@
+//! The simulation: state + neighbour list + pair law + rigid bodies, advanced by velocity
+//! Verlet (SPEC §3).
+
+use super::forces::compute_forces;
+use super::{
+    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, Particles, RigidBody, CHUNK, FREE,
+};
+use crate::model::PairLaw;
+use glam::DVec3;
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Numerical settings of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimulationSettings {
+    /// Time step [L/√(E/ρ)].
+    pub dt: f64,
+    /// Verlet skin [L]: the list is rebuilt when a particle has moved more than skin/2.
+    pub skin: f64,
+    /// Reference diameter d0 [L] (blow-up threshold unit).
+    pub reference_diameter: f64,
+    /// Largest displacement allowed in one step, as a fraction of d0 [-]; beyond it the
+    /// run stops with [`BlowUp::TooFast`].
+    pub max_step_displacement: f64,
+    /// Spatially sort the free particles (cell order) every this many list builds
+    /// (0 = never).
+    pub sort_every: u64,
+    /// Global viscous damping rate [√(E/ρ)/L]: f −= m·rate·v on free particles. Zero in
+    /// physical runs; used by packing relaxation.
+    pub global_damping: f64,
+}
+
+/// Wall time spent in each stage of the step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepTimers {
+    /// Neighbour list builds (incl. wrapping and sorting).
+    pub neighbours: Duration,
+    /// Pair forces.
+    pub forces: Duration,
+    /// Integration, bodies and checks.
+    pub integration: Duration,
+}
+
+/// A running simulation. A particle belongs to rigid body k when `particles.body[i] ==
+/// k`, else it is free ([`FREE`]). Particles are re-sorted by cell at every neighbour
+/// list build; `particles.id` keeps their identity.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// Particle state.
+    pub particles: Particles,
+    /// The box.
+    pub domain: Domain,
+    /// The pair law.
+    pub law: PairLaw,
+    /// Rigid bodies.
+    pub bodies: Vec<RigidBody>,
+    /// Neighbour list.
+    pub neighbours: NeighbourList,
+    /// Numerical settings.
+    pub settings: SimulationSettings,
+    /// Steps done.
+    pub step: u64,
+    /// Simulated time [L/√(E/ρ)].
+    pub time: f64,
+    /// Sum over steps of each body's force, since the last [`Simulation::take_body_force_means`].
+    body_force_sum: Vec<DVec3>,
+    body_force_samples: u64,
+    max_cutoff: f64,
+    max_radius: f64,
+    /// Stage timings.
+    pub timers: StepTimers,
+}
+
+impl Simulation {
+    /// Assembles a simulation. `particles.body` says which body each particle belongs
+    /// to (indices into `bodies`, or [`FREE`]); body masses and damping masses are set
+    /// here. Computes the initial neighbour list and forces.
+    pub fn new(
+        mut particles: Particles,
+        domain: Domain,
+        law: PairLaw,
+        mut bodies: Vec<RigidBody>,
+        settings: SimulationSettings,
+    ) -> Self {
+        assert!(
+            bodies.len() <= MAX_BODIES,
+            "at most {MAX_BODIES} rigid bodies"
+        );
+        for (k, b) in bodies.iter_mut().enumerate() {
+            b.mass = (0..particles.len())
+                .filter(|&i| particles.body[i] == k as u8)
+                .map(|i| particles.mass[i])
+                .sum();
+        }
+        for i in 0..particles.len() {
+            let k = particles.body[i];
+            if k == FREE || k as usize >= bodies.len() {
+                particles.body[i] = FREE;
+                particles.damping_inv_mass[i] = 1.0 / particles.mass[i];
+            } else {
+                let b = &bodies[k as usize];
+                particles.damping_inv_mass[i] = if b.is_fixed() { 0.0 } else { 1.0 / b.mass };
+                particles.velocity[i] = b.velocity;
+            }
+        }
+        let (r_min, r_max) = particles.radius_range();
+        let max_cutoff = law.max_cutoff(r_min, r_max);
+        let nb = bodies.len();
+        let mut sim = Simulation {
+            particles,
+            domain,
+            law,
+            bodies,
+            neighbours: NeighbourList::default(),
+            settings,
+            step: 0,
+            time: 0.0,
+            body_force_sum: vec![DVec3::ZERO; nb],
+            body_force_samples: 0,
+            max_cutoff,
+            max_radius: r_max,
+            timers: StepTimers::default(),
+        };
+        sim.rebuild();
+        sim.evaluate_forces();
+        sim
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.particles.len()
+    }
+
+    /// True without particles.
+    pub fn is_empty(&self) -> bool {
+        self.particles.is_empty()
+    }
+
+    /// Largest interaction distance beyond contact δ_cut of any pair [L].
+    pub fn max_cutoff(&self) -> f64 {
+        self.max_cutoff
+    }
+
+    /// Replaces the pair law (e.g. a new material); the neighbour list is rebuilt with the
+    /// new interaction range and the forces re-evaluated.
+    pub fn set_law(&mut self, law: PairLaw) {
+        self.law = law;
+        let (r_min, r_max) = self.particles.radius_range();
+        self.max_cutoff = law.max_cutoff(r_min, r_max);
+        self.rebuild();
+        self.evaluate_forces();
+    }
+
+    /// Wraps positions, sorts the particles by cell and rebuilds the list.
+    pub fn rebuild(&mut self) {
+        let t0 = Instant::now();
+        let domain = self.domain;
+        self.particles
+            .position
+            .par_iter_mut()
+            .for_each(|p| *p = domain.wrap(*p));
+        let reach = self.max_cutoff + self.settings.skin;
+        let order = self.neighbours.sort_order(
+            &self.particles.position,
+            &domain,
+            2.0 * self.max_radius + reach,
+        );
+        if order.iter().enumerate().any(|(k, &o)| o != k) {
+            self.particles.permute(&order);
+        }
+        self.neighbours.build(&self.particles, &domain, reach);
+        self.timers.neighbours += t0.elapsed();
+    }
+
+    /// Evaluates pair forces and the bodies' total forces at the current state.
+    pub fn evaluate_forces(&mut self) {
+        let t0 = Instant::now();
+        compute_forces(
+            &mut self.particles,
+            &self.neighbours,
+            &self.law,
+            &self.domain,
+            self.max_cutoff,
+        );
+        let rate = self.settings.global_damping;
+        if rate > 0.0 {
+            let p = &mut self.particles;
+            let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
+            f.par_iter_mut().enumerate().for_each(|(i, f)| {
+                if b[i] == FREE {
+                    *f -= m[i] * rate * v[i];
+                }
+            });
+        }
+        if !self.bodies.is_empty() {
+            let p = &self.particles;
+            let sums = chunked_sum(0..p.len(), BodySums::default(), |i| {
+                let mut s = BodySums::default();
+                let k = p.body[i];
+                if k != FREE {
+                    s.0[k as usize] = p.force[i];
+                }
+                s
+            });
+            for (k, b) in self.bodies.iter_mut().enumerate() {
+                b.force = sums.0[k];
+            }
+        }
+        self.timers.forces += t0.elapsed();
+    }
+
+    /// Advances one velocity-Verlet step.
+    pub fn step(&mut self) -> Result<(), BlowUp> {
+        let t0 = Instant::now();
+        let dt = self.settings.dt;
+        let half = 0.5 * dt;
+        let area = self.domain.area_xz();
+        // 1. Rigid bodies: first half of their velocity update, and their displacement.
+        let mut body_v = [DVec3::ZERO; MAX_BODIES];
+        let mut body_dx = [DVec3::ZERO; MAX_BODIES];
+        for (k, b) in self.bodies.iter_mut().enumerate() {
+            match b.kind {
+                BodyKind::Fixed => b.velocity = DVec3::ZERO,
+                BodyKind::Driven {
+                    velocity_x,
+                    pressure,
+                } => {
+                    b.velocity.x = velocity_x;
+                    b.velocity.z = 0.0;
+                    b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
+                }
+            }
+            body_v[k] = b.velocity;
+            body_dx[k] = b.velocity * dt;
+            b.displacement += body_dx[k];
+        }
+        // 2. Half kick and drift of the free particles, rigid motion of the others;
+        //    largest step and largest displacement since the list was built
+        //    (NaN-propagating maxima, exact in any order).
+        let (step2, since2) = {
+            let p = &mut self.particles;
+            let built = &self.neighbours.built_positions;
+            let (x, v, f, m, body) = (&mut p.position, &mut p.velocity, &p.force, &p.mass, &p.body);
+            x.par_chunks_mut(CHUNK)
+                .zip(v.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(|(c, (xc, vc))| {
+                    let lo = c * CHUNK;
+                    let mut step2: f64 = 0.0;
+                    let mut since2: f64 = 0.0;
+                    for k in 0..xc.len() {
+                        let i = lo + k;
+                        let b = body[i];
+                        let dx = if b == FREE {
+                            let vi = vc[k] + f[i] * (half / m[i]);
+                            vc[k] = vi;
+                            vi * dt
+                        } else {
+                            vc[k] = body_v[b as usize];
+                            body_dx[b as usize]
+                        };
+                        xc[k] += dx;
+                        step2 = nan_max(step2, dx.length_squared());
+                        since2 = nan_max(since2, (xc[k] - built[i]).length_squared());
+                    }
+                    (step2, since2)
+                })
+                .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
+        };
+        // 3. Blow-up checks.
+        let d0 = self.settings.reference_diameter;
+        if !step2.is_finite()
+            || !since2.is_finite()
+            || self.bodies.iter().any(|b| !b.velocity.is_finite())
+        {
+            return Err(BlowUp::NonFinite {
+                step: self.step,
+                time: self.time,
+                dt,
+            });
+        }
+        let moved = step2.sqrt() / d0;
+        if moved > self.settings.max_step_displacement {
+            return Err(BlowUp::TooFast {
+                step: self.step,
+                time: self.time,
+                dt,
+                moved,
+                limit: self.settings.max_step_displacement,
+            });
+        }
+        self.timers.integration += t0.elapsed();
+        // 4. Neighbour list when anything moved more than half the skin.
+        if since2.sqrt() > 0.5 * self.settings.skin {
+            self.rebuild();
+        }
+        // 5. Forces at the new positions (damping with the half-step velocities).
+        self.evaluate_forces();
+        // 6. Second half kick.
+        let t1 = Instant::now();
+        for (k, b) in self.bodies.iter_mut().enumerate() {
+            if let BodyKind::Driven { pressure, .. } = b.kind {
+                b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
+            }
+            body_v[k] = b.velocity;
+            self.body_force_sum[k] += b.force;
+        }
+        {
+            let p = &mut self.particles;
+            let (v, f, m, body) = (&mut p.velocity, &p.force, &p.mass, &p.body);
+            v.par_chunks_mut(CHUNK).enumerate().for_each(|(c, vc)| {
+                let lo = c * CHUNK;
+                for (k, vk) in vc.iter_mut().enumerate() {
+                    let i = lo + k;
+                    let b = body[i];
+                    if b == FREE {
+                        *vk += f[i] * (half / m[i]);
+                    } else {
+                        *vk = body_v[b as usize];
+                    }
+                }
+            });
+        }
+        self.body_force_samples += 1;
+        self.step += 1;
+        self.time += dt;
+        self.timers.integration += t1.elapsed();
+        Ok(())
+    }
+
+    /// Runs `n` steps, stopping at the first blow-up.
+    pub fn run(&mut self, n: u64) -> Result<(), BlowUp> {
+        for _ in 0..n {
+            self.step()?;
+        }
+        Ok(())
+    }
+
+    /// Mean force on each body over the steps since the last call (or since the start),
+    /// and the number of steps averaged; resets the accumulators. With no step done yet,
+    /// the current forces.
+    pub fn take_body_force_means(&mut self) -> (Vec<DVec3>, u64) {
+        let n = self.body_force_samples;
+        let means = if n == 0 {
+            self.bodies.iter().map(|b| b.force).collect()
+        } else {
+            self.body_force_sum.iter().map(|s| *s / n as f64).collect()
+        };
+        self.body_force_sum
+            .iter_mut()
+            .for_each(|s| *s = DVec3::ZERO);
+        self.body_force_samples = 0;
+        (means, n)
+    }
+
+    /// Kinetic energy of the free particles Σ ½ m v² [E·L³] (lab frame; rigid bodies
+    /// excluded).
+    pub fn kinetic_energy(&self) -> f64 {
+        let p = &self.particles;
+        0.5 * chunked_sum(0..p.len(), 0.0, |i| {
+            if p.body[i] == FREE {
+                p.mass[i] * p.velocity[i].length_squared()
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Total momentum of the free particles [ρL³·√(E/ρ)].
+    pub fn momentum(&self) -> DVec3 {
+        let p = &self.particles;
+        chunked_sum(0..p.len(), DVec3::ZERO, |i| {
+            if p.body[i] == FREE {
+                p.mass[i] * p.velocity[i]
+            } else {
+                DVec3::ZERO
+            }
+        })
+    }
+
+    /// Pair potential energy [E·L³].
+    pub fn potential_energy(&self) -> f64 {
+        super::pair_potential_energy(&self.particles, &self.neighbours, &self.law, &self.domain)
+    }
+
+    /// Bytes of particle state and neighbour data.
+    pub fn memory_bytes(&self) -> usize {
+        let p = &self.particles;
+        24 * (p.position.capacity() + p.velocity.capacity() + p.force.capacity())
+            + 8 * (p.radius.capacity()
+                + p.mass.capacity()
+                + p.damping_inv_mass.capacity()
+                + p.initial_height.capacity())
+            + p.body.capacity()
+            + 4 * p.id.capacity()
+            + self.neighbours.memory_bytes()
+    }
+}
+
+#[inline(always)]
+fn nan_max(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+/// Largest number of rigid bodies.
+pub const MAX_BODIES: usize = 4;
+
+/// Per-body force sums of one chunk.
+#[derive(Debug, Clone, Copy, Default)]
+struct BodySums([DVec3; MAX_BODIES]);
+
+impl std::ops::Add for BodySums {
+    type Output = BodySums;
+    fn add(mut self, o: BodySums) -> BodySums {
+        for k in 0..MAX_BODIES {
+            self.0[k] += o.0[k];
+        }
+        self
+    }
+}

@@ -1,0 +1,150 @@
+//! The `thirdbody` command: run, check, bench, outputs and the blow-up error.
+
+use std::process::Command;
+
+fn thirdbody() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_thirdbody"));
+    c.env(
+        "THIRDBODY_CACHE",
+        std::env::temp_dir().join("thirdbody-test-cache"),
+    );
+    c
+}
+
+const TINY: [&str; 6] = [
+    "--set",
+    "sliding.length=0.1",
+    "--set",
+    "sliding.height=0.1",
+    "--set",
+    "output.frame_steps=50",
+];
+
+#[test]
+fn run_writes_config_metadata_and_series_as_it_goes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let status = thirdbody()
+        .args(["run", "--steps", "200", "-q", "--out"])
+        .arg(&out)
+        .args(TINY)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    let mut lines = series.lines();
+    let header = lines.next().unwrap();
+    for col in [
+        "step",
+        "time",
+        "distance",
+        "height",
+        "p_t_top",
+        "p_t_bottom",
+        "p_n",
+        "kinetic_energy",
+    ] {
+        assert!(
+            header.split(',').any(|c| c == col),
+            "missing column {col}: {header}"
+        );
+    }
+    // Frames at steps 0, 50, ..., 200.
+    assert_eq!(lines.count(), 5);
+    let config = std::fs::read_to_string(out.join("config.toml")).unwrap();
+    assert!(config.contains("length = 0.1"), "{config}");
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(meta["seed"], 1);
+    assert!(meta["command_line"]
+        .as_str()
+        .unwrap()
+        .contains("--steps 200"));
+    let status: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("status.json")).unwrap()).unwrap();
+    assert_eq!(status["status"], "completed");
+}
+
+#[test]
+fn a_blow_up_stops_with_a_clear_error_and_keeps_the_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("blow");
+    let result = thirdbody()
+        .args(["run", "--steps", "3000", "-q", "--out"])
+        .arg(&out)
+        .args(TINY)
+        .args(["--set", "integration.dt_factor=1.9"])
+        .output()
+        .unwrap();
+    assert!(!result.status.success());
+    let err = String::from_utf8_lossy(&result.stderr);
+    assert!(
+        err.contains("blew up at step") && err.contains("dt_factor"),
+        "{err}"
+    );
+    let series = std::fs::read_to_string(out.join("series.csv")).unwrap();
+    assert!(
+        series.lines().count() >= 2,
+        "the rows before the blow-up are kept"
+    );
+    assert!(
+        !series.contains("NaN") && !series.contains("nan"),
+        "no NaN written"
+    );
+    let status = std::fs::read_to_string(out.join("status.json")).unwrap();
+    assert!(status.contains("blew-up"));
+}
+
+#[test]
+fn check_prints_the_derived_quantities() {
+    let paper = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/paper/p0.01-dstar0.05-sigma0.1.toml"
+    );
+    let out = thirdbody().args(["check", paper]).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    for key in [
+        "d*",
+        "d_m",
+        "δ_e",
+        "δ_f",
+        "pairs over d_m",
+        "dt",
+        "particles",
+        "steps",
+        "estimated wall time",
+    ] {
+        assert!(text.contains(key), "missing {key}: {text}");
+    }
+    // d* = 0.05 L: d_m = 0.625 d0 < every pair, all pairs are large.
+    assert!(text.contains("100.00%"), "{text}");
+    let bad = thirdbody()
+        .args(["check", paper, "--set", "material.restitution=2"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("material.restitution"));
+}
+
+#[test]
+fn bench_ends_with_the_throughput_line() {
+    let out = thirdbody()
+        .args(["bench", "--steps", "20", "--threads", "1"])
+        .args(TINY)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let last = text.lines().last().unwrap();
+    let value: f64 = last
+        .strip_prefix("particle-steps/s: ")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(value > 0.0);
+}

@@ -1,0 +1,102 @@
+//! Every scene file in `configs/` parses and passes `check`; bad input gets an error
+//! naming the file, the key, the value and the accepted range.
+
+use thirdbody::config::SceneConfig;
+use thirdbody::scene::Derived;
+
+fn scene_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            scene_files(&path, out);
+        } else if path.extension().is_some_and(|e| e == "toml") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_shipped_scene_parses_and_checks() {
+    let mut files = Vec::new();
+    scene_files(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs"),
+        &mut files,
+    );
+    files.sort();
+    assert!(
+        files.len() >= 19,
+        "expected the default, 15 paper runs and 3 regimes: {files:?}"
+    );
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let config = SceneConfig::parse(&text, &f.display().to_string(), &[])
+            .unwrap_or_else(|e| panic!("{e}"));
+        let d = Derived::of(&config).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        assert!(
+            d.dt > 0.0 && d.steps > 0 && d.particles > 0,
+            "{}",
+            f.display()
+        );
+    }
+    let paper: Vec<_> = files
+        .iter()
+        .filter(|f| f.to_string_lossy().contains("/paper/p0"))
+        .collect();
+    assert_eq!(paper.len(), 15);
+}
+
+#[test]
+fn the_embedded_default_is_the_shipped_default() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/configs/default.toml"))
+            .unwrap();
+    assert_eq!(text, thirdbody::config::DEFAULT_SCENE);
+    SceneConfig::default_scene(&[]).unwrap();
+}
+
+#[test]
+fn errors_name_file_key_value_and_range() {
+    let e = SceneConfig::default_scene(&["material.strength=1.5".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("<embedded default scene>")
+            && e.contains("material.strength")
+            && e.contains("1.5")
+            && e.contains("(0, 1) E"),
+        "{e}"
+    );
+    let e = SceneConfig::default_scene(&["sliding.pressure=-0.1".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("sliding.pressure") && e.contains("[0, 1) E"),
+        "{e}"
+    );
+    let e = SceneConfig::parse("version = 1\n[sliding]\nlenght = 1.0\n", "x.toml", &[])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("x.toml") && e.contains("lenght"), "{e}");
+    let e = SceneConfig::parse("version = 2\n[sliding]\n", "v.toml", &[])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("version"), "{e}");
+    let e = SceneConfig::default_scene(&["material.surface_energy=1e-5".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not both"), "{e}");
+    let e = SceneConfig::default_scene(&["integration.dt_factor=abc".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("dt_factor"), "{e}");
+    let e = SceneConfig::default_scene(&["sliding.thickness=0.02".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("sliding.thickness") && e.contains("interaction"),
+        "{e}"
+    );
+    // Overrides reach every level.
+    let c = SceneConfig::default_scene(&["material.strength=0.2".into(), "seed=9".into()]).unwrap();
+    assert_eq!((c.material.strength, c.seed), (0.2, 9));
+}

@@ -1,0 +1,48 @@
+//! The same seed gives bit-identical results for any thread count (a short sliding run).
+
+mod common;
+use common::*;
+use thirdbody::sim::Simulation;
+
+/// FNV-1a over every particle field, in id order, and the bodies.
+fn state_hash(sim: &Simulation) -> u64 {
+    let p = &sim.particles;
+    let mut order: Vec<usize> = (0..p.len()).collect();
+    order.sort_by_key(|&i| p.id[i]);
+    let mut h: u64 = 0xcbf29ce484222325;
+    let mut eat = |x: u64| {
+        for b in x.to_le_bytes() {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x100000001b3);
+        }
+    };
+    for i in order {
+        for v in [p.position[i], p.velocity[i], p.force[i]] {
+            eat(v.x.to_bits());
+            eat(v.y.to_bits());
+            eat(v.z.to_bits());
+        }
+    }
+    for b in &sim.bodies {
+        eat(b.displacement.y.to_bits());
+        eat(b.velocity.y.to_bits());
+        eat(b.force.x.to_bits());
+    }
+    h
+}
+
+#[test]
+fn sliding_run_is_identical_with_one_and_two_threads() {
+    let config = scene_config(SMALL_SLIDING);
+    let run = |threads| {
+        with_threads(threads, || {
+            let mut scene = build(&config);
+            scene.sim.run(600).unwrap();
+            (state_hash(&scene.sim), scene.sim.neighbours.builds)
+        })
+    };
+    let (h1, b1) = run(1);
+    let (h2, b2) = run(2);
+    assert!(b1 > 1, "the run must rebuild its list at least once");
+    assert_eq!((h1, b1), (h2, b2));
+}

@@ -1,0 +1,70 @@
+//! Packings (SPEC §4): stress-free within the tolerance, sizes in range, reproducible.
+
+use glam::DVec3;
+use thirdbody::model::{LargePairRule, Material};
+use thirdbody::scene::{generate_packing, PackingSpec, SizeDistribution};
+
+mod common;
+use common::with_threads;
+
+fn spec(seed: u64) -> PackingSpec {
+    PackingSpec {
+        lengths: DVec3::new(0.08, 0.08, 0.03),
+        movable: [false, true, false],
+        sizes: SizeDistribution {
+            mode: 0.01,
+            relative_std: 0.1,
+            min: 0.75,
+            max: 1.25,
+        },
+        density: 1.0,
+        material: Material::from_critical_length(0.1, 0.1, 0.95, LargePairRule::Strength).unwrap(),
+        fraction: 0.64,
+        insertion_fraction: 0.5,
+        stress_tolerance: 1e-5,
+        max_steps: 200_000,
+        dt_factor: 0.1,
+        skin: 0.003,
+        sort_every: 10,
+        seed,
+        stream: 1,
+    }
+}
+
+#[test]
+fn packing_is_stress_free_sized_and_reproducible() {
+    let s = spec(11);
+    let a = with_threads(1, || generate_packing(&s, &mut |_| {}).unwrap());
+    let r = a.report;
+    println!(
+        "packing: {} particles, {} steps, fraction {:.4}, coordination {:.2}, stress {:?}",
+        a.radii.len(),
+        r.steps,
+        r.fraction,
+        r.coordination,
+        r.stress
+    );
+    assert!(r.converged, "did not converge: {r:?}");
+    assert!(
+        r.mean_stress.abs() < s.stress_tolerance,
+        "mean stress {}",
+        r.mean_stress
+    );
+    for &rad in &a.radii {
+        assert!((0.00375..=0.00625).contains(&rad), "radius {rad}");
+    }
+    // Same seed, other thread count: the same bits.
+    let b = with_threads(2, || generate_packing(&s, &mut |_| {}).unwrap());
+    assert_eq!(a, b);
+    let c = generate_packing(&spec(12), &mut |_| {}).unwrap();
+    assert_ne!(a.positions, c.positions);
+    // The cache format round-trips bit for bit and rejects corruption.
+    let bytes = a.to_bytes();
+    assert_eq!(
+        thirdbody::scene::Packing::from_bytes(&bytes).as_ref(),
+        Some(&a)
+    );
+    let mut bad = bytes.clone();
+    bad[100] ^= 1;
+    assert!(thirdbody::scene::Packing::from_bytes(&bad).is_none());
+}

@@ -1,0 +1,56 @@
+//! The sliding system (SPEC §5): the top body moves at v; the time-averaged normal
+//! stress on it balances the imposed pressure.
+
+mod common;
+use common::*;
+use thirdbody::frame::{Frame, FrameContent};
+use thirdbody::scene::{SceneKind, TOP};
+
+#[test]
+fn top_body_slides_at_v_and_carries_the_imposed_pressure() {
+    let config = scene_config(SMALL_SLIDING);
+    let mut scene = build(&config);
+    let SceneKind::Sliding {
+        pressure, velocity, ..
+    } = scene.kind
+    else {
+        panic!("not a sliding scene")
+    };
+    let sim = &mut scene.sim;
+    let area = sim.domain.area_xz();
+    let mass = sim.bodies[TOP].mass;
+    // Transient: the top body settles onto the bottom one.
+    sim.run(3000).unwrap();
+    let _ = Frame::capture(sim, &scene.kind, FrameContent::default());
+    let v0 = sim.bodies[TOP].velocity.y;
+    let t0 = sim.time;
+    let steps = 4000;
+    for _ in 0..steps {
+        sim.run(1).unwrap();
+        assert_eq!(sim.bodies[TOP].velocity.x, velocity);
+        assert_eq!(sim.bodies[TOP].velocity.z, 0.0);
+    }
+    let frame = Frame::capture(sim, &scene.kind, FrameContent::default());
+    let s = frame.sliding.unwrap();
+    assert_eq!(frame.averaged_steps, steps);
+    assert_eq!(s.top_velocity_x, velocity);
+    // Momentum balance of the top body over the window: M Δv_y = (⟨F_y⟩ − p A) T, so
+    // the averaged stress differs from p by M|Δv_y|/(A T). That bound is the
+    // tolerance (plus round-off); the body must also be nearly at rest in y.
+    let window = sim.time - t0;
+    let dv = sim.bodies[TOP].velocity.y - v0;
+    let bound = mass * dv.abs() / (area * window) + 1e-9;
+    println!(
+        "p_N imposed {pressure:.4e}, measured {:.4e} (bound {bound:.2e}), p_T top {:.4e}, bottom {:.4e}",
+        s.p_n, s.p_t_top, s.p_t_bottom
+    );
+    assert!(
+        (s.p_n - pressure).abs() <= bound,
+        "p_N {} vs {pressure}",
+        s.p_n
+    );
+    assert!(
+        bound < 0.1 * pressure,
+        "the top body is still accelerating: bound {bound}"
+    );
+}
