@@ -5,6 +5,7 @@
 //! viewers or the command line; the `app` and `output` layers do.
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod app;
 pub mod config;
 pub mod frame;

@@ -32,7 +32,6 @@ fn restitution(eta: f64, dt_factor: f64) -> (f64, f64) {
         skin: 0.002,
         reference_diameter: 2.0 * r,
         max_step_displacement: 0.5,
-        sort_every: 0,
         global_damping: 0.0,
     };
     let domain = Domain::new(DVec3::splat(1.0), [false; 3]);

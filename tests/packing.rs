@@ -10,7 +10,7 @@ use common::with_threads;
 fn spec(seed: u64) -> PackingSpec {
     PackingSpec {
         lengths: DVec3::new(0.08, 0.08, 0.03),
-        movable: [false, true, false],
+        movable: [true; 3],
         sizes: SizeDistribution {
             mode: 0.01,
             relative_std: 0.1,
@@ -25,7 +25,6 @@ fn spec(seed: u64) -> PackingSpec {
         max_steps: 200_000,
         dt_factor: 0.1,
         skin: 0.003,
-        sort_every: 10,
         seed,
         stream: 1,
     }

@@ -76,9 +76,6 @@ pub struct IntegrationConfig {
     /// Blow-up threshold: largest displacement in one step, relative to d0 [-].
     /// Default 0.1.
     pub max_step_displacement: f64,
-    /// Sort the free particles spatially every this many neighbour-list builds
-    /// (0 = never). Default 10.
-    pub sort_every: u64,
 }
 
 impl Default for IntegrationConfig {
@@ -87,7 +84,6 @@ impl Default for IntegrationConfig {
             dt_factor: 0.1,
             skin: 0.3,
             max_step_displacement: 0.1,
-            sort_every: 10,
         }
     }
 }
@@ -105,6 +101,9 @@ pub struct PackingConfig {
     pub stress_tolerance: f64,
     /// Largest number of relaxation steps before giving up [-]. Default 200000.
     pub max_steps: u64,
+    /// C_dt of the relaxation [-], independent of `integration.dt_factor` so that runs
+    /// at different time steps start from the same packing. Default 0.1.
+    pub dt_factor: f64,
 }
 
 impl Default for PackingConfig {
@@ -114,6 +113,7 @@ impl Default for PackingConfig {
             insertion_fraction: 0.3,
             stress_tolerance: 1e-5,
             max_steps: 200_000,
+            dt_factor: 0.1,
         }
     }
 }

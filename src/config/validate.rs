@@ -122,6 +122,7 @@ impl SceneConfig {
             "E",
         )?;
         c.at_least("packing.max_steps", k.max_steps, 1)?;
+        c.range("packing.dt_factor", k.dt_factor, 0.0, 0.5, false, true, "")?;
 
         let r = &self.run;
         let given = [r.distance.is_some(), r.steps.is_some(), r.time.is_some()];

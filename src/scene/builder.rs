@@ -22,6 +22,10 @@ pub trait PackingSource {
     ) -> Result<Packing, BlowUp>;
 }
 
+/// Verlet skin of packing relaxations, relative to d0 (fixed, so the packing does not
+/// depend on the run's skin).
+pub const PACKING_SKIN: f64 = 0.3;
+
 /// Generates every packing afresh.
 pub struct GeneratePackings;
 
@@ -109,9 +113,8 @@ pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneErro
         insertion_fraction: config.packing.insertion_fraction,
         stress_tolerance: config.packing.stress_tolerance,
         max_steps: config.packing.max_steps,
-        dt_factor: config.integration.dt_factor,
-        skin: config.integration.skin * config.particles.diameter,
-        sort_every: config.integration.sort_every,
+        dt_factor: config.packing.dt_factor,
+        skin: PACKING_SKIN * config.particles.diameter,
         seed: config.seed,
         stream,
     };
@@ -190,7 +193,6 @@ pub fn build_scene(
         skin: config.integration.skin * d0,
         reference_diameter: d0,
         max_step_displacement: config.integration.max_step_displacement,
-        sort_every: config.integration.sort_every,
         global_damping: 0.0,
     };
     let specs = packing_specs(config)?;

@@ -55,8 +55,6 @@ pub struct PackingSpec {
     pub dt_factor: f64,
     /// Verlet skin [L].
     pub skin: f64,
-    /// Spatial sort interval in list builds.
-    pub sort_every: u64,
     /// Random seed.
     pub seed: u64,
     /// Random stream (independent packings from one seed, e.g. the two halves).
@@ -136,11 +134,10 @@ impl PackingSpec {
         f(self.dt_factor);
         f(self.skin);
         text.push_str(&format!(
-            ":{:?}:{}:{}:{}:{}:{}",
+            ":{:?}:{}:{}:{}:{}",
             self.movable,
             self.material.large_pair_rule.as_str(),
             self.max_steps,
-            self.sort_every,
             self.seed,
             self.stream
         ));
@@ -214,7 +211,6 @@ pub fn generate_packing(
         skin: spec.skin,
         reference_diameter: spec.sizes.mode,
         max_step_displacement: 0.5,
-        sort_every: spec.sort_every,
         global_damping: 2.0 * std::f64::consts::PI / l_max,
     };
     let domain = Domain::new(lengths, [true; 3]);

@@ -210,6 +210,9 @@ mod tests {
             let cut = law.max_cutoff(0.004, 0.006);
             for s in 0..400 {
                 let gap = -3e-4 + 2e-3 * s as f64 / 400.0;
+                if (gap - c.cutoff).abs() < 1e-12 {
+                    continue; // exactly at the cut: either side is right to round-off
+                }
                 let d = DVec3::new(0.3, -0.8, 0.2).normalize() * (ri + rj + gap);
                 let got = pair_force(&law, cut, d, ri, rj, 1.0 / mi + 1.0 / mj);
                 let expected_force = c.force(gap);

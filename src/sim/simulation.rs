@@ -22,9 +22,6 @@ pub struct SimulationSettings {
     /// Largest displacement allowed in one step, as a fraction of d0 [-]; beyond it the
     /// run stops with [`BlowUp::TooFast`].
     pub max_step_displacement: f64,
-    /// Spatially sort the free particles (cell order) every this many list builds
-    /// (0 = never).
-    pub sort_every: u64,
     /// Global viscous damping rate [√(E/ρ)/L]: f −= m·rate·v on free particles. Zero in
     /// physical runs; used by packing relaxation.
     pub global_damping: f64,
