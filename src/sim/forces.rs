@@ -9,13 +9,12 @@ use rayon::prelude::*;
 /// Computes the total pair force on every particle: each listed pair once (Newton's
 /// third law), slabs of one parity in parallel, then the other. Every particle's force
 /// is summed in an order fixed by the list, so the result does not depend on the number
-/// of threads. `max_cutoff` is the largest δ_cut of any pair [L].
+/// of threads.
 pub fn compute_forces(
     particles: &mut Particles,
     neighbours: &NeighbourList,
     law: &PairLaw,
     domain: &Domain,
-    max_cutoff: f64,
 ) {
     let pos = &particles.position;
     let vel = &particles.velocity;
@@ -34,15 +33,12 @@ pub fn compute_forces(
             for &j in neighbours.of(i) {
                 let j = j as usize;
                 let d = domain.minimum_image(pos[j] - xi);
-                if let Some((f_n, c_n, n)) =
-                    pair_force(law, max_cutoff, d, ri, rad[j], qi + dinv[j])
-                {
-                    let f = (f_n + c_n * (vel[j] - vi).dot(n)) * n;
-                    fi += f;
-                    // SAFETY: j lies in this slab or the next one; slabs processed
-                    // concurrently are two apart, so no other thread touches j.
-                    unsafe { out.sub(j, f) };
-                }
+                let (f_n, c_n, n) = pair_force(law, d, ri, rad[j], qi + dinv[j]);
+                let f = (f_n + c_n * (vel[j] - vi).dot(n)) * n;
+                fi += f;
+                // SAFETY: j lies in this slab or the next one; slabs processed
+                // concurrently are two apart, so no other thread touches j.
+                unsafe { out.sub(j, f) };
             }
             // SAFETY: i lies in this slab.
             unsafe { out.add(i, fi) };
@@ -84,50 +80,42 @@ impl SharedForces {
 }
 
 /// The pair force kernel: for the displacement `d` = x_j − x_i, radii `ri`, `rj` and the
-/// sum of inverse damping masses `inv_sum` = 1/m_i + 1/m_j, returns (F_N, c, n) when the
-/// pair interacts: the force on i is (F_N + c·v_N)·n. None beyond the cutoff (or for two
-/// immovable particles).
+/// sum of inverse damping masses `inv_sum` = 1/m_i + 1/m_j (> 0), returns (F_N, c, n):
+/// the force on i is (F_N + c·v_N)·n. Beyond the cutoff F_N = c = 0.
 ///
-/// Equivalent to [`PairLaw::constants`] and [`PairLaw::damping`], arranged to need two
-/// square roots and two divisions per interacting pair: with t = 1/√((r_i + r_j)·q),
-/// q = inv_sum, k = 2√2 r_eff² t² q and c = 2(1−η)/π · 2^¾ · r_eff · t.
+/// Branch-free (selections, no jumps): whether a listed pair interacts is hard to
+/// predict, and a misprediction would cost the whole square-root chain. Equivalent to
+/// [`PairLaw::constants`] and [`PairLaw::damping`], arranged to need two square roots
+/// and two divisions: with t = 1/√((r_i + r_j)·q), q = inv_sum, k = 2√2 r_eff² t² q and
+/// c = 2(1−η)/π · 2^¾ · r_eff · t.
 #[inline(always)]
-pub fn pair_force(
-    law: &PairLaw,
-    max_cutoff: f64,
-    d: DVec3,
-    ri: f64,
-    rj: f64,
-    inv_sum: f64,
-) -> Option<(f64, f64, DVec3)> {
+pub fn pair_force(law: &PairLaw, d: DVec3, ri: f64, rj: f64, inv_sum: f64) -> (f64, f64, DVec3) {
     let sum = ri + rj;
     let dist2 = d.length_squared();
     let regular = law.cohesive && sum <= law.max_pair_diameter;
+    // Same answer for every pair of a regular material: a well-predicted branch.
     let cutoff = if regular {
         law.fracture_distance
     } else {
         law.constants(ri, rj).cutoff
     };
-    // Decide on the squared distance, before any square root: this branch is hard to
-    // predict, and resolving it early keeps a misprediction cheap.
-    let reach = sum + cutoff.min(max_cutoff);
-    if dist2 > reach * reach || inv_sum == 0.0 || dist2 == 0.0 {
-        return None;
-    }
-    let inv_dist = 1.0 / dist2.sqrt();
+    let reach = sum + cutoff;
+    let inside = (dist2 <= reach * reach) as i64 as f64;
+    let inv_dist = 1.0 / dist2.max(f64::MIN_POSITIVE).sqrt();
     let gap = dist2 * inv_dist - sum;
     let elastic_limit = sum * law.strain_at_strength;
     let r_eff = ri.min(rj);
     let t = 1.0 / (sum * inv_sum).sqrt();
     let stiffness = TWO_SQRT_2 * law.youngs_modulus * r_eff * r_eff * t * t * inv_sum;
-    let force = if gap <= elastic_limit {
-        stiffness * gap
-    } else {
-        let df = law.fracture_distance;
-        stiffness * elastic_limit * (df - gap) / (df - elastic_limit)
-    };
+    let df = law.fracture_distance;
+    let elastic = stiffness * gap;
+    // Softening; the denominator is guarded for large pairs (δ_f ≤ δ_e), whose cutoff
+    // ends the law before this branch is reached.
+    let soft = stiffness * elastic_limit * (df - gap) / (df - elastic_limit).max(f64::MIN_POSITIVE);
+    let softening = (gap > elastic_limit) as i64 as f64;
+    let force = elastic + softening * (soft - elastic);
     let damping = law.damping_factor * TWO_POW_3_4 * law.youngs_modulus.sqrt() * r_eff * t;
-    Some((force, damping, d * inv_dist))
+    (force * inside, damping * inside, d * inv_dist)
 }
 
 const TWO_SQRT_2: f64 = 2.0 * std::f64::consts::SQRT_2;
@@ -207,18 +195,17 @@ mod tests {
             let (ri, rj) = (0.0051, 0.0043);
             let (mi, mj) = (2.1e-6, 7.0e-7);
             let c = law.constants(ri, rj);
-            let cut = law.max_cutoff(0.004, 0.006);
             for s in 0..400 {
                 let gap = -3e-4 + 2e-3 * s as f64 / 400.0;
                 if (gap - c.cutoff).abs() < 1e-12 {
                     continue; // exactly at the cut: either side is right to round-off
                 }
                 let d = DVec3::new(0.3, -0.8, 0.2).normalize() * (ri + rj + gap);
-                let got = pair_force(&law, cut, d, ri, rj, 1.0 / mi + 1.0 / mj);
+                let (f, damp, n) = pair_force(&law, d, ri, rj, 1.0 / mi + 1.0 / mj);
                 let expected_force = c.force(gap);
-                match got {
-                    None => assert_eq!(expected_force, 0.0, "gap {gap}"),
-                    Some((f, damp, n)) => {
+                match gap > c.cutoff {
+                    true => assert_eq!((f, damp), (0.0, 0.0), "gap {gap}"),
+                    false => {
                         let scale = c.peak_force();
                         assert!(
                             (f - expected_force).abs() < 1e-12 * scale,

@@ -9,7 +9,8 @@
 //! k and k + 1; with an even number of slabs, all even (then all odd) slabs can be
 //! processed in parallel without two threads writing the same particle, and the order in
 //! which each particle's force is summed does not depend on the number of threads. Pairs
-//! within the same rigid body are left out (their forces cancel).
+//! within the same rigid body are left out (their forces cancel), and so are pairs of
+//! two immovable particles.
 
 use super::{Domain, Particles, FREE};
 use glam::DVec3;
@@ -192,6 +193,7 @@ impl NeighbourList {
         let pos = &particles.position;
         let rad = &particles.radius;
         let body = &particles.body;
+        let dinv = &particles.damping_inv_mass;
         let n = pos.len();
         let grid = &self.grid;
         let column_cells = grid.dims[1] * grid.dims[2];
@@ -265,6 +267,7 @@ impl NeighbourList {
                             let xi = pos[i];
                             let ri = rad[i] + reach;
                             let bi = body[i];
+                            let qi = dinv[i];
                             for &(s, e, all) in &stencil {
                                 let s = if all { s } else { s.max(i + 1) };
                                 if s >= e {
@@ -276,8 +279,11 @@ impl NeighbourList {
                                 for j in s..e {
                                     let d = domain.minimum_image(pos[j] - xi);
                                     let cut = ri + rad[j];
+                                    // Same rigid body, or two immovable particles: no
+                                    // force worth computing.
                                     let keep = (d.length_squared() < cut * cut)
-                                        & (bi == FREE || body[j] != bi);
+                                        & (bi == FREE || body[j] != bi)
+                                        & (qi + dinv[j] > 0.0);
                                     let len = js.len();
                                     // SAFETY: capacity reserved above for every candidate.
                                     unsafe {

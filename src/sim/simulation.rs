@@ -177,7 +177,6 @@ impl Simulation {
             &self.neighbours,
             &self.law,
             &self.domain,
-            self.max_cutoff,
         );
         let rate = self.settings.global_damping;
         if rate > 0.0 {
