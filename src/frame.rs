@@ -52,6 +52,12 @@ pub struct SlidingState {
     pub p_n_bottom: f64,
     /// Initial bulk solid fraction ρ0 [-].
     pub initial_density: f64,
+    /// Height of the bottom of the system [L].
+    pub bottom: f64,
+    /// Thickness of each rigid layer [L].
+    pub rigid_layer: f64,
+    /// Reference diameter d0 [L].
+    pub diameter: f64,
 }
 
 /// A snapshot.
@@ -88,6 +94,9 @@ impl Frame {
                 velocity,
                 initial_height,
                 initial_density,
+                bottom,
+                rigid_layer,
+                diameter,
             } => {
                 let top = &sim.bodies[TOP];
                 Some(SlidingState {
@@ -101,6 +110,9 @@ impl Frame {
                     p_n: means[TOP].y / area,
                     p_n_bottom: -means[BOTTOM].y / area,
                     initial_density,
+                    bottom,
+                    rigid_layer,
+                    diameter,
                 })
             }
             _ => None,

@@ -9,6 +9,7 @@ pub mod analysis;
 pub mod app;
 pub mod config;
 pub mod frame;
+pub mod measure;
 pub mod model;
 pub mod output;
 pub mod scene;

@@ -29,6 +29,40 @@ pub enum Command {
     Check(CheckArgs),
     /// Time the simulation step of a scene; the last line is `particle-steps/s: <number>`.
     Bench(BenchArgs),
+    /// Recompute the measurements and summary of a finished run with other thresholds
+    /// or windows.
+    Analyze(AnalyzeArgs),
+}
+
+/// `analyze` arguments; each option overrides the run's `[measurements]` value.
+#[derive(Debug, Args, Clone)]
+pub struct AnalyzeArgs {
+    /// The run folder.
+    pub run_dir: PathBuf,
+    /// Lower TBL threshold (× v0).
+    #[arg(long)]
+    pub lower_threshold: Option<f64>,
+    /// Upper TBL threshold (× v0).
+    #[arg(long)]
+    pub upper_threshold: Option<f64>,
+    /// Frames of the velocity-profile average.
+    #[arg(long)]
+    pub velocity_window: Option<usize>,
+    /// Frames of the h_TBL/H moving average.
+    #[arg(long)]
+    pub thickness_window: Option<usize>,
+    /// Fraction of the distance left out as transient.
+    #[arg(long)]
+    pub transient_fraction: Option<f64>,
+    /// Large-particle threshold (× H).
+    #[arg(long)]
+    pub large_particle_fraction: Option<f64>,
+    /// Gap density threshold (× ρ0).
+    #[arg(long)]
+    pub gap_density: Option<f64>,
+    /// Where to write the summary (default RUN_DIR/summary-analyze.json).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 /// Scene selection and overrides shared by the subcommands.

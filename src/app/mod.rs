@@ -1,10 +1,12 @@
 //! The command-line application: scene loading, `run`, `check` and `bench`. This layer
 //! owns files, threads, signals and terminal output; the core stays free of them.
 
+mod analyze;
 mod bench;
 mod check;
 pub mod cli;
 mod packing_cache;
+mod recorder;
 mod run;
 
 pub use packing_cache::PackingCache;
@@ -23,7 +25,7 @@ pub fn main() -> ExitCode {
         None => cli.run.scene.threads,
         Some(cli::Command::Run(a)) => a.scene.threads,
         Some(cli::Command::Bench(a)) => a.scene.threads,
-        Some(cli::Command::Check(_)) => None,
+        Some(cli::Command::Check(_)) | Some(cli::Command::Analyze(_)) => None,
     };
     let result = set_threads(threads).and_then(|_| {
         // Work inside the pool, so every parallel loop starts on a worker thread
@@ -33,6 +35,7 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Run(args)) => run(&args, &command_line).map(|_| ()),
             Some(cli::Command::Check(args)) => check::check(&args),
             Some(cli::Command::Bench(args)) => bench::bench(&args),
+            Some(cli::Command::Analyze(args)) => analyze::analyze(&args),
         })
     });
     match result {

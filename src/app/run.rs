@@ -2,9 +2,10 @@
 
 use super::check::human_duration;
 use super::cli::RunArgs;
+use super::recorder::{write_summary, Recorder};
 use super::{load_scene, set_threads, PackingCache};
 use crate::frame::{Frame, FrameContent};
-use crate::output::{series_columns, series_row, timestamp, RunDir, SeriesWriter};
+use crate::output::{timestamp, RunDir};
 use crate::scene::{build_scene, PackingProgress};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
@@ -146,11 +147,6 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         dir.path.display()
     ));
 
-    let content = FrameContent::default();
-    let first = Frame::capture(&mut scene.sim, &scene.kind, content);
-    let mut series = SeriesWriter::create(&dir.file("series.csv"), &series_columns(&first))?;
-    series.write(&series_row(&first))?;
-
     let interrupted = interrupt_flag();
     let bar = if quiet {
         ProgressBar::hidden()
@@ -164,6 +160,15 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         .unwrap_or_else(|_| ProgressStyle::default_bar())
         .progress_chars("=> "),
     );
+    // Sliding scenes are measured: frames carry particles and interacting pairs.
+    let sliding = matches!(scene.kind, crate::scene::SceneKind::Sliding { .. });
+    let content = FrameContent {
+        particles: sliding,
+        pairs: sliding,
+    };
+    let first = Frame::capture(&mut scene.sim, &scene.kind, content);
+    let recorder = Recorder::start(&config, &dir, &first, bar.clone())?;
+    drop(first);
     let t0 = Instant::now();
     let start_step = scene.sim.step;
     let mut status = "completed".to_string();
@@ -181,10 +186,10 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         let done = scene.sim.step - start_step;
         if done % scene.frame_steps == 0 || done == scene.run_steps {
             let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
-            series.write(&series_row(&frame))?;
             if let Some(s) = &frame.sliding {
                 bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", s.distance, s.p_t_top));
             }
+            recorder.send(frame)?;
         }
         if done % 64 == 0 {
             bar.set_position(done);
@@ -192,6 +197,19 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
     }
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
+    let recording = recorder.finish()?;
+    if !recording.observations.is_empty() {
+        let s = write_summary(&dir, &config, &recording.observations)?;
+        say(format!(
+            "steady state ({} of {} frames): h_TBL/H {}, ρ_TBL/ρ0 {}, p_T {} E, p_T/(0.22 σ_m) {}",
+            s.frames_used,
+            s.frames_total,
+            fmt_opt(s.h_tbl_over_h),
+            fmt_opt(s.rho_tbl_over_rho0),
+            fmt_opt(s.p_t),
+            fmt_opt(s.p_t_over_tau_m)
+        ));
+    }
     let steps = scene.sim.step - start_step;
     let rate = scene.sim.len() as f64 * steps as f64 / wall.max(1e-9);
     let t = scene.sim.timers;
@@ -199,6 +217,7 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         "status": status,
         "message": failure.as_ref().map(|e| e.to_string()),
         "steps": steps,
+        "frames": recording.frames,
         "time": scene.sim.time,
         "wall_seconds": wall,
         "particle_steps_per_second": rate,
@@ -224,4 +243,8 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         status,
         steps,
     })
+}
+
+fn fmt_opt(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "n/a".into())
 }

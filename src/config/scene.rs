@@ -41,6 +41,9 @@ pub struct SceneConfig {
     /// Output cadence.
     #[serde(default)]
     pub output: OutputConfig,
+    /// Measurements of sliding scenes.
+    #[serde(default)]
+    pub measurements: MeasurementsConfig,
     /// The paper's sliding system.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sliding: Option<SlidingConfig>,

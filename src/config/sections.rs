@@ -154,3 +154,49 @@ impl Default for OutputConfig {
         }
     }
 }
+
+/// `[measurements]`: the TBL, density, wear-particle and regime measurements of sliding
+/// scenes (SPEC §6), computed every frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeasurementsConfig {
+    /// Bins over the current height H [-]. Default 400.
+    pub bins: usize,
+    /// Frames the velocity profile is averaged over [-]. Default 10.
+    pub velocity_window: usize,
+    /// Lower TBL threshold v_th/v0, scanning up from the bottom [-]. Default 0.1.
+    pub lower_threshold: f64,
+    /// Upper TBL threshold v'_th/v0, scanning down from the top [-]. Default 0.9.
+    pub upper_threshold: f64,
+    /// Frames of the moving average of h_TBL/H [-]. Default 10.
+    pub thickness_window: usize,
+    /// Regime `large-particles` when a wear particle's equivalent diameter exceeds this
+    /// fraction of H [-]. Default 0.3.
+    pub large_particle_fraction: f64,
+    /// Below this ρ_TBL/ρ0 there is a gap between the bodies [-]. Default 0.9.
+    pub gap_density: f64,
+    /// Particles a detached cluster needs to count as a wear particle [-]. Default 2.
+    pub min_wear_particles: u32,
+    /// Fraction of the run's sliding distance left out of the steady-state summary as
+    /// start-up transient [-]. Default 0.2.
+    pub transient_fraction: f64,
+    /// Write `profiles.csv` (velocity and density profiles of every frame). Default true.
+    pub profiles: bool,
+}
+
+impl Default for MeasurementsConfig {
+    fn default() -> Self {
+        MeasurementsConfig {
+            bins: 400,
+            velocity_window: 10,
+            lower_threshold: 0.1,
+            upper_threshold: 0.9,
+            thickness_window: 10,
+            large_particle_fraction: 0.3,
+            gap_density: 0.9,
+            min_wear_particles: 2,
+            transient_fraction: 0.2,
+            profiles: true,
+        }
+    }
+}

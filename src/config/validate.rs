@@ -154,6 +154,60 @@ impl SceneConfig {
             c.at_least("output.frame_steps", s, 1)?;
         }
 
+        let q = &self.measurements;
+        c.at_least("measurements.bins", q.bins as u64, 8)?;
+        c.at_least("measurements.velocity_window", q.velocity_window as u64, 1)?;
+        c.at_least(
+            "measurements.thickness_window",
+            q.thickness_window as u64,
+            1,
+        )?;
+        c.range(
+            "measurements.lower_threshold",
+            q.lower_threshold,
+            0.0,
+            q.upper_threshold,
+            false,
+            false,
+            "(below upper_threshold)",
+        )?;
+        c.range(
+            "measurements.upper_threshold",
+            q.upper_threshold,
+            q.lower_threshold,
+            1.0,
+            false,
+            false,
+            "(above lower_threshold)",
+        )?;
+        c.range(
+            "measurements.large_particle_fraction",
+            q.large_particle_fraction,
+            0.0,
+            1.0,
+            false,
+            true,
+            "× H",
+        )?;
+        c.range(
+            "measurements.gap_density",
+            q.gap_density,
+            0.0,
+            1.0,
+            false,
+            true,
+            "× ρ0",
+        )?;
+        c.range(
+            "measurements.transient_fraction",
+            q.transient_fraction,
+            0.0,
+            1.0,
+            true,
+            false,
+            "",
+        )?;
+
         let parts = [
             self.sliding.is_some(),
             self.bulk.is_some(),

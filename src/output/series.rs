@@ -2,12 +2,30 @@
 //! rows.
 
 use crate::frame::Frame;
+use crate::measure::Observation;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-/// Column names for a frame (sliding scenes carry the loads and the height).
-pub fn series_columns(frame: &Frame) -> Vec<&'static str> {
+/// Columns of the measurements of sliding scenes (after the frame's own columns).
+pub const MEASUREMENT_COLUMNS: [&str; 12] = [
+    "h_tbl",
+    "h_tbl_over_h",
+    "h_tbl_avg",
+    "tbl_lower",
+    "tbl_upper",
+    "rho_tbl",
+    "fit",
+    "wear_particles",
+    "largest_wear_particle",
+    "largest_wear_diameter",
+    "bodies_connected",
+    "regime",
+];
+
+/// Column names for a frame (sliding scenes carry the loads and the height, and the
+/// measurements when `measured`).
+pub fn series_columns(frame: &Frame, measured: bool) -> Vec<&'static str> {
     let mut c = vec!["step", "time"];
     if frame.sliding.is_some() {
         c.extend([
@@ -21,12 +39,24 @@ pub fn series_columns(frame: &Frame) -> Vec<&'static str> {
         ]);
     }
     c.push("kinetic_energy");
+    if measured && frame.sliding.is_some() {
+        c.extend(MEASUREMENT_COLUMNS);
+    }
     c
 }
 
-/// Values of one row, matching [`series_columns`].
-pub fn series_row(frame: &Frame) -> Vec<String> {
-    let mut r = vec![frame.step.to_string(), format!("{:.9e}", frame.time)];
+fn num(v: f64) -> String {
+    format!("{v:.9e}")
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map(num).unwrap_or_default()
+}
+
+/// Values of one row, matching [`series_columns`]; empty fields for what is undefined
+/// (a failed fit, no wear particle).
+pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<String> {
+    let mut r = vec![frame.step.to_string(), num(frame.time)];
     if let Some(s) = &frame.sliding {
         for v in [
             s.distance,
@@ -37,14 +67,31 @@ pub fn series_row(frame: &Frame) -> Vec<String> {
             s.p_n_bottom,
             s.top_velocity_x,
         ] {
-            r.push(format!("{v:.9e}"));
+            r.push(num(v));
         }
     }
-    r.push(format!("{:.9e}", frame.kinetic_energy));
+    r.push(num(frame.kinetic_energy));
+    if let Some(o) = observation {
+        r.push(num(o.h_tbl));
+        r.push(num(o.tbl.thickness));
+        r.push(num(o.h_tbl_avg));
+        r.push(opt(o.tbl.lower));
+        r.push(opt(o.tbl.upper));
+        r.push(opt(o.rho_tbl));
+        r.push(match &o.fit {
+            Ok(_) => "ok".to_string(),
+            Err(e) => format!("{e:?}"),
+        });
+        r.push(o.raw.wear_particles.to_string());
+        r.push(o.raw.largest_wear_particles.to_string());
+        r.push(opt(o.raw.largest_wear_diameter));
+        r.push((o.raw.bodies_connected as u8).to_string());
+        r.push(o.regime.as_str().to_string());
+    }
     r
 }
 
-/// Writes `series.csv` row by row.
+/// A CSV file written row by row, each row flushed.
 pub struct SeriesWriter {
     out: BufWriter<File>,
     columns: usize,
@@ -66,6 +113,14 @@ impl SeriesWriter {
     pub fn write(&mut self, values: &[String]) -> std::io::Result<()> {
         debug_assert_eq!(values.len(), self.columns);
         writeln!(self.out, "{}", values.join(","))?;
+        self.out.flush()
+    }
+
+    /// Appends several rows, flushing once.
+    pub fn write_many(&mut self, rows: &[Vec<String>]) -> std::io::Result<()> {
+        for values in rows {
+            writeln!(self.out, "{}", values.join(","))?;
+        }
         self.out.flush()
     }
 }

@@ -52,6 +52,12 @@ pub enum SceneKind {
         initial_height: f64,
         /// Initial bulk solid fraction ρ0/ρ of the packings [-].
         initial_density: f64,
+        /// Height of the bottom of the system (bottom of the fixed layer) [L].
+        bottom: f64,
+        /// Thickness of each rigid layer [L].
+        rigid_layer: f64,
+        /// Reference diameter d0 [L].
+        diameter: f64,
     },
     /// A periodic bulk packing.
     Bulk,
@@ -213,6 +219,10 @@ pub fn build_scene(
         rng.set_stream(7);
         let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
         let (particles, bodies, height) = assemble_sliding(&made[0], offset, &setup);
+        let bottom = (0..particles.len())
+            .filter(|&i| particles.body[i] == crate::scene::BOTTOM as u8)
+            .map(|i| particles.position[i].y - particles.radius[i])
+            .fold(f64::INFINITY, f64::min);
         let domain = Domain::new(
             DVec3::new(made[0].lengths.x, height, made[0].lengths.z),
             [true, false, true],
@@ -226,6 +236,9 @@ pub fn build_scene(
                 velocity: s.velocity,
                 initial_height: height,
                 initial_density,
+                bottom,
+                rigid_layer: setup.rigid_layer,
+                diameter: d0,
             },
         )
     } else if let Some(b) = &config.bulk {

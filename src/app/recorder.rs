@@ -1,0 +1,151 @@
+//! The recorder: a thread that receives frames from the simulation, measures them and
+//! writes `series.csv`, `profiles.csv` and `events.csv` as the run goes.
+
+use crate::config::SceneConfig;
+use crate::frame::Frame;
+use crate::measure::{Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary};
+use crate::output::{
+    profile_rows, series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS,
+};
+use indicatif::ProgressBar;
+use std::sync::mpsc::{Receiver, SyncSender};
+use std::thread::JoinHandle;
+
+/// Frames in flight between the simulation and the recorder. Files never drop frames:
+/// when the recorder falls behind, the simulation waits.
+const CHANNEL_FRAMES: usize = 8;
+
+/// What the recorder hands back at the end.
+pub struct Recording {
+    /// Observations of every frame (sliding scenes).
+    pub observations: Vec<Observation>,
+    /// Frames written.
+    pub frames: u64,
+}
+
+/// A running recorder.
+pub struct Recorder {
+    sender: Option<SyncSender<Frame>>,
+    handle: Option<JoinHandle<anyhow::Result<Recording>>>,
+}
+
+impl Recorder {
+    /// Starts the recorder thread; `first` fixes the columns.
+    pub fn start(
+        config: &SceneConfig,
+        dir: &RunDir,
+        first: &Frame,
+        bar: ProgressBar,
+    ) -> anyhow::Result<Self> {
+        let measured =
+            first.sliding.is_some() && first.particles.is_some() && first.pairs.is_some();
+        let mut series =
+            SeriesWriter::create(&dir.file("series.csv"), &series_columns(first, measured))?;
+        let mut profiles = if measured && config.measurements.profiles {
+            Some(SeriesWriter::create(
+                &dir.file("profiles.csv"),
+                &PROFILE_COLUMNS,
+            )?)
+        } else {
+            None
+        };
+        let mut events = if measured {
+            Some(SeriesWriter::create(
+                &dir.file("events.csv"),
+                &["step", "time", "distance", "event", "from", "to"],
+            )?)
+        } else {
+            None
+        };
+        let m = config.measurements.clone();
+        let mut analyzer = measured.then(|| Analyzer::new(AnalyzerSettings::from(&m)));
+        let (sender, receiver): (SyncSender<Frame>, Receiver<Frame>) =
+            std::sync::mpsc::sync_channel(CHANNEL_FRAMES);
+        let handle = std::thread::Builder::new().name("recorder".into()).spawn(
+            move || -> anyhow::Result<Recording> {
+                let mut observations = Vec::new();
+                let mut frames = 0;
+                for frame in receiver {
+                    let observation = analyzer.as_mut().and_then(|a| {
+                        RawMeasurement::from_frame(&frame, m.bins, m.min_wear_particles)
+                            .map(|raw| a.push(raw))
+                    });
+                    series.write(&series_row(&frame, observation.as_ref()))?;
+                    if let Some(o) = &observation {
+                        if let Some(p) = profiles.as_mut() {
+                            p.write_many(&profile_rows(o))?;
+                        }
+                        if let (Some((from, to)), Some(e)) = (o.regime_change, events.as_mut()) {
+                            e.write(&[
+                                o.raw.step.to_string(),
+                                format!("{:.9e}", o.raw.time),
+                                format!("{:.9e}", o.raw.distance),
+                                "regime".into(),
+                                from.as_str().into(),
+                                to.as_str().into(),
+                            ])?;
+                            bar.println(format!(
+                                "regime: {} → {} at step {} (distance {:.3} L)",
+                                from.as_str(),
+                                to.as_str(),
+                                o.raw.step,
+                                o.raw.distance
+                            ));
+                        }
+                        observations.push(o.clone());
+                    }
+                    frames += 1;
+                }
+                Ok(Recording {
+                    observations,
+                    frames,
+                })
+            },
+        )?;
+        let recorder = Recorder {
+            sender: Some(sender),
+            handle: Some(handle),
+        };
+        recorder.send(first.clone())?;
+        Ok(recorder)
+    }
+
+    /// Hands a frame to the recorder (waits when it is behind).
+    pub fn send(&self, frame: Frame) -> anyhow::Result<()> {
+        match &self.sender {
+            Some(s) => s
+                .send(frame)
+                .map_err(|_| anyhow::anyhow!("the recorder thread stopped")),
+            None => Ok(()),
+        }
+    }
+
+    /// Waits for every frame to be written.
+    pub fn finish(mut self) -> anyhow::Result<Recording> {
+        self.sender = None;
+        match self.handle.take() {
+            Some(h) => h
+                .join()
+                .map_err(|_| anyhow::anyhow!("the recorder thread panicked"))?,
+            None => Ok(Recording {
+                observations: Vec::new(),
+                frames: 0,
+            }),
+        }
+    }
+}
+
+/// Writes `summary.json` from the observations; returns the summary.
+pub fn write_summary(
+    dir: &RunDir,
+    config: &SceneConfig,
+    observations: &[Observation],
+) -> anyhow::Result<Summary> {
+    let summary = Summary::of(
+        observations,
+        config.material.strength,
+        config.measurements.transient_fraction,
+    );
+    dir.write("summary.json", &serde_json::to_string_pretty(&summary)?)?;
+    Ok(summary)
+}
