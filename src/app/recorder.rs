@@ -21,6 +21,10 @@ pub struct Recording {
     pub observations: Vec<Observation>,
     /// Frames written.
     pub frames: u64,
+    /// Wall time spent measuring (raw measurement and analysis) [s].
+    pub measure_seconds: f64,
+    /// Wall time spent writing files [s].
+    pub write_seconds: f64,
 }
 
 /// A running recorder.
@@ -65,11 +69,15 @@ impl Recorder {
             move || -> anyhow::Result<Recording> {
                 let mut observations = Vec::new();
                 let mut frames = 0;
+                let (mut measure_seconds, mut write_seconds) = (0.0, 0.0);
                 for frame in receiver {
+                    let t0 = std::time::Instant::now();
                     let observation = analyzer.as_mut().and_then(|a| {
                         RawMeasurement::from_frame(&frame, m.bins, m.min_wear_particles)
                             .map(|raw| a.push(raw))
                     });
+                    let t1 = std::time::Instant::now();
+                    measure_seconds += (t1 - t0).as_secs_f64();
                     series.write(&series_row(&frame, observation.as_ref()))?;
                     if let Some(o) = &observation {
                         if let Some(p) = profiles.as_mut() {
@@ -94,11 +102,14 @@ impl Recorder {
                         }
                         observations.push(o.clone());
                     }
+                    write_seconds += t1.elapsed().as_secs_f64();
                     frames += 1;
                 }
                 Ok(Recording {
                     observations,
                     frames,
+                    measure_seconds,
+                    write_seconds,
                 })
             },
         )?;
@@ -130,6 +141,8 @@ impl Recorder {
             None => Ok(Recording {
                 observations: Vec::new(),
                 frames: 0,
+                measure_seconds: 0.0,
+                write_seconds: 0.0,
             }),
         }
     }

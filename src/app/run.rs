@@ -173,6 +173,7 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
     let start_step = scene.sim.step;
     let mut status = "completed".to_string();
     let mut failure = None;
+    let mut capture_seconds = 0.0;
     while scene.sim.step - start_step < scene.run_steps {
         if interrupted.load(Ordering::SeqCst) {
             status = "interrupted".into();
@@ -185,7 +186,9 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         }
         let done = scene.sim.step - start_step;
         if done % scene.frame_steps == 0 || done == scene.run_steps {
+            let tc = Instant::now();
             let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
+            capture_seconds += tc.elapsed().as_secs_f64();
             if let Some(s) = &frame.sliding {
                 bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", s.distance, s.p_t_top));
             }
@@ -218,6 +221,9 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         "message": failure.as_ref().map(|e| e.to_string()),
         "steps": steps,
         "frames": recording.frames,
+        "frame_capture_seconds": capture_seconds,
+        "measurement_seconds": recording.measure_seconds,
+        "write_seconds": recording.write_seconds,
         "time": scene.sim.time,
         "wall_seconds": wall,
         "particle_steps_per_second": rate,
