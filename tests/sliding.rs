@@ -23,6 +23,7 @@ fn top_body_slides_at_v_and_carries_the_imposed_pressure() {
     sim.run(3000).unwrap();
     let _ = Frame::capture(sim, &scene.kind, FrameContent::default());
     let v0 = sim.bodies[TOP].velocity.y;
+    let f0 = sim.bodies[TOP].force.y;
     let t0 = sim.time;
     let steps = 4000;
     for _ in 0..steps {
@@ -34,12 +35,15 @@ fn top_body_slides_at_v_and_carries_the_imposed_pressure() {
     let s = frame.sliding.unwrap();
     assert_eq!(frame.averaged_steps, steps);
     assert_eq!(s.top_velocity_x, velocity);
-    // Momentum balance of the top body over the window: M Δv_y = (⟨F_y⟩ − p A) T, so
-    // the averaged stress differs from p by M|Δv_y|/(A T). That bound is the
-    // tolerance (plus round-off); the body must also be nearly at rest in y.
+    // Momentum balance of the top body over the N steps of the window (velocity Verlet
+    // averages the forces at both ends of each step, the frame the forces at the end):
+    // M Δv_y = dt [Σ F_y − (F_N − F_0)/2] − p A T, so the averaged stress differs from
+    // p by at most M|Δv_y|/(A T) + |F_N − F_0|/(2 N A). That is the tolerance (plus
+    // round-off); the body must also be nearly at rest in y.
     let window = sim.time - t0;
     let dv = sim.bodies[TOP].velocity.y - v0;
-    let bound = mass * dv.abs() / (area * window) + 1e-9;
+    let df = sim.bodies[TOP].force.y - f0;
+    let bound = mass * dv.abs() / (area * window) + df.abs() / (2.0 * steps as f64 * area) + 1e-12;
     println!(
         "p_N imposed {pressure:.4e}, measured {:.4e} (bound {bound:.2e}), p_T top {:.4e}, bottom {:.4e}",
         s.p_n, s.p_t_top, s.p_t_bottom

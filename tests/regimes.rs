@@ -1,0 +1,76 @@
+//! Short real sliding runs of the regime scenes, measured as a run measures them.
+//!
+//! Shear band (σ_m = 0.2 E): once sliding is established the bodies are in full contact
+//! and p_T ≈ τ_m = 0.22 σ_m (paper); the label is `shear-band`.
+//! Mixed (σ_m = 0.1 E): wear particles appear and the TBL is less dense than the bulk.
+
+mod common;
+use common::*;
+use thirdbody::analysis::Regime;
+use thirdbody::config::SceneConfig;
+use thirdbody::frame::{Frame, FrameContent};
+use thirdbody::measure::{Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary};
+
+fn regime_scene(name: &str, overrides: &[&str]) -> SceneConfig {
+    let path = format!("{}/configs/regimes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    SceneConfig::parse(&text, &path, &overrides).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Runs the scene to its distance, measuring every frame.
+fn measured_run(config: &SceneConfig) -> Vec<Observation> {
+    let mut scene = build(config);
+    let m = &config.measurements;
+    let mut analyzer = Analyzer::new(AnalyzerSettings::from(m));
+    let content = FrameContent {
+        particles: true,
+        pairs: true,
+    };
+    let mut observations = Vec::new();
+    let mut done = 0;
+    while done < scene.run_steps {
+        let n = scene.frame_steps.min(scene.run_steps - done);
+        scene.sim.run(n).unwrap();
+        done += n;
+        let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
+        let raw = RawMeasurement::from_frame(&frame, m.bins, m.min_wear_particles).unwrap();
+        observations.push(analyzer.push(raw));
+    }
+    observations
+}
+
+#[test]
+fn shear_band_carries_the_shear_strength() {
+    // L = H = 0.2 (≈ 1400 particles), 1 L of sliding, a frame every 0.025 L.
+    let config = regime_scene(
+        "shear-band",
+        &[
+            "sliding.length=0.2",
+            "sliding.height=0.2",
+            "run.distance=1.0",
+            "output.frame_time=0.25",
+        ],
+    );
+    let obs = measured_run(&config);
+    let s = Summary::of(&obs, config.material.strength, 0.2);
+    let ratio = s.p_t_over_tau_m.unwrap();
+    println!(
+        "shear band: p_T = {:.4e} E = {ratio:.3} × 0.22 σ_m over {} frames",
+        s.p_t.unwrap(),
+        s.frames_used
+    );
+    assert!((0.7..=1.3).contains(&ratio), "p_T/(0.22 σ_m) = {ratio}");
+    // Full contact: the steady frames are labelled shear-band.
+    let steady: Vec<&Observation> = obs.iter().filter(|o| o.raw.distance >= 0.2).collect();
+    let band = steady
+        .iter()
+        .filter(|o| o.regime == Regime::ShearBand)
+        .count();
+    assert!(
+        band * 10 >= steady.len() * 9,
+        "{band} of {} steady frames are shear-band",
+        steady.len()
+    );
+    assert_eq!(obs.last().unwrap().regime, Regime::ShearBand);
+}
