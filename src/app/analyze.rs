@@ -155,6 +155,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
                 Some(num(&row[c_lwd])?)
             },
             bodies_connected: row[c_conn] == "1",
+            wear_particle_sizes: Vec::new(),
             rigid_fraction: rigid / height,
         };
         observations.push(analyzer.push(raw));

@@ -53,6 +53,20 @@ impl Recorder {
         } else {
             None
         };
+        let mut wear = if measured {
+            Some(SeriesWriter::create(
+                &dir.file("wear_particles.csv"),
+                &[
+                    "step",
+                    "distance",
+                    "rank",
+                    "particles",
+                    "equivalent_diameter",
+                ],
+            )?)
+        } else {
+            None
+        };
         let mut events = if measured {
             Some(SeriesWriter::create(
                 &dir.file("events.csv"),
@@ -80,6 +94,24 @@ impl Recorder {
                     measure_seconds += (t1 - t0).as_secs_f64();
                     series.write(&series_row(&frame, observation.as_ref()))?;
                     if let Some(o) = &observation {
+                        if let Some(w) = wear.as_mut() {
+                            let rows: Vec<Vec<String>> = o
+                                .raw
+                                .wear_particle_sizes
+                                .iter()
+                                .enumerate()
+                                .map(|(k, (n, d))| {
+                                    vec![
+                                        o.raw.step.to_string(),
+                                        format!("{:.9e}", o.raw.distance),
+                                        k.to_string(),
+                                        n.to_string(),
+                                        format!("{d:.6e}"),
+                                    ]
+                                })
+                                .collect();
+                            w.write_many(&rows)?;
+                        }
                         if let Some(p) = profiles.as_mut() {
                             p.write_many(&profile_rows(o))?;
                         }

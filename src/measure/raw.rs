@@ -39,6 +39,8 @@ pub struct RawMeasurement {
     pub largest_wear_diameter: Option<f64>,
     /// A path of interacting particles joins the two bodies.
     pub bodies_connected: bool,
+    /// Every wear particle, largest first: (particle count, equivalent diameter [L]).
+    pub wear_particle_sizes: Vec<(u32, f64)>,
     /// Height range of the rigid layers, in y/H from each end, excluded from the fit [-].
     pub rigid_fraction: f64,
 }
@@ -98,6 +100,15 @@ impl RawMeasurement {
             largest_wear_particles: largest.map_or(0, |c| c.particles),
             largest_wear_diameter: largest.map(|c| c.equivalent_diameter),
             bodies_connected: clusters.bodies_connected,
+            wear_particle_sizes: wear
+                .iter()
+                .map(|&k| {
+                    (
+                        clusters.clusters[k].particles,
+                        clusters.clusters[k].equivalent_diameter,
+                    )
+                })
+                .collect(),
             // The rigid layer plus one diameter of surface roughness.
             rigid_fraction: (s.rigid_layer + s.diameter) / h,
         })

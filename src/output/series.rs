@@ -8,7 +8,7 @@ use std::io::{BufWriter, Write};
 use std::path::Path;
 
 /// Columns of the measurements of sliding scenes (after the frame's own columns).
-pub const MEASUREMENT_COLUMNS: [&str; 12] = [
+pub const MEASUREMENT_COLUMNS: [&str; 17] = [
     "h_tbl",
     "h_tbl_over_h",
     "h_tbl_avg",
@@ -16,6 +16,11 @@ pub const MEASUREMENT_COLUMNS: [&str; 12] = [
     "tbl_upper",
     "rho_tbl",
     "fit",
+    "fit_baseline",
+    "fit_depth",
+    "fit_centre",
+    "fit_width",
+    "fit_residual",
     "wear_particles",
     "largest_wear_particle",
     "largest_wear_diameter",
@@ -82,6 +87,13 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
             Ok(_) => "ok".to_string(),
             Err(e) => format!("{e:?}"),
         });
+        // Fit parameters (ρ/ρ0 and y/H units) and the rms residual.
+        let g = o.fit.as_ref().ok();
+        r.push(opt(g.map(|g| g.baseline)));
+        r.push(opt(g.map(|g| g.depth)));
+        r.push(opt(g.map(|g| g.centre)));
+        r.push(opt(g.map(|g| g.width)));
+        r.push(opt(g.map(|g| g.residual_rms)));
         r.push(o.raw.wear_particles.to_string());
         r.push(o.raw.largest_wear_particles.to_string());
         r.push(opt(o.raw.largest_wear_diameter));
