@@ -40,3 +40,13 @@ velocity = 0.1
 [run]
 steps = 2000
 "#;
+
+/// The `thirdbody` binary, with its packing cache in a temporary folder.
+pub fn thirdbody() -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_thirdbody"));
+    c.env(
+        "THIRDBODY_CACHE",
+        std::env::temp_dir().join("thirdbody-test-cache"),
+    );
+    c
+}
