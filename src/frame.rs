@@ -163,8 +163,7 @@ fn interacting_pairs(sim: &Simulation) -> Vec<(u32, u32)> {
     let p = &sim.particles;
     let mut pairs = Vec::new();
     for i in 0..p.len() {
-        for &j in sim.neighbours.of(i) {
-            let j = j as usize;
+        for j in sim.neighbours.partners(i) {
             let (a, b) = (p.id[i].min(p.id[j]), p.id[i].max(p.id[j]));
             let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
             let gap = d.length() - p.radius[i] - p.radius[j];

@@ -337,8 +337,7 @@ fn coordination(sim: &Simulation) -> (f64, f64) {
     let p = &sim.particles;
     let (mut interacting, mut overlapping) = (0usize, 0usize);
     for i in 0..p.len() {
-        for &j in sim.neighbours.of(i) {
-            let j = j as usize;
+        for j in sim.neighbours.partners(i) {
             let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
             let gap = d.length() - p.radius[i] - p.radius[j];
             if gap <= sim.law.constants(p.radius[i], p.radius[j]).cutoff {

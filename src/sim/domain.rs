@@ -59,6 +59,41 @@ impl Domain {
         )
     }
 
+    /// The minimum image of `d` and the code of the periodic image used: per axis a
+    /// digit k = 1 + (shift in box lengths) ∈ {0, 1, 2}, code = 9 k_x + 3 k_y + k_z.
+    /// [`Domain::image_shifts`] turns a code back into the shift vector.
+    #[inline(always)]
+    pub fn minimum_image_code(&self, d: DVec3) -> (DVec3, u32) {
+        let l = self.lengths;
+        let h = self.half_periodic;
+        let digit = |x: f64, h: f64| 1 + (x < -h) as i64 - (x > h) as i64;
+        let k = [digit(d.x, h.x), digit(d.y, h.y), digit(d.z, h.z)];
+        let shift = DVec3::new(
+            (k[0] - 1) as f64 * l.x,
+            (k[1] - 1) as f64 * l.y,
+            (k[2] - 1) as f64 * l.z,
+        );
+        (d + shift, (9 * k[0] + 3 * k[1] + k[2]) as u32)
+    }
+
+    /// Shift vectors of the 27 image codes of [`Domain::minimum_image_code`] [L].
+    pub fn image_shifts(&self) -> [DVec3; 27] {
+        let mut out = [DVec3::ZERO; 27];
+        for (c, s) in out.iter_mut().enumerate() {
+            let k = [
+                (c / 9) as f64 - 1.0,
+                ((c / 3) % 3) as f64 - 1.0,
+                (c % 3) as f64 - 1.0,
+            ];
+            *s = DVec3::new(
+                k[0] * self.lengths.x,
+                k[1] * self.lengths.y,
+                k[2] * self.lengths.z,
+            );
+        }
+        out
+    }
+
     /// Wraps a position into [0, L) on periodic axes.
     #[inline]
     pub fn wrap(&self, mut p: DVec3) -> DVec3 {

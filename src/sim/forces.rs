@@ -1,6 +1,7 @@
 //! Pair forces over the neighbour list, and the quantities derived from the same sums
 //! (pair potential energy, virial stress).
 
+use super::neighbours::{image, partner};
 use super::{chunked_sum, Domain, NeighbourList, Particles};
 use crate::model::PairLaw;
 use glam::{DMat3, DVec3};
@@ -26,13 +27,15 @@ pub fn compute_forces(
         .for_each(|f| *f = DVec3::ZERO);
     let out = SharedForces(particles.force.as_mut_ptr(), particles.force.len());
     let slabs = &neighbours.slabs;
+    let shifts = domain.image_shifts();
     let run_slab = |range: &std::ops::Range<usize>| {
         for i in range.clone() {
             let (xi, vi, ri, qi) = (pos[i], vel[i], rad[i], dinv[i]);
             let mut fi = DVec3::ZERO;
-            for &j in neighbours.of(i) {
-                let j = j as usize;
-                let d = domain.minimum_image(pos[j] - xi);
+            for &e in neighbours.entries(i) {
+                let j = partner(e);
+                // The pair's periodic image was fixed at the list build.
+                let d = pos[j] - xi + shifts[image(e)];
                 let (f_n, c_n, n) = pair_force(law, d, ri, rad[j], qi + dinv[j]);
                 let f = (f_n + c_n * (vel[j] - vi).dot(n)) * n;
                 fi += f;
@@ -132,8 +135,7 @@ pub fn pair_potential_energy(
     let p = particles;
     chunked_sum(0..p.len(), 0.0, |i| {
         let mut u = 0.0;
-        for &j in neighbours.of(i) {
-            let j = j as usize;
+        for j in neighbours.partners(i) {
             let d = domain.minimum_image(p.position[j] - p.position[i]);
             let gap = d.length() - p.radius[i] - p.radius[j];
             u += law.constants(p.radius[i], p.radius[j]).potential(gap);
@@ -156,8 +158,7 @@ pub fn virial_stress(
     let p = particles;
     let sum = chunked_sum(0..p.len(), DMat3::ZERO, |i| {
         let mut s = DMat3::ZERO;
-        for &j in neighbours.of(i) {
-            let j = j as usize;
+        for j in neighbours.partners(i) {
             let d = domain.minimum_image(p.position[j] - p.position[i]);
             let dist = d.length();
             let gap = dist - p.radius[i] - p.radius[j];

@@ -17,12 +17,29 @@ use glam::DVec3;
 use rayon::prelude::*;
 use std::ops::Range;
 
+/// Bits of a list entry below the image code.
+pub const IMAGE_SHIFT: u32 = 27;
+
+/// Partner index of a list entry.
+#[inline(always)]
+pub fn partner(entry: u32) -> usize {
+    (entry & ((1 << IMAGE_SHIFT) - 1)) as usize
+}
+
+/// Image code of a list entry (see [`Domain::minimum_image_code`]).
+#[inline(always)]
+pub fn image(entry: u32) -> usize {
+    (entry >> IMAGE_SHIFT) as usize
+}
+
 /// The neighbour list, the cell grid and the slabs it was built with.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
     /// Row offsets into `list`, one per particle plus one.
     pub offsets: Vec<u32>,
-    /// Neighbour indices (half list: pairs once, in the owner's row).
+    /// Entries (half list: pairs once, in the owner's row): the partner's index in the
+    /// low 27 bits, the periodic image code of the pair in the high 5 bits (positions
+    /// are wrapped only at builds, so a pair's image is fixed until the next one).
     pub list: Vec<u32>,
     /// Positions at the last build, to measure displacements against [L].
     pub built_positions: Vec<DVec3>,
@@ -195,6 +212,7 @@ impl NeighbourList {
         let body = &particles.body;
         let dinv = &particles.damping_inv_mass;
         let n = pos.len();
+        assert!(n < (1 << IMAGE_SHIFT), "at most 2^27 particles");
         let grid = &self.grid;
         let column_cells = grid.dims[1] * grid.dims[2];
         self.slabs.clear();
@@ -277,7 +295,7 @@ impl NeighbourList {
                                 // within reach and not in the same body.
                                 js.reserve(e - s);
                                 for j in s..e {
-                                    let d = domain.minimum_image(pos[j] - xi);
+                                    let (d, code) = domain.minimum_image_code(pos[j] - xi);
                                     let cut = ri + rad[j];
                                     // Same rigid body, or two immovable particles: no
                                     // force worth computing.
@@ -287,7 +305,9 @@ impl NeighbourList {
                                     let len = js.len();
                                     // SAFETY: capacity reserved above for every candidate.
                                     unsafe {
-                                        js.as_mut_ptr().add(len).write(j as u32);
+                                        js.as_mut_ptr()
+                                            .add(len)
+                                            .write(j as u32 | code << IMAGE_SHIFT);
                                         js.set_len(len + keep as usize);
                                     }
                                 }
@@ -316,10 +336,16 @@ impl NeighbourList {
         self.builds += 1;
     }
 
-    /// Neighbours of particle i (the pairs it owns).
+    /// Raw entries of particle i's row (partner index and image code, see `list`).
     #[inline(always)]
-    pub fn of(&self, i: usize) -> &[u32] {
+    pub fn entries(&self, i: usize) -> &[u32] {
         &self.list[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+    }
+
+    /// Partners of particle i (the pairs it owns).
+    #[inline]
+    pub fn partners(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        self.entries(i).iter().map(|&e| partner(e))
     }
 
     /// Size figures.
@@ -376,8 +402,8 @@ mod tests {
             nl.build(&p, &domain, reach);
             let mut listed = std::collections::BTreeSet::new();
             for i in 0..p.len() {
-                for &j in nl.of(i) {
-                    let key = (i.min(j as usize), i.max(j as usize));
+                for j in nl.partners(i) {
+                    let key = (i.min(j), i.max(j));
                     assert!(listed.insert(key), "pair {key:?} listed twice");
                 }
             }
