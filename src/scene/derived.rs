@@ -6,9 +6,9 @@ use crate::model::large_pair_fraction;
 use rand::SeedableRng;
 
 /// Nominal throughput used for wall-time estimates: particle-steps per second on a
-/// 2-core machine (measured with `thirdbody bench` on the paper's system: 7.7e6 with 2
+/// 2-core machine (measured with `thirdbody bench` on the paper's system: 1.0e7 with 2
 /// threads, see the README).
-pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 7.5e6;
+pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 1.0e7;
 
 /// Derived quantities of a scene.
 #[derive(Debug, Clone, PartialEq)]
