@@ -12,7 +12,7 @@ mod run;
 pub use packing_cache::PackingCache;
 pub use run::{run, RunOutcome};
 
-use crate::config::{ConfigError, SceneConfig};
+use crate::config::SceneConfig;
 use anyhow::Context;
 use clap::Parser;
 use std::process::ExitCode;
@@ -91,9 +91,4 @@ pub fn set_threads(threads: Option<usize>) -> anyhow::Result<usize> {
             .build_global();
     }
     Ok(rayon::current_num_threads())
-}
-
-/// Makes `ConfigError` usable with `?` in anyhow contexts (it already is; kept for docs).
-pub fn config_error_text(e: &ConfigError) -> String {
-    e.to_string()
 }

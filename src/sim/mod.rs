@@ -16,5 +16,5 @@ pub use domain::Domain;
 pub use forces::{pair_potential_energy, virial_stress};
 pub use neighbours::{NeighbourList, NeighbourStats};
 pub use particles::{Particles, FREE};
-pub use reduce::{chunked_max, chunked_sum, CHUNK};
+pub use reduce::{chunked_sum, CHUNK};
 pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};

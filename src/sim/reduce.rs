@@ -32,40 +32,6 @@ where
     partial.into_iter().fold(zero, |a, b| a + b)
 }
 
-/// Maximum of `f(i)` over `range` (order-independent, NaN-propagating: a NaN anywhere
-/// gives NaN).
-pub fn chunked_max<F>(range: std::ops::Range<usize>, f: F) -> f64
-where
-    F: Fn(usize) -> f64 + Sync,
-{
-    let nan_max = |a: f64, b: f64| {
-        if a.is_nan() || b.is_nan() {
-            f64::NAN
-        } else {
-            a.max(b)
-        }
-    };
-    chunked_sum_with(range, f64::NEG_INFINITY, &f, nan_max)
-}
-
-fn chunked_sum_with<F, G>(range: std::ops::Range<usize>, zero: f64, f: &F, op: G) -> f64
-where
-    F: Fn(usize) -> f64 + Sync,
-    G: Fn(f64, f64) -> f64 + Sync,
-{
-    let start = range.start;
-    let chunks = range.len().div_ceil(CHUNK);
-    let partial: Vec<f64> = (0..chunks)
-        .into_par_iter()
-        .map(|c| {
-            let lo = start + c * CHUNK;
-            let hi = (lo + CHUNK).min(range.end);
-            (lo..hi).fold(zero, |a, i| op(a, f(i)))
-        })
-        .collect();
-    partial.into_iter().fold(zero, &op)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,8 +50,5 @@ mod tests {
         let a = one.install(|| chunked_sum(3..100_003, 0.0, f));
         let b = four.install(|| chunked_sum(3..100_003, 0.0, f));
         assert_eq!(a.to_bits(), b.to_bits());
-        let m = chunked_max(0..10_000, |i| if i == 77 { f64::NAN } else { i as f64 });
-        assert!(m.is_nan());
-        assert_eq!(chunked_max(0..10, |i| i as f64), 9.0);
     }
 }
