@@ -71,7 +71,10 @@ impl PackingSource for PackingCache {
                 if let Some(parent) = path.parent() {
                     std::fs::create_dir_all(parent)?;
                 }
-                let tmp = path.with_extension(format!("tmp{}", std::process::id()));
+                // A name no other writer (process or thread) uses: the rename is atomic.
+                static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+                let n = WRITES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let tmp = path.with_extension(format!("tmp{}-{n}", std::process::id()));
                 std::fs::write(&tmp, packing.to_bytes())?;
                 std::fs::rename(&tmp, &path)
             };
