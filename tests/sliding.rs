@@ -58,3 +58,51 @@ fn top_body_slides_at_v_and_carries_the_imposed_pressure() {
         "the top body is still accelerating: bound {bound}"
     );
 }
+
+/// Both ways of making the interface leave the halves just touching: no overlap between
+/// a particle that came from the bottom half and one from the top half, and at least
+/// one pair in contact (to 1e-12 L).
+#[test]
+fn halves_just_touch_without_overlap() {
+    for interface in ["cut", "independent"] {
+        let mut config = scene_config(SMALL_SLIDING);
+        config = thirdbody::config::SceneConfig::parse(
+            &toml::to_string(&config).unwrap(),
+            "<test>",
+            &[format!("sliding.interface=\"{interface}\"")],
+        )
+        .unwrap();
+        let scene = build(&config);
+        let p = &scene.sim.particles;
+        let d = &scene.sim.domain;
+        // Initial heights tell the halves apart: the interface is the largest gap in
+        // initial height between consecutive particles around mid-height.
+        let mut ys: Vec<f64> = p.initial_height.clone();
+        ys.sort_by(f64::total_cmp);
+        let h = ys[ys.len() - 1] - ys[0];
+        let (mut best, mut cut) = (0.0, 0.0);
+        for w in ys.windows(2) {
+            let mid = 0.5 * (w[0] + w[1]);
+            if (mid - ys[0] - 0.5 * h).abs() < 0.25 * h && w[1] - w[0] > best {
+                best = w[1] - w[0];
+                cut = mid;
+            }
+        }
+        let mut min_gap = f64::INFINITY;
+        for i in 0..p.len() {
+            for j in 0..p.len() {
+                let (hi, hj) = (p.initial_height[i], p.initial_height[j]);
+                if hi < cut && hj >= cut {
+                    let gap = d.minimum_image(p.position[j] - p.position[i]).length()
+                        - p.radius[i]
+                        - p.radius[j];
+                    min_gap = min_gap.min(gap);
+                }
+            }
+        }
+        assert!(
+            min_gap > -1e-12 && min_gap < 1e-12,
+            "{interface}: closest pair gap {min_gap}"
+        );
+    }
+}

@@ -82,6 +82,21 @@ pub struct SlidingConfig {
     pub pressure: f64,
     /// Sliding velocity v of the top body [√(E/ρ)]. Default 0.1.
     pub velocity: f64,
+    /// How the interface is made: "cut" (default: one stress-free packing cut at
+    /// mid-height, the top half shifted laterally) or "independent" (two packings
+    /// generated separately, the top one's x and z scaled to the bottom one's box).
+    pub interface: Interface,
+}
+
+/// How the two halves of the sliding system are made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Interface {
+    /// One packing cut at mid-height; the top half shifted along x.
+    #[default]
+    Cut,
+    /// Two independent packings.
+    Independent,
 }
 
 impl Default for SlidingConfig {
@@ -93,6 +108,7 @@ impl Default for SlidingConfig {
             rigid_layer: 1.5,
             pressure: 0.01,
             velocity: 0.1,
+            interface: Interface::Cut,
         }
     }
 }

@@ -1,10 +1,10 @@
 //! Builds a runnable scene from its configuration: only the parts it declares.
 
 use super::{
-    assemble_sliding, generate_packing, time_step, Packing, PackingProgress, PackingReport,
-    PackingSpec, SizeDistribution, SlidingSetup,
+    assemble_sliding, assemble_sliding_independent, generate_packing, time_step, Packing,
+    PackingProgress, PackingReport, PackingSpec, SizeDistribution, SlidingSetup,
 };
-use crate::config::SceneConfig;
+use crate::config::{Interface, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};
 use crate::sim::{BlowUp, Domain, Particles, Simulation, SimulationSettings};
 use glam::DVec3;
@@ -125,8 +125,16 @@ pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneErro
         stream,
     };
     if let Some(s) = &config.sliding {
-        let whole = DVec3::new(s.length, s.height, s.thickness);
-        Ok(vec![base(whole, [true; 3], 1)])
+        match s.interface {
+            Interface::Cut => {
+                let whole = DVec3::new(s.length, s.height, s.thickness);
+                Ok(vec![base(whole, [true; 3], 1)])
+            }
+            Interface::Independent => {
+                let half = DVec3::new(s.length, 0.5 * s.height, s.thickness);
+                Ok(vec![base(half, [true; 3], 1), base(half, [true; 3], 2)])
+            }
+        }
     } else if let Some(b) = &config.bulk {
         Ok(vec![base(DVec3::from_array(b.size), [true; 3], 3)])
     } else {
@@ -218,7 +226,10 @@ pub fn build_scene(
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
         rng.set_stream(7);
         let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
-        let (particles, bodies, height) = assemble_sliding(&made[0], offset, &setup);
+        let (particles, bodies, height) = match s.interface {
+            Interface::Cut => assemble_sliding(&made[0], offset, &setup),
+            Interface::Independent => assemble_sliding_independent(&made[0], &made[1], &setup),
+        };
         let bottom = (0..particles.len())
             .filter(|&i| particles.body[i] == crate::scene::BOTTOM as u8)
             .map(|i| particles.position[i].y - particles.radius[i])
@@ -227,7 +238,8 @@ pub fn build_scene(
             DVec3::new(made[0].lengths.x, height, made[0].lengths.z),
             [true, false, true],
         );
-        let initial_density = made[0].report.fraction;
+        let initial_density =
+            made.iter().map(|p| p.report.fraction).sum::<f64>() / made.len() as f64;
         let sim = Simulation::new(particles, domain, law, bodies, settings);
         (
             sim,

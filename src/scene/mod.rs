@@ -11,4 +11,4 @@ pub use builder::*;
 pub use derived::Derived;
 pub use packing::*;
 pub use sizes::SizeDistribution;
-pub use sliding::{assemble_sliding, SlidingSetup, BOTTOM, TOP};
+pub use sliding::{assemble_sliding, assemble_sliding_independent, SlidingSetup, BOTTOM, TOP};

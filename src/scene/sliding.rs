@@ -40,7 +40,6 @@ pub fn assemble_sliding(
     setup: &SlidingSetup,
 ) -> (Particles, Vec<RigidBody>, f64) {
     let lx = packing.lengths.x;
-    let lz = packing.lengths.z;
     let mid = 0.5 * packing.lengths.y;
     let mut bottom = Vec::new();
     let mut top = Vec::new();
@@ -52,13 +51,66 @@ pub fn assemble_sliding(
             top.push((DVec3::new(x, p.y - mid, p.z), r));
         }
     }
+    stack(
+        bottom,
+        top,
+        mid,
+        packing.lengths.y - mid,
+        packing.lengths,
+        setup,
+    )
+}
+
+/// Stacks two independently generated packings (SPEC §5 as written): the top one's
+/// x and z coordinates are scaled to the bottom one's box (their relaxed lengths differ
+/// by a fraction of a percent), then it is lowered until the surfaces just touch.
+pub fn assemble_sliding_independent(
+    bottom: &Packing,
+    top: &Packing,
+    setup: &SlidingSetup,
+) -> (Particles, Vec<RigidBody>, f64) {
+    let sx = bottom.lengths.x / top.lengths.x;
+    let sz = bottom.lengths.z / top.lengths.z;
+    let lower = bottom
+        .positions
+        .iter()
+        .copied()
+        .zip(bottom.radii.iter().copied())
+        .collect();
+    let upper = top
+        .positions
+        .iter()
+        .zip(&top.radii)
+        .map(|(p, &r)| (DVec3::new(p.x * sx, p.y, p.z * sz), r))
+        .collect();
+    stack(
+        lower,
+        upper,
+        bottom.lengths.y,
+        top.lengths.y,
+        bottom.lengths,
+        setup,
+    )
+}
+
+/// Lowers `top` (local y from 0 to `top_height`) onto `bottom` (upper edge `mid`) until
+/// the surfaces just touch, and makes the rigid layers.
+fn stack(
+    bottom: Vec<(DVec3, f64)>,
+    top: Vec<(DVec3, f64)>,
+    mid: f64,
+    top_height: f64,
+    lengths: DVec3,
+    setup: &SlidingSetup,
+) -> (Particles, Vec<RigidBody>, f64) {
+    let (lx, lz) = (lengths.x, lengths.z);
     let min_image = |mut d: f64, l: f64| {
         d -= l * (d / l).round();
         d
     };
     // Smallest lift of the top half (its local y starts at 0) that avoids every overlap
     // with the bottom half.
-    let band = 4.0 * packing.radii.iter().copied().fold(0.0, f64::max);
+    let band = 4.0 * bottom.iter().chain(&top).map(|p| p.1).fold(0.0, f64::max);
     let low_top: Vec<usize> = (0..top.len()).filter(|&j| top[j].0.y < band).collect();
     let mut shift = f64::NEG_INFINITY;
     for &(pi, ri) in &bottom {
@@ -79,7 +131,6 @@ pub fn assemble_sliding(
     if !shift.is_finite() {
         shift = mid;
     }
-    let top_height = packing.lengths.y - mid;
     let top_of_top = shift + top_height;
     // Classify: bottom body, top body, free (bottom half then top half).
     let mut groups: [Vec<(DVec3, f64)>; 3] = [Vec::new(), Vec::new(), Vec::new()];
