@@ -9,7 +9,9 @@ use common::*;
 use thirdbody::analysis::Regime;
 use thirdbody::config::SceneConfig;
 use thirdbody::frame::{Frame, FrameContent};
-use thirdbody::measure::{Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary};
+use thirdbody::measure::{
+    Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary, SummaryPoint,
+};
 
 fn regime_scene(name: &str, overrides: &[&str]) -> SceneConfig {
     let path = format!("{}/configs/regimes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -53,7 +55,8 @@ fn shear_band_carries_the_shear_strength() {
         ],
     );
     let obs = measured_run(&config);
-    let s = Summary::of(&obs, config.material.strength, 0.2);
+    let points: Vec<SummaryPoint> = obs.iter().map(SummaryPoint::from).collect();
+    let s = Summary::of(&points, config.material.strength, 0.2);
     let ratio = s.p_t_over_tau_m.unwrap();
     println!(
         "shear band: p_T = {:.4e} E = {ratio:.3} × 0.22 σ_m over {} frames",

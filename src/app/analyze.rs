@@ -4,7 +4,7 @@
 
 use super::cli::AnalyzeArgs;
 use crate::config::SceneConfig;
-use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary};
+use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary, SummaryPoint};
 use anyhow::{bail, Context};
 use std::collections::HashMap;
 
@@ -39,37 +39,37 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     let config_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&config_path)
         .with_context(|| format!("cannot read {}", config_path.display()))?;
-    let mut overrides = Vec::new();
-    let mut set = |k: &str, v: Option<String>| {
-        if let Some(v) = v {
-            overrides.push(format!("measurements.{k}={v}"));
-        }
-    };
-    set(
-        "lower_threshold",
-        args.lower_threshold.map(|v| v.to_string()),
-    );
-    set(
-        "upper_threshold",
-        args.upper_threshold.map(|v| v.to_string()),
-    );
-    set(
-        "velocity_window",
-        args.velocity_window.map(|v| v.to_string()),
-    );
-    set(
-        "thickness_window",
-        args.thickness_window.map(|v| v.to_string()),
-    );
-    set(
-        "transient_fraction",
-        args.transient_fraction.map(|v| v.to_string()),
-    );
-    set(
-        "large_particle_fraction",
-        args.large_particle_fraction.map(|v| v.to_string()),
-    );
-    set("gap_density", args.gap_density.map(|v| v.to_string()));
+    let given: [(&str, Option<String>); 7] = [
+        (
+            "lower_threshold",
+            args.lower_threshold.map(|v| v.to_string()),
+        ),
+        (
+            "upper_threshold",
+            args.upper_threshold.map(|v| v.to_string()),
+        ),
+        (
+            "velocity_window",
+            args.velocity_window.map(|v| v.to_string()),
+        ),
+        (
+            "thickness_window",
+            args.thickness_window.map(|v| v.to_string()),
+        ),
+        (
+            "transient_fraction",
+            args.transient_fraction.map(|v| v.to_string()),
+        ),
+        (
+            "large_particle_fraction",
+            args.large_particle_fraction.map(|v| v.to_string()),
+        ),
+        ("gap_density", args.gap_density.map(|v| v.to_string())),
+    ];
+    let overrides: Vec<String> = given
+        .into_iter()
+        .filter_map(|(k, v)| v.map(|v| format!("measurements.{k}={v}")))
+        .collect();
     let config = SceneConfig::parse(&text, &config_path.display().to_string(), &overrides)?;
     let Some(sliding) = &config.sliding else {
         bail!(
@@ -158,7 +158,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
             wear_particle_sizes: Vec::new(),
             rigid_fraction: rigid / height,
         };
-        observations.push(analyzer.push(raw));
+        observations.push(SummaryPoint::from(&analyzer.push(raw)));
     }
     if observations.is_empty() {
         bail!("{}: no frame with profiles to analyse", dir.display());

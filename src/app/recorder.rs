@@ -3,7 +3,7 @@
 
 use crate::config::SceneConfig;
 use crate::frame::Frame;
-use crate::measure::{Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary};
+use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary, SummaryPoint};
 use crate::output::{
     profile_rows, series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS,
 };
@@ -17,8 +17,8 @@ const CHANNEL_FRAMES: usize = 8;
 
 /// What the recorder hands back at the end.
 pub struct Recording {
-    /// Observations of every frame (sliding scenes).
-    pub observations: Vec<Observation>,
+    /// The summary's scalars of every frame (sliding scenes).
+    pub observations: Vec<SummaryPoint>,
     /// Frames written.
     pub frames: u64,
     /// Wall time spent measuring (raw measurement and analysis) [s].
@@ -132,7 +132,7 @@ impl Recorder {
                                 o.raw.distance
                             ));
                         }
-                        observations.push(o.clone());
+                        observations.push(SummaryPoint::from(o));
                     }
                     write_seconds += t1.elapsed().as_secs_f64();
                     frames += 1;
@@ -184,7 +184,7 @@ impl Recorder {
 pub fn write_summary(
     dir: &RunDir,
     config: &SceneConfig,
-    observations: &[Observation],
+    observations: &[SummaryPoint],
 ) -> anyhow::Result<Summary> {
     let summary = Summary::of(
         observations,

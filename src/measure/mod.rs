@@ -14,4 +14,4 @@ mod summary;
 
 pub use analyzer::{Analyzer, AnalyzerSettings, Observation};
 pub use raw::RawMeasurement;
-pub use summary::{Summary, SUMMARY_RULE};
+pub use summary::{Summary, SummaryPoint, SUMMARY_RULE};

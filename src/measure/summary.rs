@@ -10,6 +10,40 @@ pub const SUMMARY_RULE: &str = "frames with sliding distance >= transient_fracti
     large-particles (the paper drops the large-wear-particle phase); ρ_TBL averages \
     frames whose Gaussian fit succeeded";
 
+/// The scalars of one observation that the summary needs: a run keeps these for every
+/// frame, not the whole observation with its profiles.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SummaryPoint {
+    /// Sliding distance [L].
+    pub distance: f64,
+    /// Simulated time [L/√(E/ρ)].
+    pub time: f64,
+    /// h_TBL/H.
+    pub h_tbl_over_h: f64,
+    /// ρ_TBL/ρ0, None when the fit failed.
+    pub rho_tbl: Option<f64>,
+    /// p_T on the top body [E].
+    pub p_t: f64,
+    /// p_N on the top body [E].
+    pub p_n: f64,
+    /// Regime label.
+    pub regime: Regime,
+}
+
+impl From<&Observation> for SummaryPoint {
+    fn from(o: &Observation) -> Self {
+        SummaryPoint {
+            distance: o.raw.distance,
+            time: o.raw.time,
+            h_tbl_over_h: o.tbl.thickness,
+            rho_tbl: o.rho_tbl,
+            p_t: o.raw.p_t_top,
+            p_n: o.raw.p_n,
+            regime: o.regime,
+        }
+    }
+}
+
 /// Steady-state averages.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
@@ -42,26 +76,26 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Summarises observations; `strength` is σ_m [E].
-    pub fn of(observations: &[Observation], strength: f64, transient_fraction: f64) -> Summary {
+    /// Summarises the frames of a run; `strength` is σ_m [E].
+    pub fn of(observations: &[SummaryPoint], strength: f64, transient_fraction: f64) -> Summary {
         let total = observations.len();
-        let last = observations.last().map_or(0.0, |o| o.raw.distance);
+        let last = observations.last().map_or(0.0, |o| o.distance);
         let start = transient_fraction * last;
         let large_from = observations
             .iter()
             .find(|o| o.regime == Regime::LargeParticles)
-            .map(|o| o.raw.distance);
-        let used: Vec<&Observation> = observations
+            .map(|o| o.distance);
+        let used: Vec<&SummaryPoint> = observations
             .iter()
-            .filter(|o| o.raw.distance >= start && large_from.is_none_or(|d| o.raw.distance < d))
+            .filter(|o| o.distance >= start && large_from.is_none_or(|d| o.distance < d))
             .collect();
         let mean = |v: Vec<f64>| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
-        let h = mean(used.iter().map(|o| o.tbl.thickness).collect());
+        let h = mean(used.iter().map(|o| o.h_tbl_over_h).collect());
         let rhos: Vec<f64> = used.iter().filter_map(|o| o.rho_tbl).collect();
         let fits = rhos.len();
         let rho = mean(rhos);
-        let p_t = mean(used.iter().map(|o| o.raw.p_t_top).collect());
-        let p_n = mean(used.iter().map(|o| o.raw.p_n).collect());
+        let p_t = mean(used.iter().map(|o| o.p_t).collect());
+        let p_n = mean(used.iter().map(|o| o.p_n).collect());
         let tau = 0.22 * strength;
         let mut time_in_regime = std::collections::BTreeMap::new();
         for r in [Regime::ShearBand, Regime::Mixed, Regime::LargeParticles] {
@@ -70,15 +104,15 @@ impl Summary {
         for w in observations.windows(2) {
             *time_in_regime
                 .entry(w[1].regime.as_str().to_string())
-                .or_insert(0.0) += w[1].raw.time - w[0].raw.time;
+                .or_insert(0.0) += w[1].time - w[0].time;
         }
         Summary {
             rule: SUMMARY_RULE,
             frames_used: used.len(),
             frames_total: total,
             distance_range: [
-                used.first().map_or(0.0, |o| o.raw.distance),
-                used.last().map_or(0.0, |o| o.raw.distance),
+                used.first().map_or(0.0, |o| o.distance),
+                used.last().map_or(0.0, |o| o.distance),
             ],
             h_tbl_over_h: h,
             rho_tbl_over_rho0: rho,

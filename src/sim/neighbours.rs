@@ -71,8 +71,6 @@ struct Grid {
     dims: [usize; 3],
     /// Start of each cell's index range (cells + 1 entries), particles sorted by cell.
     start: Vec<u32>,
-    /// Cell of each particle in the sorted order.
-    cell_of: Vec<u32>,
     /// Slab of each x-column.
     slab_of_column: Vec<u32>,
     slabs: usize,
@@ -199,8 +197,6 @@ impl NeighbourList {
             order[*slot as usize] = i;
             *slot += 1;
         }
-        g.cell_of.clear();
-        g.cell_of.extend(order.iter().map(|&o| cell[o]));
         order
     }
 
@@ -361,10 +357,7 @@ impl NeighbourList {
 
     /// Bytes held by the list and grid.
     pub fn memory_bytes(&self) -> usize {
-        4 * (self.offsets.capacity()
-            + self.list.capacity()
-            + self.grid.start.capacity()
-            + self.grid.cell_of.capacity())
+        4 * (self.offsets.capacity() + self.list.capacity() + self.grid.start.capacity())
             + 24 * self.built_positions.capacity()
     }
 }
