@@ -21,9 +21,11 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     sim.run(50)?;
     sim.timers = StepTimers::default();
     let builds0 = sim.neighbours.builds;
+    let cpu0 = process_cpu_seconds();
     let t0 = Instant::now();
     sim.run(args.steps)?;
     let wall = t0.elapsed().as_secs_f64();
+    let cpu = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
     let n = sim.len();
     let rate = n as f64 * args.steps as f64 / wall;
     let t = sim.timers;
@@ -46,10 +48,36 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         per(t.forces),
         per(t.integration)
     );
+    if let Some(cpu) = cpu {
+        // CPU time is what a loaded machine cannot inflate: compare builds by it.
+        println!(
+            "cpu: {:.3} ms per step over all threads ({:.0}% of wall × threads), {:.4e} particle-steps per cpu-second",
+            cpu / args.steps as f64 * 1e3,
+            100.0 * cpu / (wall * threads as f64),
+            n as f64 * args.steps as f64 / cpu
+        );
+    }
     println!(
         "memory: {:.0} bytes/particle",
         sim.memory_bytes() as f64 / n.max(1) as f64
     );
     println!("particle-steps/s: {rate:.4e}");
     Ok(())
+}
+
+/// CPU time used by the whole process so far [s] (user + system, all threads).
+#[cfg(unix)]
+fn process_cpu_seconds() -> Option<f64> {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes the timespec it is given.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) } == 0;
+    ok.then(|| t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
+}
+
+#[cfg(not(unix))]
+fn process_cpu_seconds() -> Option<f64> {
+    None
 }

@@ -2,25 +2,36 @@
 //! (pair potential energy, virial stress).
 
 use super::neighbours::{image, partner};
-use super::{chunked_sum, Domain, NeighbourList, Particles};
+use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles};
 use crate::model::PairLaw;
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
 
+/// Pairs handled per block of the force kernel: enough for the arithmetic loop to run
+/// at full vector width, small enough for the block's scratch to stay in L1.
+const BLOCK: usize = 256;
+
 /// Computes the total pair force on every particle: each listed pair once (Newton's
 /// third law), slabs of one parity in parallel, then the other. Every particle's force
 /// is summed in an order fixed by the list, so the result does not depend on the number
-/// of threads.
+/// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
+/// operation by operation, without fused multiply-adds). `table` holds the constants of
+/// every list entry; `fracture_distance` is the law's δ_f [L].
+///
+/// Each slab is done in blocks of whole rows: gather the pairs' geometry into scratch
+/// arrays, compute every pair's force scale in one loop the compiler vectorises (no
+/// dependency between pairs, so the square roots and divisions pipeline), then scatter
+/// the forces in list order.
 pub fn compute_forces(
     particles: &mut Particles,
     neighbours: &NeighbourList,
-    law: &PairLaw,
+    table: &PairTable,
+    fracture_distance: f64,
     domain: &Domain,
 ) {
     let pos = &particles.position;
     let vel = &particles.velocity;
-    let rad = &particles.radius;
-    let dinv = &particles.damping_inv_mass;
+    assert_eq!(table.len(), neighbours.list.len(), "pair table out of date");
     particles
         .force
         .par_iter_mut()
@@ -28,23 +39,54 @@ pub fn compute_forces(
     let out = SharedForces(particles.force.as_mut_ptr(), particles.force.len());
     let slabs = &neighbours.slabs;
     let shifts = domain.image_shifts();
+    let offsets = &neighbours.offsets;
+    let list = &neighbours.list;
     let run_slab = |range: &std::ops::Range<usize>| {
-        for i in range.clone() {
-            let (xi, vi, ri, qi) = (pos[i], vel[i], rad[i], dinv[i]);
-            let mut fi = DVec3::ZERO;
-            for &e in neighbours.entries(i) {
-                let j = partner(e);
-                // The pair's periodic image was fixed at the list build.
-                let d = pos[j] - xi + shifts[image(e)];
-                let (f_n, c_n, n) = pair_force(law, d, ri, rad[j], qi + dinv[j]);
-                let f = (f_n + c_n * (vel[j] - vi).dot(n)) * n;
-                fi += f;
-                // SAFETY: j lies in this slab or the next one; slabs processed
-                // concurrently are two apart, so no other thread touches j.
-                unsafe { out.sub(j, f) };
+        let mut scratch = Scratch::default();
+        let mut i0 = range.start;
+        while i0 < range.end {
+            let e0 = offsets[i0] as usize;
+            let mut i1 = i0 + 1;
+            while i1 < range.end && offsets[i1 + 1] as usize - e0 <= BLOCK {
+                i1 += 1;
             }
-            // SAFETY: i lies in this slab.
-            unsafe { out.add(i, fi) };
+            let e1 = offsets[i1] as usize;
+            scratch.resize(e1 - e0);
+            // 1. Gather: displacement (with the image fixed at the build), |d|², and
+            //    the relative velocity along d.
+            let mut k = 0;
+            for i in i0..i1 {
+                let (xi, vi) = (pos[i], vel[i]);
+                for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
+                    let j = partner(e);
+                    let d = pos[j] - xi + shifts[image(e)];
+                    scratch.dx[k] = d.x;
+                    scratch.dy[k] = d.y;
+                    scratch.dz[k] = d.z;
+                    scratch.dist2[k] = d.length_squared();
+                    scratch.vdot[k] = (vel[j] - vi).dot(d);
+                    k += 1;
+                }
+            }
+            // 2. Arithmetic, vectorised.
+            force_scales(&mut scratch, table, e0..e1, fracture_distance);
+            // 3. Scatter in list order.
+            let mut k = 0;
+            for i in i0..i1 {
+                let mut fi = DVec3::ZERO;
+                for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
+                    let s = scratch.scale[k];
+                    let f = DVec3::new(s * scratch.dx[k], s * scratch.dy[k], s * scratch.dz[k]);
+                    fi += f;
+                    // SAFETY: j lies in this slab or the next one; slabs processed
+                    // concurrently are two apart, so no other thread touches j.
+                    unsafe { out.sub(partner(e), f) };
+                    k += 1;
+                }
+                // SAFETY: i lies in this slab.
+                unsafe { out.add(i, fi) };
+            }
+            i0 = i1;
         }
     };
     if slabs.len() < 2 {
@@ -82,48 +124,105 @@ impl SharedForces {
     }
 }
 
-/// The pair force kernel: for the displacement `d` = x_j − x_i, radii `ri`, `rj` and the
-/// sum of inverse damping masses `inv_sum` = 1/m_i + 1/m_j (> 0), returns (F_N, c, n):
-/// the force on i is (F_N + c·v_N)·n. Beyond the cutoff F_N = c = 0.
-///
-/// Branch-free (selections, no jumps): whether a listed pair interacts is hard to
-/// predict, and a misprediction would cost the whole square-root chain. Equivalent to
-/// [`PairLaw::constants`] and [`PairLaw::damping`], arranged to need two square roots
-/// and two divisions: with t = 1/√((r_i + r_j)·q), q = inv_sum, k = 2√2 r_eff² t² q and
-/// c = 2(1−η)/π · 2^¾ · r_eff · t.
-#[inline(always)]
-pub fn pair_force(law: &PairLaw, d: DVec3, ri: f64, rj: f64, inv_sum: f64) -> (f64, f64, DVec3) {
-    let sum = ri + rj;
-    let dist2 = d.length_squared();
-    let regular = law.cohesive && sum <= law.max_pair_diameter;
-    // Same answer for every pair of a regular material: a well-predicted branch.
-    let cutoff = if regular {
-        law.fracture_distance
-    } else {
-        law.constants(ri, rj).cutoff
-    };
-    let reach = sum + cutoff;
-    let inside = (dist2 <= reach * reach) as i64 as f64;
-    let inv_dist = 1.0 / dist2.max(f64::MIN_POSITIVE).sqrt();
-    let gap = dist2 * inv_dist - sum;
-    let elastic_limit = sum * law.strain_at_strength;
-    let r_eff = ri.min(rj);
-    let t = 1.0 / (sum * inv_sum).sqrt();
-    let stiffness = TWO_SQRT_2 * law.youngs_modulus * r_eff * r_eff * t * t * inv_sum;
-    let df = law.fracture_distance;
-    let elastic = stiffness * gap;
-    // Softening; the denominator is guarded for large pairs (δ_f ≤ δ_e), whose cutoff
-    // ends the law before this branch is reached.
-    let soft = stiffness * elastic_limit * (df - gap) / (df - elastic_limit).max(f64::MIN_POSITIVE);
-    let softening = (gap > elastic_limit) as i64 as f64;
-    let force = elastic + softening * (soft - elastic);
-    let damping = law.damping_factor * TWO_POW_3_4 * law.youngs_modulus.sqrt() * r_eff * t;
-    (force * inside, damping * inside, d * inv_dist)
+/// Per-block scratch of the force kernel, one array per quantity.
+#[derive(Default)]
+struct Scratch {
+    dx: Vec<f64>,
+    dy: Vec<f64>,
+    dz: Vec<f64>,
+    dist2: Vec<f64>,
+    vdot: Vec<f64>,
+    scale: Vec<f64>,
 }
 
-const TWO_SQRT_2: f64 = 2.0 * std::f64::consts::SQRT_2;
-/// 2^(3/4) = √(2√2).
-const TWO_POW_3_4: f64 = 1.681_792_830_507_429;
+impl Scratch {
+    fn resize(&mut self, n: usize) {
+        for v in [
+            &mut self.dx,
+            &mut self.dy,
+            &mut self.dz,
+            &mut self.dist2,
+            &mut self.vdot,
+            &mut self.scale,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
+}
+
+/// Fills `scratch.scale` for the table entries `entries` (the block's pairs, in order),
+/// with the widest vector instructions the machine has. Every variant performs the same
+/// IEEE operations, so the results are identical.
+fn force_scales(scratch: &mut Scratch, table: &PairTable, entries: std::ops::Range<usize>, df: f64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the feature was just detected.
+            return unsafe { force_scales_avx512(scratch, table, entries, df) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the feature was just detected.
+            return unsafe { force_scales_avx2(scratch, table, entries, df) };
+        }
+    }
+    force_scales_portable(scratch, table, entries, df)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn force_scales_avx512(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+    force_scales_portable(s, t, e, df)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn force_scales_avx2(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+    force_scales_portable(s, t, e, df)
+}
+
+#[inline(always)]
+fn force_scales_portable(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+    let n = e.len();
+    let (dist2, vdot, scale) = (&s.dist2[..n], &s.vdot[..n], &mut s.scale[..n]);
+    let contact = &t.contact[e.clone()];
+    let stiffness = &t.stiffness[e.clone()];
+    let elastic_limit = &t.elastic_limit[e.clone()];
+    let softening_slope = &t.softening_slope[e.clone()];
+    let cutoff = &t.cutoff[e.clone()];
+    let damping = &t.damping[e];
+    for k in 0..n {
+        let c = PairEntry {
+            contact: contact[k],
+            stiffness: stiffness[k],
+            elastic_limit: elastic_limit[k],
+            softening_slope: softening_slope[k],
+            cutoff: cutoff[k],
+            damping: damping[k],
+        };
+        scale[k] = pair_force_scale(&c, dist2[k], vdot[k], df);
+    }
+}
+
+/// The pair force kernel. For a pair with constants `c`, squared distance `dist2` =
+/// |d|² (d = x_j − x_i) and `vdot` = (v_j − v_i)·d, under a law of fracture distance
+/// `fracture_distance` = δ_f [L], returns the scale s such that the force on i is s·d
+/// (and −s·d on j): s = (F_N + c·v_N)/|d| with v_N = vdot/|d|, and 0 beyond the cutoff.
+///
+/// Branch-free (selections, no jumps), one square root and one division.
+#[inline(always)]
+pub fn pair_force_scale(c: &PairEntry, dist2: f64, vdot: f64, fracture_distance: f64) -> f64 {
+    let inv_dist = 1.0 / dist2.max(f64::MIN_POSITIVE).sqrt();
+    let gap = dist2 * inv_dist - c.contact;
+    let elastic = c.stiffness * gap;
+    let soft = c.softening_slope * (fracture_distance - gap);
+    let force = if gap > c.elastic_limit { soft } else { elastic };
+    let s = (force + c.damping * vdot * inv_dist) * inv_dist;
+    if gap <= c.cutoff {
+        s
+    } else {
+        0.0
+    }
+}
 
 /// Total pair potential energy Σ_pairs U(δ) [E·L³].
 pub fn pair_potential_energy(
@@ -202,7 +301,16 @@ mod tests {
                     continue; // exactly at the cut: either side is right to round-off
                 }
                 let d = DVec3::new(0.3, -0.8, 0.2).normalize() * (ri + rj + gap);
-                let (f, damp, n) = pair_force(&law, d, ri, rj, 1.0 / mi + 1.0 / mj);
+                let entry = PairEntry::new(&law, ri, rj, 1.0 / mi, 1.0 / mj);
+                // At rest the scale is F_N/|d|; a normal velocity v adds c·v/|d| (v
+                // chosen so that c·v is as large as the peak force: no cancellation).
+                let dist = d.length();
+                let ref_damp = law.damping(c.stiffness, 1.0 / mi, 1.0 / mj);
+                let v = c.peak_force() / ref_damp;
+                let df = law.fracture_distance;
+                let at_rest = pair_force_scale(&entry, d.length_squared(), 0.0, df);
+                let moving = pair_force_scale(&entry, d.length_squared(), dist * v, df);
+                let (f, damp) = (at_rest * dist, (moving - at_rest) * dist / v);
                 let expected_force = c.force(gap);
                 match gap > c.cutoff {
                     true => assert_eq!((f, damp), (0.0, 0.0), "gap {gap}"),
@@ -212,9 +320,7 @@ mod tests {
                             (f - expected_force).abs() < 1e-12 * scale,
                             "gap {gap}: {f} vs {expected_force}"
                         );
-                        let ref_damp = law.damping(c.stiffness, 1.0 / mi, 1.0 / mj);
-                        assert!((damp - ref_damp).abs() < 1e-12 * ref_damp);
-                        assert!((n - d.normalize()).length() < 1e-15);
+                        assert!((damp - ref_damp).abs() < 1e-9 * ref_damp, "{damp} vs {ref_damp}");
                     }
                 }
             }

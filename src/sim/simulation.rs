@@ -3,7 +3,7 @@
 
 use super::forces::compute_forces;
 use super::{
-    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, Particles, RigidBody, CHUNK, FREE,
+    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, PairTable, Particles, RigidBody, CHUNK, FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -53,6 +53,8 @@ pub struct Simulation {
     pub bodies: Vec<RigidBody>,
     /// Neighbour list.
     pub neighbours: NeighbourList,
+    /// Constants of every listed pair (refilled at each list build).
+    pub pair_table: PairTable,
     /// Numerical settings.
     pub settings: SimulationSettings,
     /// Steps done.
@@ -109,6 +111,7 @@ impl Simulation {
             law,
             bodies,
             neighbours: NeighbourList::default(),
+            pair_table: PairTable::default(),
             settings,
             step: 0,
             time: 0.0,
@@ -166,6 +169,8 @@ impl Simulation {
             self.particles.permute(&order);
         }
         self.neighbours.build(&self.particles, &domain, reach);
+        self.pair_table
+            .fill(&self.neighbours, &self.particles, &self.law);
         self.timers.neighbours += t0.elapsed();
     }
 
@@ -175,7 +180,8 @@ impl Simulation {
         compute_forces(
             &mut self.particles,
             &self.neighbours,
-            &self.law,
+            &self.pair_table,
+            self.law.fracture_distance,
             &self.domain,
         );
         let rate = self.settings.global_damping;
@@ -390,6 +396,7 @@ impl Simulation {
             + p.body.capacity()
             + 4 * p.id.capacity()
             + self.neighbours.memory_bytes()
+            + self.pair_table.memory_bytes()
     }
 }
 
