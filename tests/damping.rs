@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 use thirdbody::model::{LargePairRule, Material, PairLaw};
-use thirdbody::sim::{Domain, Particles, Simulation, SimulationSettings};
+use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSettings};
 
 /// Relative-velocity ratio after/before a head-on collision of two equal particles.
 fn restitution(eta: f64, dt_factor: f64) -> (f64, f64) {
@@ -32,6 +32,7 @@ fn restitution(eta: f64, dt_factor: f64) -> (f64, f64) {
         skin: 0.002,
         reference_diameter: 2.0 * r,
         max_step_displacement: 0.5,
+        precision: Precision::Double,
         global_damping: 0.0,
     };
     let domain = Domain::new(DVec3::splat(1.0), [false; 3]);

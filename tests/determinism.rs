@@ -33,7 +33,17 @@ fn state_hash(sim: &Simulation) -> u64 {
 
 #[test]
 fn sliding_run_is_identical_with_one_and_two_threads() {
-    let config = scene_config(SMALL_SLIDING);
+    identical_with_one_and_two_threads("f64");
+}
+
+#[test]
+fn mixed_precision_run_is_identical_with_one_and_two_threads() {
+    identical_with_one_and_two_threads("mixed");
+}
+
+fn identical_with_one_and_two_threads(precision: &str) {
+    let text = format!("{SMALL_SLIDING}\n[integration]\nprecision = \"{precision}\"\n");
+    let config = scene_config(&text);
     let run = |threads| {
         with_threads(threads, || {
             let mut scene = build(&config);

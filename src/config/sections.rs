@@ -3,6 +3,7 @@
 //! (reduced units: E = ρ = L = 1) and its default.
 
 use crate::model::LargePairRule;
+use crate::sim::Precision;
 use serde::{Deserialize, Serialize};
 
 /// `[material]`: the target material (SPEC §2).
@@ -76,6 +77,9 @@ pub struct IntegrationConfig {
     /// Blow-up threshold: largest displacement in one step, relative to d0 [-].
     /// Default 0.1.
     pub max_step_displacement: f64,
+    /// Precision of the pair kernel: `"f64"` (default) or `"mixed"` (pair geometry,
+    /// constants and forces in f32, positions and force sums in f64).
+    pub precision: Precision,
 }
 
 impl Default for IntegrationConfig {
@@ -84,6 +88,7 @@ impl Default for IntegrationConfig {
             dt_factor: 0.1,
             skin: 0.3,
             max_step_displacement: 0.1,
+            precision: Precision::Double,
         }
     }
 }

@@ -207,6 +207,7 @@ pub fn build_scene(
         skin: config.integration.skin * d0,
         reference_diameter: d0,
         max_step_displacement: config.integration.max_step_displacement,
+        precision: config.integration.precision,
         global_damping: 0.0,
     };
     let specs = packing_specs(config)?;

@@ -22,7 +22,9 @@
 
 use super::SizeDistribution;
 use crate::model::{Material, PairLaw};
-use crate::sim::{virial_stress, BlowUp, Domain, Particles, Simulation, SimulationSettings};
+use crate::sim::{
+    virial_stress, BlowUp, Domain, Particles, Precision, Simulation, SimulationSettings,
+};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -211,6 +213,8 @@ pub fn generate_packing(
         skin: spec.skin,
         reference_diameter: spec.sizes.mode,
         max_step_displacement: 0.5,
+        // Packings are the reference state of every run: always f64.
+        precision: Precision::Double,
         global_damping: 2.0 * std::f64::consts::PI / l_max,
     };
     let domain = Domain::new(lengths, [true; 3]);

@@ -2,7 +2,7 @@
 //! (pair potential energy, virial stress).
 
 use super::neighbours::{image, partner};
-use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles};
+use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles, Real};
 use crate::model::PairLaw;
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
@@ -22,10 +22,10 @@ const BLOCK: usize = 256;
 /// arrays, compute every pair's force scale in one loop the compiler vectorises (no
 /// dependency between pairs, so the square roots and divisions pipeline), then scatter
 /// the forces in list order.
-pub fn compute_forces(
+pub fn compute_forces<T: Real>(
     particles: &mut Particles,
     neighbours: &NeighbourList,
-    table: &PairTable,
+    table: &PairTable<T>,
     fracture_distance: f64,
     domain: &Domain,
 ) {
@@ -42,7 +42,7 @@ pub fn compute_forces(
     let offsets = &neighbours.offsets;
     let list = &neighbours.list;
     let run_slab = |range: &std::ops::Range<usize>| {
-        let mut scratch = Scratch::default();
+        let mut scratch = Scratch::<T>::default();
         let mut i0 = range.start;
         while i0 < range.end {
             let e0 = offsets[i0] as usize;
@@ -60,23 +60,27 @@ pub fn compute_forces(
                 for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
                     let j = partner(e);
                     let d = pos[j] - xi + shifts[image(e)];
-                    scratch.dx[k] = d.x;
-                    scratch.dy[k] = d.y;
-                    scratch.dz[k] = d.z;
-                    scratch.dist2[k] = d.length_squared();
-                    scratch.vdot[k] = (vel[j] - vi).dot(d);
+                    scratch.dx[k] = T::from_f64(d.x);
+                    scratch.dy[k] = T::from_f64(d.y);
+                    scratch.dz[k] = T::from_f64(d.z);
+                    scratch.dist2[k] = T::from_f64(d.length_squared());
+                    scratch.vdot[k] = T::from_f64((vel[j] - vi).dot(d));
                     k += 1;
                 }
             }
             // 2. Arithmetic, vectorised.
-            force_scales(&mut scratch, table, e0..e1, fracture_distance);
+            force_scales(&mut scratch, table, e0..e1, T::from_f64(fracture_distance));
             // 3. Scatter in list order.
             let mut k = 0;
             for i in i0..i1 {
                 let mut fi = DVec3::ZERO;
                 for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
                     let s = scratch.scale[k];
-                    let f = DVec3::new(s * scratch.dx[k], s * scratch.dy[k], s * scratch.dz[k]);
+                    let f = DVec3::new(
+                        (s * scratch.dx[k]).to_f64(),
+                        (s * scratch.dy[k]).to_f64(),
+                        (s * scratch.dz[k]).to_f64(),
+                    );
                     fi += f;
                     // SAFETY: j lies in this slab or the next one; slabs processed
                     // concurrently are two apart, so no other thread touches j.
@@ -126,16 +130,16 @@ impl SharedForces {
 
 /// Per-block scratch of the force kernel, one array per quantity.
 #[derive(Default)]
-struct Scratch {
-    dx: Vec<f64>,
-    dy: Vec<f64>,
-    dz: Vec<f64>,
-    dist2: Vec<f64>,
-    vdot: Vec<f64>,
-    scale: Vec<f64>,
+struct Scratch<T> {
+    dx: Vec<T>,
+    dy: Vec<T>,
+    dz: Vec<T>,
+    dist2: Vec<T>,
+    vdot: Vec<T>,
+    scale: Vec<T>,
 }
 
-impl Scratch {
+impl<T: Real> Scratch<T> {
     fn resize(&mut self, n: usize) {
         for v in [
             &mut self.dx,
@@ -145,7 +149,7 @@ impl Scratch {
             &mut self.vdot,
             &mut self.scale,
         ] {
-            v.resize(n, 0.0);
+            v.resize(n, T::ZERO);
         }
     }
 }
@@ -153,7 +157,12 @@ impl Scratch {
 /// Fills `scratch.scale` for the table entries `entries` (the block's pairs, in order),
 /// with the widest vector instructions the machine has. Every variant performs the same
 /// IEEE operations, so the results are identical.
-fn force_scales(scratch: &mut Scratch, table: &PairTable, entries: std::ops::Range<usize>, df: f64) {
+fn force_scales<T: Real>(
+    scratch: &mut Scratch<T>,
+    table: &PairTable<T>,
+    entries: std::ops::Range<usize>,
+    df: T,
+) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
@@ -170,18 +179,33 @@ fn force_scales(scratch: &mut Scratch, table: &PairTable, entries: std::ops::Ran
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn force_scales_avx512(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+unsafe fn force_scales_avx512<T: Real>(
+    s: &mut Scratch<T>,
+    t: &PairTable<T>,
+    e: std::ops::Range<usize>,
+    df: T,
+) {
     force_scales_portable(s, t, e, df)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn force_scales_avx2(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+unsafe fn force_scales_avx2<T: Real>(
+    s: &mut Scratch<T>,
+    t: &PairTable<T>,
+    e: std::ops::Range<usize>,
+    df: T,
+) {
     force_scales_portable(s, t, e, df)
 }
 
 #[inline(always)]
-fn force_scales_portable(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usize>, df: f64) {
+fn force_scales_portable<T: Real>(
+    s: &mut Scratch<T>,
+    t: &PairTable<T>,
+    e: std::ops::Range<usize>,
+    df: T,
+) {
     let n = e.len();
     let (dist2, vdot, scale) = (&s.dist2[..n], &s.vdot[..n], &mut s.scale[..n]);
     let contact = &t.contact[e.clone()];
@@ -210,8 +234,8 @@ fn force_scales_portable(s: &mut Scratch, t: &PairTable, e: std::ops::Range<usiz
 ///
 /// Branch-free (selections, no jumps), one square root and one division.
 #[inline(always)]
-pub fn pair_force_scale(c: &PairEntry, dist2: f64, vdot: f64, fracture_distance: f64) -> f64 {
-    let inv_dist = 1.0 / dist2.max(f64::MIN_POSITIVE).sqrt();
+pub fn pair_force_scale<T: Real>(c: &PairEntry<T>, dist2: T, vdot: T, fracture_distance: T) -> T {
+    let inv_dist = T::ONE / dist2.max(T::MIN_POSITIVE).sqrt();
     let gap = dist2 * inv_dist - c.contact;
     let elastic = c.stiffness * gap;
     let soft = c.softening_slope * (fracture_distance - gap);
@@ -220,7 +244,7 @@ pub fn pair_force_scale(c: &PairEntry, dist2: f64, vdot: f64, fracture_distance:
     if gap <= c.cutoff {
         s
     } else {
-        0.0
+        T::ZERO
     }
 }
 
@@ -320,7 +344,10 @@ mod tests {
                             (f - expected_force).abs() < 1e-12 * scale,
                             "gap {gap}: {f} vs {expected_force}"
                         );
-                        assert!((damp - ref_damp).abs() < 1e-9 * ref_damp, "{damp} vs {ref_damp}");
+                        assert!(
+                            (damp - ref_damp).abs() < 1e-9 * ref_damp,
+                            "{damp} vs {ref_damp}"
+                        );
                     }
                 }
             }

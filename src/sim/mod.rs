@@ -8,6 +8,7 @@ mod forces;
 mod neighbours;
 mod pair_table;
 mod particles;
+mod precision;
 mod reduce;
 mod simulation;
 
@@ -18,5 +19,6 @@ pub use forces::{pair_potential_energy, virial_stress};
 pub use neighbours::{NeighbourList, NeighbourStats};
 pub use pair_table::{PairEntry, PairTable};
 pub use particles::{Particles, FREE};
+pub use precision::{Precision, Real};
 pub use reduce::{chunked_sum, CHUNK};
 pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};

@@ -5,7 +5,7 @@
 //! computed at the build (three square roots and divisions per pair) instead of at every
 //! step. The force kernel then needs one square root and one division per pair.
 
-use super::{NeighbourList, Particles};
+use super::{NeighbourList, Particles, Real};
 use crate::model::PairLaw;
 use rayon::prelude::*;
 
@@ -14,24 +14,23 @@ const ROWS_PER_TASK: usize = 512;
 
 /// The constants of one listed pair, in the order the force kernel reads them.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-#[repr(C)]
-pub struct PairEntry {
+pub struct PairEntry<T: Real = f64> {
     /// Contact distance r_i + r_j [L].
-    pub contact: f64,
+    pub contact: T,
     /// Stiffness k [E·L].
-    pub stiffness: f64,
+    pub stiffness: T,
     /// Elastic limit δ_e [L].
-    pub elastic_limit: f64,
+    pub elastic_limit: T,
     /// Softening slope k δ_e/(δ_f − δ_e) [E·L]; 0 when the law has no softening branch
     /// for this pair (large pairs, cohesion off).
-    pub softening_slope: f64,
+    pub softening_slope: T,
     /// End of the interaction δ_cut [L] (0 without cohesion).
-    pub cutoff: f64,
+    pub cutoff: T,
     /// Damping coefficient c [√(Eρ)·L²].
-    pub damping: f64,
+    pub damping: T,
 }
 
-impl PairEntry {
+impl PairEntry<f64> {
     /// The constants of the pair of radii (`ri`, `rj`) [L] with inverse damping masses
     /// `qi`, `qj` [1/(ρL³)] under `law`.
     pub fn new(law: &PairLaw, ri: f64, rj: f64, qi: f64, qj: f64) -> Self {
@@ -45,27 +44,39 @@ impl PairEntry {
             damping: law.damping(c.stiffness, qi, qj),
         }
     }
+
+    /// The same constants rounded to `U`.
+    pub fn cast<U: Real>(&self) -> PairEntry<U> {
+        PairEntry {
+            contact: U::from_f64(self.contact),
+            stiffness: U::from_f64(self.stiffness),
+            elastic_limit: U::from_f64(self.elastic_limit),
+            softening_slope: U::from_f64(self.softening_slope),
+            cutoff: U::from_f64(self.cutoff),
+            damping: U::from_f64(self.damping),
+        }
+    }
 }
 
 /// The constants of every entry of a neighbour list, in list order, one array per
 /// field (the force kernel streams them with vector loads).
 #[derive(Debug, Clone, Default)]
-pub struct PairTable {
+pub struct PairTable<T: Real = f64> {
     /// r_i + r_j [L].
-    pub contact: Vec<f64>,
+    pub contact: Vec<T>,
     /// k [E·L].
-    pub stiffness: Vec<f64>,
+    pub stiffness: Vec<T>,
     /// δ_e [L].
-    pub elastic_limit: Vec<f64>,
+    pub elastic_limit: Vec<T>,
     /// k δ_e/(δ_f − δ_e) [E·L] (0 without a softening branch).
-    pub softening_slope: Vec<f64>,
+    pub softening_slope: Vec<T>,
     /// δ_cut [L].
-    pub cutoff: Vec<f64>,
+    pub cutoff: Vec<T>,
     /// c [√(Eρ)·L²].
-    pub damping: Vec<f64>,
+    pub damping: Vec<T>,
 }
 
-impl PairTable {
+impl<T: Real> PairTable<T> {
     /// Number of entries.
     pub fn len(&self) -> usize {
         self.contact.len()
@@ -77,7 +88,7 @@ impl PairTable {
     }
 
     /// The constants of entry `k`.
-    pub fn get(&self, k: usize) -> PairEntry {
+    pub fn get(&self, k: usize) -> PairEntry<T> {
         PairEntry {
             contact: self.contact[k],
             stiffness: self.stiffness[k],
@@ -88,7 +99,7 @@ impl PairTable {
         }
     }
 
-    fn columns_mut(&mut self) -> [&mut Vec<f64>; 6] {
+    fn columns_mut(&mut self) -> [&mut Vec<T>; 6] {
         [
             &mut self.contact,
             &mut self.stiffness,
@@ -107,7 +118,7 @@ impl PairTable {
         for c in self.columns_mut() {
             c.clear();
             c.reserve_exact(len);
-            c.resize(len, 0.0);
+            c.resize(len, T::ZERO);
         }
         // Blocks of whole rows, each filled by one task.
         let mut blocks = Vec::with_capacity(n.div_ceil(ROWS_PER_TASK));
@@ -131,7 +142,7 @@ impl PairTable {
             let mut k = 0;
             for i in rows {
                 for j in list.partners(i) {
-                    let e = PairEntry::new(law, r[i], r[j], q[i], q[j]);
+                    let e = PairEntry::new(law, r[i], r[j], q[i], q[j]).cast::<T>();
                     contact[k] = e.contact;
                     stiffness[k] = e.stiffness;
                     elastic_limit[k] = e.elastic_limit;
@@ -146,17 +157,18 @@ impl PairTable {
 
     /// Bytes held.
     pub fn memory_bytes(&self) -> usize {
-        8 * (self.contact.capacity()
-            + self.stiffness.capacity()
-            + self.elastic_limit.capacity()
-            + self.softening_slope.capacity()
-            + self.cutoff.capacity()
-            + self.damping.capacity())
+        std::mem::size_of::<T>()
+            * (self.contact.capacity()
+                + self.stiffness.capacity()
+                + self.elastic_limit.capacity()
+                + self.softening_slope.capacity()
+                + self.cutoff.capacity()
+                + self.damping.capacity())
     }
 }
 
 /// Splits the first `k` elements off `slice`.
-fn take_front<'a>(slice: &mut &'a mut [f64], k: usize) -> &'a mut [f64] {
+fn take_front<'a, T>(slice: &mut &'a mut [T], k: usize) -> &'a mut [T] {
     let (head, tail) = std::mem::take(slice).split_at_mut(k);
     *slice = tail;
     head

@@ -3,7 +3,8 @@
 
 use super::forces::compute_forces;
 use super::{
-    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, PairTable, Particles, RigidBody, CHUNK, FREE,
+    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, PairTable, Particles, Precision,
+    RigidBody, CHUNK, FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -22,6 +23,8 @@ pub struct SimulationSettings {
     /// Largest displacement allowed in one step, as a fraction of d0 [-]; beyond it the
     /// run stops with [`BlowUp::TooFast`].
     pub max_step_displacement: f64,
+    /// Precision of the pair kernel.
+    pub precision: Precision,
     /// Global viscous damping rate [√(E/ρ)/L]: f −= m·rate·v on free particles. Zero in
     /// physical runs; used by packing relaxation.
     pub global_damping: f64,
@@ -53,8 +56,11 @@ pub struct Simulation {
     pub bodies: Vec<RigidBody>,
     /// Neighbour list.
     pub neighbours: NeighbourList,
-    /// Constants of every listed pair (refilled at each list build).
-    pub pair_table: PairTable,
+    /// Constants of every listed pair (refilled at each list build; empty unless
+    /// `settings.precision` is [`Precision::Double`]).
+    pub pair_table: PairTable<f64>,
+    /// The same in f32 (used when `settings.precision` is [`Precision::Mixed`]).
+    pub pair_table_mixed: PairTable<f32>,
     /// Numerical settings.
     pub settings: SimulationSettings,
     /// Steps done.
@@ -112,6 +118,7 @@ impl Simulation {
             bodies,
             neighbours: NeighbourList::default(),
             pair_table: PairTable::default(),
+            pair_table_mixed: PairTable::default(),
             settings,
             step: 0,
             time: 0.0,
@@ -169,21 +176,34 @@ impl Simulation {
             self.particles.permute(&order);
         }
         self.neighbours.build(&self.particles, &domain, reach);
-        self.pair_table
-            .fill(&self.neighbours, &self.particles, &self.law);
+        match self.settings.precision {
+            Precision::Double => {
+                self.pair_table_mixed = PairTable::default();
+                self.pair_table
+                    .fill(&self.neighbours, &self.particles, &self.law);
+            }
+            Precision::Mixed => {
+                self.pair_table = PairTable::default();
+                self.pair_table_mixed
+                    .fill(&self.neighbours, &self.particles, &self.law);
+            }
+        }
         self.timers.neighbours += t0.elapsed();
     }
 
     /// Evaluates pair forces and the bodies' total forces at the current state.
     pub fn evaluate_forces(&mut self) {
         let t0 = Instant::now();
-        compute_forces(
+        let (p, nl, df, domain) = (
             &mut self.particles,
             &self.neighbours,
-            &self.pair_table,
             self.law.fracture_distance,
             &self.domain,
         );
+        match self.settings.precision {
+            Precision::Double => compute_forces(p, nl, &self.pair_table, df, domain),
+            Precision::Mixed => compute_forces(p, nl, &self.pair_table_mixed, df, domain),
+        }
         let rate = self.settings.global_damping;
         if rate > 0.0 {
             let p = &mut self.particles;
@@ -397,6 +417,7 @@ impl Simulation {
             + 4 * p.id.capacity()
             + self.neighbours.memory_bytes()
             + self.pair_table.memory_bytes()
+            + self.pair_table_mixed.memory_bytes()
     }
 }
 
