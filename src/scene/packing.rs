@@ -298,6 +298,17 @@ pub fn generate_packing(
                 s[a] = (rate * dt * control_every as f64).exp();
             }
         }
+        // The minimum image needs every periodic length above twice the pair reach: an
+        // axis that would shrink below it is held there (its stress then stays above
+        // the tolerance, and the report says the packing did not converge).
+        let (_, r_max) = sim.particles.radius_range();
+        let limit = 2.0 * (2.0 * r_max + sim.max_cutoff());
+        for a in 0..3 {
+            let l = sim.domain.lengths[a];
+            if spec.movable[a] && l * s[a] < limit {
+                s[a] = (limit / l).max(1.0);
+            }
+        }
         let scaled = sim.domain.lengths * s;
         sim.domain.set_lengths(scaled);
         for x in sim.particles.position.iter_mut() {

@@ -72,6 +72,8 @@ pub struct Simulation {
     body_force_samples: u64,
     max_cutoff: f64,
     max_radius: f64,
+    /// The skin in use [L]: `settings.skin`, or less in a box too thin for it.
+    effective_skin: f64,
     /// Stage timings.
     pub timers: StepTimers,
 }
@@ -126,6 +128,7 @@ impl Simulation {
             body_force_samples: 0,
             max_cutoff,
             max_radius: r_max,
+            effective_skin: settings.skin,
             timers: StepTimers::default(),
         };
         sim.rebuild();
@@ -141,6 +144,11 @@ impl Simulation {
     /// True without particles.
     pub fn is_empty(&self) -> bool {
         self.particles.is_empty()
+    }
+
+    /// The Verlet skin in use [L] (see [`Simulation::rebuild`]).
+    pub fn effective_skin(&self) -> f64 {
+        self.effective_skin
     }
 
     /// Largest interaction distance beyond contact δ_cut of any pair [L].
@@ -166,7 +174,17 @@ impl Simulation {
             .position
             .par_iter_mut()
             .for_each(|p| *p = domain.wrap(*p));
-        let reach = self.max_cutoff + self.settings.skin;
+        // A listed pair keeps the periodic image it had at the build, so no pair may
+        // come within reach through a second image before the next build: on every
+        // periodic axis, L/2 ≥ 2 r_max + δ_cut + skin. A box too thin for the configured
+        // skin gets a smaller one (more frequent builds, same forces).
+        let interaction = 2.0 * self.max_radius + self.max_cutoff;
+        let half_min = (0..3)
+            .filter(|&a| domain.periodic[a])
+            .map(|a| 0.5 * domain.lengths[a])
+            .fold(f64::INFINITY, f64::min);
+        self.effective_skin = self.settings.skin.min((half_min - interaction).max(0.0));
+        let reach = self.max_cutoff + self.effective_skin;
         let order = self.neighbours.sort_order(
             &self.particles.position,
             &domain,
@@ -313,7 +331,7 @@ impl Simulation {
         }
         self.timers.integration += t0.elapsed();
         // 4. Neighbour list when anything moved more than half the skin.
-        if since2.sqrt() > 0.5 * self.settings.skin {
+        if since2.sqrt() > 0.5 * self.effective_skin {
             self.rebuild();
         }
         // 5. Forces at the new positions (damping with the half-step velocities).
