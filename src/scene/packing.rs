@@ -29,8 +29,9 @@ use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// Version of the generation algorithm; part of the cache key.
-pub const PACKING_ALGORITHM_VERSION: u32 = 6;
+/// Version of the generation algorithm; part of the cache key. 7: the Verlet skin shrinks
+/// in boxes too thin for it, and a periodic axis is held at the minimum-image limit.
+pub const PACKING_ALGORITHM_VERSION: u32 = 7;
 
 /// Everything that determines a packing.
 #[derive(Debug, Clone, PartialEq)]
