@@ -32,6 +32,68 @@ pub enum Command {
     /// Recompute the measurements and summary of a finished run with other thresholds
     /// or windows.
     Analyze(AnalyzeArgs),
+    /// Calibration scenes: the DEM solid's properties (tension, shear) and the
+    /// junction test for d*; writes calibration.json and PNG charts.
+    Calibrate(CalibrateArgs),
+}
+
+/// `calibrate` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct CalibrateArgs {
+    /// Which test.
+    #[command(subcommand)]
+    pub test: CalibrateTest,
+}
+
+/// The calibration tests.
+#[derive(Debug, Subcommand, Clone)]
+pub enum CalibrateTest {
+    /// Uniaxial tension of a periodic packing: E, ν, tensile strength, work of fracture
+    /// (default scene: configs/calibration/tension.toml).
+    Tension(MaterialTestArgs),
+    /// Pure shear of a periodic packing: G and the shear strength τ_m (default scene:
+    /// configs/calibration/shear.toml).
+    Shear(MaterialTestArgs),
+    /// Junction sweep over the size d: plastic flow or wear particle, bracketing d*
+    /// (default scene: configs/calibration/junction.toml).
+    Junction(JunctionSweepArgs),
+}
+
+/// `calibrate tension|shear` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct MaterialTestArgs {
+    /// Scene and overrides (the scene must declare [bulk] and [strain]).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Output folder (default `runs/calibrate-<test>-<scene>-<time>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Quiet: no progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// `calibrate junction` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct JunctionSweepArgs {
+    /// Scene and overrides (the scene must declare [junction]).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Junction sizes d to test [L], comma separated (default: --factors × d*).
+    #[arg(long, value_delimiter = ',')]
+    pub sizes: Vec<f64>,
+    /// Sizes as multiples of the target d* = 32γE/σ_m², when --sizes is not given.
+    #[arg(long, value_delimiter = ',', default_value = "0.5,0.71,1,1.41,2")]
+    pub factors: Vec<f64>,
+    /// Bisection steps (geometric mean of the bracket) after the sweep.
+    #[arg(long, default_value_t = 0)]
+    pub refine: u32,
+    /// Output folder (default `runs/calibrate-junction-<scene>-<time>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Quiet: no progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 /// `analyze` arguments; each option overrides the run's `[measurements]` value.

@@ -1,8 +1,12 @@
-//! The command-line application: scene loading, `run`, `check` and `bench`. This layer
-//! owns files, threads, signals and terminal output; the core stays free of them.
+//! The command-line application: scene loading, `run`, `check`, `bench`, `analyze` and
+//! `calibrate`. This layer owns files, threads, signals and terminal output; the core
+//! stays free of them.
 
 mod analyze;
 mod bench;
+mod calibrate;
+mod calibrate_junction;
+mod calibrate_report;
 mod check;
 pub mod cli;
 mod packing_cache;
@@ -25,6 +29,10 @@ pub fn main() -> ExitCode {
         None => cli.run.scene.threads,
         Some(cli::Command::Run(a)) => a.scene.threads,
         Some(cli::Command::Bench(a)) => a.scene.threads,
+        Some(cli::Command::Calibrate(a)) => match &a.test {
+            cli::CalibrateTest::Tension(t) | cli::CalibrateTest::Shear(t) => t.scene.threads,
+            cli::CalibrateTest::Junction(j) => j.scene.threads,
+        },
         Some(cli::Command::Check(_)) | Some(cli::Command::Analyze(_)) => None,
     };
     let result = set_threads(threads).and_then(|_| {
@@ -36,6 +44,7 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Check(args)) => check::check(&args),
             Some(cli::Command::Bench(args)) => bench::bench(&args),
             Some(cli::Command::Analyze(args)) => analyze::analyze(&args),
+            Some(cli::Command::Calibrate(args)) => calibrate::calibrate(&args, &command_line),
         })
     });
     match result {

@@ -48,6 +48,12 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         overrides.push(format!("run = {{ steps = {s} }}"));
     }
     let (config, source) = load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    if let Some(s) = &config.strain {
+        anyhow::bail!(
+            "{source}: a material test ([strain]) deforms its box as it runs: use `thirdbody calibrate {}`",
+            s.test.as_str()
+        );
+    }
     let quiet = args.quiet;
     let say = |s: String| {
         if !quiet {

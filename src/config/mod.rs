@@ -3,12 +3,15 @@
 //!
 //! This module parses text; reading files is the caller's business.
 
+mod calibration;
 mod error;
 mod overrides;
 mod scene;
 mod sections;
 mod validate;
+mod validate_calibration;
 
+pub use calibration::*;
 pub use error::ConfigError;
 pub use overrides::apply_override;
 pub use scene::*;
@@ -16,6 +19,15 @@ pub use sections::*;
 
 /// The embedded default scene (`configs/default.toml`).
 pub const DEFAULT_SCENE: &str = include_str!("../../configs/default.toml");
+
+/// The embedded default scene of `thirdbody calibrate tension`.
+pub const TENSION_SCENE: &str = include_str!("../../configs/calibration/tension.toml");
+
+/// The embedded default scene of `thirdbody calibrate shear`.
+pub const SHEAR_SCENE: &str = include_str!("../../configs/calibration/shear.toml");
+
+/// The embedded default scene of `thirdbody calibrate junction`.
+pub const JUNCTION_SCENE: &str = include_str!("../../configs/calibration/junction.toml");
 
 impl SceneConfig {
     /// Parses a scene from TOML text, applies `key=value` overrides in order, and

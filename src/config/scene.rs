@@ -1,5 +1,6 @@
 //! The scene file: top level and the geometry parts a scene may declare.
 
+use super::calibration::{JunctionConfig, StrainConfig};
 use super::sections::*;
 use serde::{Deserialize, Serialize};
 
@@ -7,8 +8,10 @@ use serde::{Deserialize, Serialize};
 pub const SCENE_VERSION: u32 = 1;
 
 /// A scene file. Exactly one geometry part is declared: `[sliding]` (the paper's
-/// system), `[bulk]` (a periodic bulk packing) or `[box]` with `[[particle]]` entries
-/// (explicit particles, for small test scenes). Nothing a scene does not declare is built.
+/// system), `[junction]` (two bodies joined by one junction, SPEC §7), `[bulk]` (a
+/// periodic bulk packing, optionally loaded by `[strain]`) or `[box]` with
+/// `[[particle]]` entries (explicit particles, for small test scenes). Nothing a scene
+/// does not declare is built.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneConfig {
@@ -47,9 +50,15 @@ pub struct SceneConfig {
     /// The paper's sliding system.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sliding: Option<SlidingConfig>,
+    /// Two bodies joined by one square junction (the junction test for d*).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub junction: Option<JunctionConfig>,
     /// A periodic bulk packing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bulk: Option<BulkConfig>,
+    /// The load of a material test: a homogeneous deformation of the `[bulk]` box.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strain: Option<StrainConfig>,
     /// The box of an explicit-particle scene.
     #[serde(default, rename = "box", skip_serializing_if = "Option::is_none")]
     pub domain: Option<BoxConfig>,

@@ -210,6 +210,7 @@ impl SceneConfig {
 
         let parts = [
             self.sliding.is_some(),
+            self.junction.is_some(),
             self.bulk.is_some(),
             self.domain.is_some() || !self.particle.is_empty(),
         ];
@@ -217,14 +218,17 @@ impl SceneConfig {
             1 => {}
             0 => {
                 return Err(c.conflict(
-                    "declare one geometry part: [sliding], [bulk], or [box] with [[particle]]",
+                    "declare one geometry part: [sliding], [junction], [bulk], or [box] with [[particle]]",
                 ))
             }
             _ => {
                 return Err(c.conflict(
-                    "declare only one geometry part: [sliding], [bulk], or [box] with [[particle]]",
+                    "declare only one geometry part: [sliding], [junction], [bulk], or [box] with [[particle]]",
                 ))
             }
+        }
+        if self.strain.is_some() && self.bulk.is_none() {
+            return Err(c.conflict("[strain] loads a periodic [bulk] packing: declare [bulk]"));
         }
 
         let d0 = p.diameter;
@@ -289,6 +293,12 @@ impl SceneConfig {
             periodic_ok("sliding.length", s.length)?;
             periodic_ok("sliding.thickness", s.thickness)?;
             periodic_ok("sliding.height", 0.5 * s.height)?;
+        }
+        if let Some(j) = &self.junction {
+            self.validate_junction(&c, j, &periodic_ok)?;
+        }
+        if let Some(st) = &self.strain {
+            Self::validate_strain(&c, st)?;
         }
         if let Some(b) = &self.bulk {
             for (a, name) in ["bulk.size.0 (x)", "bulk.size.1 (y)", "bulk.size.2 (z)"]

@@ -7,11 +7,28 @@
 //! bounds and thickness with their moving average, the Gaussian fit giving ρ_TBL, the
 //! regime label). `thirdbody analyze` replays the raw measurements written by a run
 //! through an analyzer with other settings; [`Summary`] gives the steady-state means.
+//!
+//! The calibration scenes (SPEC §7) are measured here too: the material tests'
+//! stress–strain curves ([`tension_properties`], [`shear_properties`], against the
+//! [`affine_moduli`] bound) and the junction test's outcome ([`run_junction`],
+//! [`bracket`]).
 
+mod affine;
 mod analyzer;
+mod junction_outcome;
 mod raw;
+mod stress_strain;
 mod summary;
 
+pub use affine::{affine_moduli, AffineModuli};
 pub use analyzer::{Analyzer, AnalyzerSettings, Observation};
+pub use junction_outcome::{
+    bracket, check_frame, run_junction, DStarBracket, JunctionCheck, JunctionOutcome,
+    JunctionResult, CONFIRMING_CHECKS,
+};
+pub use stress_strain::{
+    fit_line, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
+    ShearProperties, TensionProperties, FIT_FRACTION, LOCALISED_FRACTION,
+};
 pub use raw::RawMeasurement;
 pub use summary::{Summary, SummaryPoint, SUMMARY_RULE};

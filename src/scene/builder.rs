@@ -1,8 +1,9 @@
 //! Builds a runnable scene from its configuration: only the parts it declares.
 
 use super::{
-    assemble_sliding, assemble_sliding_independent, generate_packing, time_step, Packing,
-    PackingProgress, PackingReport, PackingSpec, SizeDistribution, SlidingSetup,
+    assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing,
+    time_step, JunctionSetup, Packing, PackingProgress, PackingReport, PackingSpec,
+    SizeDistribution, SlidingSetup, StrainLoad,
 };
 use crate::config::{Interface, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};
@@ -59,7 +60,19 @@ pub enum SceneKind {
         /// Reference diameter d0 [L].
         diameter: f64,
     },
-    /// A periodic bulk packing.
+    /// The junction test: bodies 0 (bottom, fixed) and 1 (top, dragged without normal
+    /// load) joined by one square junction.
+    Junction {
+        /// Junction side d [L].
+        size: f64,
+        /// x-velocity of the top body [√(E/ρ)].
+        velocity: f64,
+        /// Thickness B [L].
+        thickness: f64,
+        /// Solid fraction φ0 of the packing the system was cut from [-].
+        solid_fraction: f64,
+    },
+    /// A periodic bulk packing (loaded by `[strain]` in material tests).
     Bulk,
     /// Explicit particles.
     Particles,
@@ -135,6 +148,13 @@ pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneErro
                 Ok(vec![base(half, [true; 3], 1), base(half, [true; 3], 2)])
             }
         }
+    } else if let Some(j) = &config.junction {
+        // The box does not depend on the junction size: a sweep shares one packing.
+        Ok(vec![base(
+            DVec3::new(j.length, j.height, j.thickness),
+            [true; 3],
+            5,
+        )])
     } else if let Some(b) = &config.bulk {
         Ok(vec![base(DVec3::from_array(b.size), [true; 3], 3)])
     } else {
@@ -169,7 +189,8 @@ pub fn radius_bounds(config: &SceneConfig) -> (f64, f64) {
 }
 
 /// Steps of the run and between frames, from the `[run]` and `[output]` sections.
-/// Without a run length: 1 L of sliding, or 10 000 steps.
+/// Without a run length: 1 L of sliding, the junction's travel, the material test's
+/// strain, or 10 000 steps.
 pub fn run_and_frame_steps(config: &SceneConfig, dt: f64) -> (u64, u64) {
     let run = if let Some(s) = config.run.steps {
         s
@@ -182,6 +203,10 @@ pub fn run_and_frame_steps(config: &SceneConfig, dt: f64) -> (u64, u64) {
         } else {
             10_000
         }
+    } else if let Some(j) = &config.junction {
+        (j.travel * j.size / (j.velocity * dt)).ceil() as u64
+    } else if let (Some(b), Some(s)) = (&config.bulk, &config.strain) {
+        StrainLoad::from_config(s, DVec3::from_array(b.size)).steps(dt)
     } else {
         10_000
     };
@@ -251,6 +276,25 @@ pub fn build_scene(
                 bottom,
                 rigid_layer: setup.rigid_layer,
                 diameter: d0,
+            },
+        )
+    } else if let Some(j) = &config.junction {
+        let packing = &made[0];
+        let setup = JunctionSetup {
+            size: j.size,
+            rigid_layer: j.rigid_layer * d0,
+            velocity: j.velocity,
+            density: config.particles.density,
+        };
+        let (particles, bodies) = assemble_junction(packing, &setup);
+        let domain = Domain::new(packing.lengths, [true, false, true]);
+        (
+            Simulation::new(particles, domain, law, bodies, settings),
+            SceneKind::Junction {
+                size: j.size,
+                velocity: j.velocity,
+                thickness: packing.lengths.z,
+                solid_fraction: packing.report.fraction,
             },
         )
     } else if let Some(b) = &config.bulk {

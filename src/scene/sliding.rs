@@ -162,7 +162,14 @@ fn stack(
         .iter()
         .map(|(p, r)| p.y + r)
         .fold(f64::NEG_INFINITY, f64::max);
-    let bodies = vec![
+    let bodies = fixed_and_driven_bodies(setup.velocity, setup.pressure);
+    (particles, bodies, top_of_system - bottom_of_system)
+}
+
+/// The two rigid bodies of a sheared system: [`BOTTOM`] fixed, [`TOP`] dragged along x
+/// at `velocity` [√(E/ρ)] under the normal `pressure` [E] (y free).
+pub fn fixed_and_driven_bodies(velocity: f64, pressure: f64) -> Vec<RigidBody> {
+    vec![
         RigidBody {
             name: "bottom".into(),
             kind: BodyKind::Fixed,
@@ -174,14 +181,13 @@ fn stack(
         RigidBody {
             name: "top".into(),
             kind: BodyKind::Driven {
-                velocity_x: setup.velocity,
-                pressure: setup.pressure,
+                velocity_x: velocity,
+                pressure,
             },
             mass: 0.0,
-            velocity: DVec3::new(setup.velocity, 0.0, 0.0),
+            velocity: DVec3::new(velocity, 0.0, 0.0),
             displacement: DVec3::ZERO,
             force: DVec3::ZERO,
         },
-    ];
-    (particles, bodies, top_of_system - bottom_of_system)
+    ]
 }

@@ -64,6 +64,8 @@ pub struct Simulation {
     body_force_samples: u64,
     max_cutoff: f64,
     max_radius: f64,
+    /// Box lengths at the last neighbour list build [L] (see [`Simulation::scale_box`]).
+    lengths_at_build: DVec3,
     /// Stage timings.
     pub timers: StepTimers,
 }
@@ -116,6 +118,7 @@ impl Simulation {
             body_force_samples: 0,
             max_cutoff,
             max_radius: r_max,
+            lengths_at_build: domain.lengths,
             timers: StepTimers::default(),
         };
         sim.rebuild();
@@ -148,6 +151,27 @@ impl Simulation {
         self.evaluate_forces();
     }
 
+    /// Deforms the periodic box affinely: every box length and every particle position is
+    /// multiplied by `factors` (per axis, > 0), velocities are kept (they are the
+    /// particles' motion relative to the deforming box); the material tests drive the
+    /// box this way. The displacement test of [`Simulation::step`] sees the affine
+    /// displacements, which bounds the change of every pair within the box; a pair
+    /// across a periodic boundary also changes by the change of the box length, so the
+    /// list is rebuilt here once any length has changed by more than 2% of the skin
+    /// since the last build (LAMMPS likewise counts the box change against the skin).
+    pub fn scale_box(&mut self, factors: DVec3) {
+        let scaled = self.domain.lengths * factors;
+        self.domain.set_lengths(scaled);
+        self.particles
+            .position
+            .par_iter_mut()
+            .for_each(|x| *x *= factors);
+        let changed = (scaled - self.lengths_at_build).abs().max_element();
+        if changed > BOX_CHANGE_PER_SKIN * self.settings.skin {
+            self.rebuild();
+        }
+    }
+
     /// Wraps positions, sorts the particles by cell and rebuilds the list.
     pub fn rebuild(&mut self) {
         let t0 = Instant::now();
@@ -166,6 +190,7 @@ impl Simulation {
             self.particles.permute(&order);
         }
         self.neighbours.build(&self.particles, &domain, reach);
+        self.lengths_at_build = domain.lengths;
         self.timers.neighbours += t0.elapsed();
     }
 
@@ -401,6 +426,10 @@ fn nan_max(a: f64, b: f64) -> f64 {
         a.max(b)
     }
 }
+
+/// Box length change since the last list build, as a fraction of the skin, that makes
+/// [`Simulation::scale_box`] rebuild the list.
+const BOX_CHANGE_PER_SKIN: f64 = 0.02;
 
 /// Largest number of rigid bodies.
 pub const MAX_BODIES: usize = 4;

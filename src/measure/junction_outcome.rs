@@ -1,0 +1,254 @@
+//! The junction test's outcome (SPEC §7): plastic flow or a wear particle, from the
+//! connected components of the interaction graph; and the bracket a sweep over the
+//! junction size d puts on d*.
+
+use crate::analysis::{find_clusters, BodyTag};
+use crate::config::JunctionConfig;
+use crate::frame::{Frame, FrameContent};
+use crate::scene::{SceneKind, BOTTOM, TOP};
+use crate::sim::{BlowUp, Simulation};
+use serde::Serialize;
+
+/// Consecutive checks a detached cluster must be seen in to count as the wear
+/// particle (one check could catch a chunk between two contacts).
+pub const CONFIRMING_CHECKS: usize = 2;
+
+/// What the junction became.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum JunctionOutcome {
+    /// No detached cluster of the junction's size: the junction flowed (smeared),
+    /// the bodies stayed connected or parted leaving material on both.
+    PlasticFlow,
+    /// A detached cluster of size ≈ d formed.
+    WearParticle,
+}
+
+impl JunctionOutcome {
+    /// The label used in outputs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JunctionOutcome::PlasticFlow => "plastic-flow",
+            JunctionOutcome::WearParticle => "wear-particle",
+        }
+    }
+}
+
+/// One check of a running junction test.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct JunctionCheck {
+    /// Step.
+    pub step: u64,
+    /// Displacement of the top body [L].
+    pub travel: f64,
+    /// Tangential force on the top body −F_x, mean since the previous check [E·L²].
+    pub shear_force: f64,
+    /// A path of interacting particles joins the bodies.
+    pub bodies_connected: bool,
+    /// Particles of the largest detached cluster (0 without one).
+    pub debris_particles: u32,
+    /// Equivalent square side √(V_solid/(φ0 B)) of the largest detached cluster [L]:
+    /// d for a block of the junction's size.
+    pub debris_side: f64,
+}
+
+/// The result of one junction test.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JunctionResult {
+    /// Junction side d [L].
+    pub size: f64,
+    /// Thickness B [L].
+    pub thickness: f64,
+    /// The outcome.
+    pub outcome: JunctionOutcome,
+    /// Largest detached cluster's equivalent side over the test [L].
+    pub largest_debris_side: f64,
+    /// Its particle count.
+    pub largest_debris_particles: u32,
+    /// Top-body displacement at which the wear particle was first seen [L].
+    pub detached_at: Option<f64>,
+    /// Largest mean shear force on the top body [E·L²].
+    pub peak_shear_force: f64,
+    /// Peak shear force over the junction's area d·B: the junction's shear strength [E].
+    pub peak_junction_stress: f64,
+    /// Bodies connected at the last check.
+    pub bodies_connected_at_end: bool,
+    /// Every check.
+    pub checks: Vec<JunctionCheck>,
+}
+
+/// Checks a junction frame (particles and pairs captured): the bodies' connectivity
+/// and the largest detached cluster of at least `min_particles` particles.
+pub fn check_frame(
+    frame: &Frame,
+    thickness: f64,
+    solid_fraction: f64,
+    min_particles: u32,
+) -> Option<(bool, u32, f64)> {
+    let p = frame.particles.as_ref()?;
+    let pairs = frame.pairs.as_ref()?;
+    let tags: Vec<BodyTag> = p
+        .body
+        .iter()
+        .map(|&b| match b as usize {
+            BOTTOM => BodyTag::Bottom,
+            TOP => BodyTag::Top,
+            _ => BodyTag::Free,
+        })
+        .collect();
+    let report = find_clusters(p.radius.len(), pairs, &tags, &p.radius);
+    let largest = report
+        .wear_particles_min(min_particles)
+        .first()
+        .map(|&c| report.clusters[c]);
+    let (count, side) = largest
+        .map(|c| (c.particles, (c.volume / (solid_fraction * thickness)).sqrt()))
+        .unwrap_or((0, 0.0));
+    Some((report.bodies_connected, count, side))
+}
+
+/// Runs a junction test on a built junction scene: the top body travels
+/// `config.travel`·d, checked every `config.check_every`·d; the test stops early once
+/// a wear particle has been confirmed. `progress` sees every check.
+pub fn run_junction(
+    sim: &mut Simulation,
+    kind: &SceneKind,
+    config: &JunctionConfig,
+    min_particles: u32,
+    progress: &mut dyn FnMut(&JunctionCheck),
+) -> Result<JunctionResult, BlowUp> {
+    let SceneKind::Junction {
+        size,
+        velocity,
+        thickness,
+        solid_fraction,
+    } = *kind
+    else {
+        panic!("run_junction needs a junction scene");
+    };
+    let dt = sim.settings.dt;
+    let every = ((config.check_every * size / (velocity * dt)).ceil() as u64).max(1);
+    let total = (config.travel * size / (velocity * dt)).ceil() as u64;
+    let content = FrameContent {
+        particles: true,
+        pairs: true,
+    };
+    let mut checks: Vec<JunctionCheck> = Vec::new();
+    let mut seen = 0usize;
+    let mut detached_at = None;
+    let start = sim.step;
+    sim.take_body_force_means();
+    while sim.step - start < total && detached_at.is_none() {
+        sim.run(every.min(total - (sim.step - start)))?;
+        let (means, _) = sim.take_body_force_means();
+        let frame = Frame::capture(sim, kind, content);
+        let (connected, debris_particles, debris_side) =
+            check_frame(&frame, thickness, solid_fraction, min_particles)
+                .expect("the frame carries particles and pairs");
+        let check = JunctionCheck {
+            step: sim.step,
+            travel: sim.bodies[TOP].displacement.x,
+            shear_force: -means[TOP].x,
+            bodies_connected: connected,
+            debris_particles,
+            debris_side,
+        };
+        progress(&check);
+        seen = if debris_side >= config.wear_fraction * size {
+            seen + 1
+        } else {
+            0
+        };
+        if seen >= CONFIRMING_CHECKS {
+            detached_at = Some(checks[checks.len() + 1 - CONFIRMING_CHECKS].travel);
+        }
+        checks.push(check);
+    }
+    let largest = checks
+        .iter()
+        .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
+        .copied();
+    let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
+    Ok(JunctionResult {
+        size,
+        thickness,
+        outcome: if detached_at.is_some() {
+            JunctionOutcome::WearParticle
+        } else {
+            JunctionOutcome::PlasticFlow
+        },
+        largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
+        largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
+        detached_at,
+        peak_shear_force: peak,
+        peak_junction_stress: peak / (size * thickness),
+        bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
+        checks,
+    })
+}
+
+/// The bracket a sweep puts on d*.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DStarBracket {
+    /// Largest size that flowed plastically below the smallest wear-particle size [L].
+    pub lower: Option<f64>,
+    /// Smallest size that made a wear particle [L].
+    pub upper: Option<f64>,
+    /// Geometric mean of the bounds, when both exist [L].
+    pub estimate: Option<f64>,
+    /// Every size below `upper` flowed and every size from it on made a wear particle.
+    pub monotonic: bool,
+}
+
+/// Brackets d* from (size, outcome) pairs in any order.
+pub fn bracket(results: &[(f64, JunctionOutcome)]) -> DStarBracket {
+    let mut sorted = results.to_vec();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let upper = sorted
+        .iter()
+        .find(|r| r.1 == JunctionOutcome::WearParticle)
+        .map(|r| r.0);
+    let lower = sorted
+        .iter()
+        .filter(|r| r.1 == JunctionOutcome::PlasticFlow && upper.is_none_or(|u| r.0 < u))
+        .map(|r| r.0)
+        .last();
+    let monotonic = match upper {
+        Some(u) => sorted
+            .iter()
+            .all(|r| (r.0 < u) == (r.1 == JunctionOutcome::PlasticFlow)),
+        None => true,
+    };
+    DStarBracket {
+        lower,
+        upper,
+        estimate: lower.zip(upper).map(|(l, u)| (l * u).sqrt()),
+        monotonic,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use JunctionOutcome::{PlasticFlow as P, WearParticle as W};
+
+    #[test]
+    fn brackets_a_monotonic_sweep() {
+        let b = bracket(&[(0.2, W), (0.05, P), (0.1, P), (0.14, W)]);
+        assert_eq!((b.lower, b.upper), (Some(0.1), Some(0.14)));
+        assert!(b.monotonic);
+        assert!((b.estimate.unwrap() - (0.1f64 * 0.14).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn flags_a_non_monotonic_sweep_and_open_brackets() {
+        let b = bracket(&[(0.05, P), (0.1, W), (0.14, P), (0.2, W)]);
+        assert_eq!((b.lower, b.upper), (Some(0.05), Some(0.1)));
+        assert!(!b.monotonic);
+        let all_plastic = bracket(&[(0.05, P), (0.1, P)]);
+        assert_eq!((all_plastic.lower, all_plastic.upper), (Some(0.1), None));
+        assert_eq!(all_plastic.estimate, None);
+        let all_wear = bracket(&[(0.05, W)]);
+        assert_eq!((all_wear.lower, all_wear.upper), (None, Some(0.05)));
+    }
+}

@@ -1,0 +1,281 @@
+//! Properties of the DEM solid from a material test's stress–strain samples (SPEC §7):
+//! Young's modulus, Poisson's ratio, tensile strength and work of fracture from uniaxial
+//! tension; shear modulus and shear strength from pure shear.
+
+use crate::scene::StrainSample;
+use serde::Serialize;
+
+/// Fraction of the peak stress up to which the initial slope is fitted [-].
+pub const FIT_FRACTION: f64 = 0.4;
+
+/// A test has localised (fractured) when its last stress is below this fraction of the
+/// peak [-].
+pub const LOCALISED_FRACTION: f64 = 0.1;
+
+/// Least-squares straight line y = slope·x + intercept.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearFit {
+    /// Slope.
+    pub slope: f64,
+    /// Intercept.
+    pub intercept: f64,
+    /// Points fitted.
+    pub points: usize,
+}
+
+/// Fits a line to the points; None with fewer than 3 points or no spread in x.
+pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LinearFit> {
+    let n = x.len().min(y.len());
+    if n < 3 {
+        return None;
+    }
+    let mx = x[..n].iter().sum::<f64>() / n as f64;
+    let my = y[..n].iter().sum::<f64>() / n as f64;
+    let (mut sxx, mut sxy) = (0.0, 0.0);
+    for k in 0..n {
+        sxx += (x[k] - mx) * (x[k] - mx);
+        sxy += (x[k] - mx) * (y[k] - my);
+    }
+    if sxx <= 0.0 {
+        return None;
+    }
+    let slope = sxy / sxx;
+    Some(LinearFit {
+        slope,
+        intercept: my - slope * mx,
+        points: n,
+    })
+}
+
+/// What uniaxial tension along x gives.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TensionProperties {
+    /// Young's modulus: initial slope of σ_xx against ε_xx [E].
+    pub youngs_modulus: f64,
+    /// Poisson's ratio −dε_lat/dε_xx, mean of the y and z axes [-].
+    pub poisson_ratio: f64,
+    /// Poisson's ratio from the y axis alone [-].
+    pub poisson_ratio_y: f64,
+    /// Poisson's ratio from the z axis alone [-].
+    pub poisson_ratio_z: f64,
+    /// Largest σ_xx: the tensile strength of the DEM solid [E].
+    pub peak_stress: f64,
+    /// ε_xx at the peak [-].
+    pub strain_at_peak: f64,
+    /// End of the fitted range: ε_xx where σ_xx first reaches [`FIT_FRACTION`] of the
+    /// peak [-].
+    pub fit_strain: f64,
+    /// Samples in the fit.
+    pub fit_points: usize,
+    /// Largest |σ_yy|, |σ_zz| up to the peak: how well the sides were held stress-free [E].
+    pub lateral_stress: f64,
+    /// The stress fell below [`LOCALISED_FRACTION`] of the peak by the end: a crack
+    /// crossed the box.
+    pub localised: bool,
+    /// Work done on the box up to the end per unit cross-section, ∫σ_xx A dL_x / A_end
+    /// [E·L]; given when the test localised, to compare with the 2γ of the two new
+    /// surfaces (the elastic energy released at fracture is part of it).
+    pub work_of_fracture: Option<f64>,
+}
+
+/// What pure shear (ε_xx = −ε_yy) gives, with τ = (σ_xx − σ_yy)/2 and the engineering
+/// shear strain γ = ε_xx − ε_yy of the 45° axes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShearProperties {
+    /// Shear modulus: initial slope of τ against γ [E].
+    pub shear_modulus: f64,
+    /// Largest τ: the shear strength τ_m [E].
+    pub peak_shear_stress: f64,
+    /// γ at the peak [-].
+    pub strain_at_peak: f64,
+    /// Mean τ over the last fifth of the test (after the peak: the flow stress) [E].
+    pub residual_shear_stress: f64,
+    /// Mean stress tr σ/3 at the peak (dilatancy under isochoric in-plane strain) [E].
+    pub mean_stress_at_peak: f64,
+    /// End of the fitted range of γ [-].
+    pub fit_strain: f64,
+    /// Samples in the fit.
+    pub fit_points: usize,
+}
+
+/// Why a curve gave no properties.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CurveError {
+    /// Too few samples below the fit limit.
+    #[error(
+        "only {0} samples below {FIT_FRACTION} of the peak: lower the strain rate or \
+         raise strain.max_strain"
+    )]
+    TooFewPoints(usize),
+    /// The stress never became positive.
+    #[error("the stress never rose above zero")]
+    NoLoad,
+}
+
+/// Index of the peak of `y` and the fit window: samples up to the first one where y
+/// reaches `FIT_FRACTION` of the peak.
+fn peak_and_window(y: &[f64]) -> Result<(usize, usize), CurveError> {
+    let (peak, &top) = y
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .ok_or(CurveError::NoLoad)?;
+    if top <= 0.0 {
+        return Err(CurveError::NoLoad);
+    }
+    let end = y
+        .iter()
+        .position(|&v| v >= FIT_FRACTION * top)
+        .unwrap_or(peak)
+        + 1;
+    if end < 3 {
+        return Err(CurveError::TooFewPoints(end));
+    }
+    Ok((peak, end))
+}
+
+/// Tension properties from samples of a tension test (x loaded).
+pub fn tension_properties(samples: &[StrainSample]) -> Result<TensionProperties, CurveError> {
+    let ex: Vec<f64> = samples.iter().map(|s| s.strain[0]).collect();
+    let sx: Vec<f64> = samples.iter().map(|s| s.stress[0][0]).collect();
+    let (peak, end) = peak_and_window(&sx)?;
+    let e = fit_line(&ex[..end], &sx[..end]).ok_or(CurveError::TooFewPoints(end))?;
+    let nu = |axis: usize| {
+        let lat: Vec<f64> = samples[..end].iter().map(|s| s.strain[axis]).collect();
+        fit_line(&ex[..end], &lat).map(|f| -f.slope).unwrap_or(f64::NAN)
+    };
+    let (nu_y, nu_z) = (nu(1), nu(2));
+    let lateral_stress = samples[..=peak]
+        .iter()
+        .map(|s| s.stress[1][1].abs().max(s.stress[2][2].abs()))
+        .fold(0.0, f64::max);
+    let last = sx[sx.len() - 1];
+    let localised = last < LOCALISED_FRACTION * sx[peak];
+    let work_of_fracture = localised.then(|| {
+        let area = |s: &StrainSample| s.lengths[1] * s.lengths[2];
+        let work: f64 = samples
+            .windows(2)
+            .map(|w| {
+                let mean_force = 0.5 * (w[0].stress[0][0] * area(&w[0]) + w[1].stress[0][0] * area(&w[1]));
+                mean_force * (w[1].lengths[0] - w[0].lengths[0])
+            })
+            .sum();
+        work / area(&samples[samples.len() - 1])
+    });
+    Ok(TensionProperties {
+        youngs_modulus: e.slope,
+        poisson_ratio: 0.5 * (nu_y + nu_z),
+        poisson_ratio_y: nu_y,
+        poisson_ratio_z: nu_z,
+        peak_stress: sx[peak],
+        strain_at_peak: ex[peak],
+        fit_strain: ex[end - 1],
+        fit_points: e.points,
+        lateral_stress,
+        localised,
+        work_of_fracture,
+    })
+}
+
+/// Shear stress τ = (σ_xx − σ_yy)/2 and engineering shear strain γ = ε_xx − ε_yy of a
+/// sample.
+pub fn shear_of(s: &StrainSample) -> (f64, f64) {
+    (
+        s.strain[0] - s.strain[1],
+        0.5 * (s.stress[0][0] - s.stress[1][1]),
+    )
+}
+
+/// Shear properties from samples of a pure shear test.
+pub fn shear_properties(samples: &[StrainSample]) -> Result<ShearProperties, CurveError> {
+    let (g, tau): (Vec<f64>, Vec<f64>) = samples.iter().map(shear_of).unzip();
+    let (peak, end) = peak_and_window(&tau)?;
+    let fit = fit_line(&g[..end], &tau[..end]).ok_or(CurveError::TooFewPoints(end))?;
+    let tail = &tau[(tau.len() * 4 / 5).min(tau.len() - 1)..];
+    let p = &samples[peak].stress;
+    Ok(ShearProperties {
+        shear_modulus: fit.slope,
+        peak_shear_stress: tau[peak],
+        strain_at_peak: g[peak],
+        residual_shear_stress: tail.iter().sum::<f64>() / tail.len() as f64,
+        mean_stress_at_peak: (p[0][0] + p[1][1] + p[2][2]) / 3.0,
+        fit_strain: g[end - 1],
+        fit_points: fit.points,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A synthetic linear-softening material: E = 0.9, ν = 0.3, peak 0.06 at ε = 0.0667,
+    /// then a linear drop to zero at ε = 0.1.
+    fn synthetic() -> Vec<StrainSample> {
+        (0..=150)
+            .map(|k| {
+                let e = k as f64 * 1e-3;
+                let s = if e <= 0.06 / 0.9 {
+                    0.9 * e
+                } else {
+                    (0.06 * (0.1 - e) / (0.1 - 0.06 / 0.9)).max(0.0)
+                };
+                let lat = -0.3 * e.min(0.06 / 0.9);
+                StrainSample {
+                    step: k,
+                    time: k as f64,
+                    lengths: [1.0 + e, 1.0 + lat, 1.0 + lat],
+                    strain: [e, lat, lat],
+                    stress: [[s, 0.0, 0.0], [0.0, 1e-5, 0.0], [0.0, 0.0, -2e-5]],
+                    kinetic_energy: 0.0,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tension_of_a_synthetic_curve() {
+        let t = tension_properties(&synthetic()).unwrap();
+        assert!((t.youngs_modulus - 0.9).abs() < 1e-9, "{t:?}");
+        assert!((t.poisson_ratio - 0.3).abs() < 1e-9);
+        assert!((t.peak_stress - 0.06).abs() < 1e-3);
+        assert!((t.lateral_stress - 2e-5).abs() < 1e-12);
+        assert!(t.localised);
+        // Work = area under the curve (× A/A_end): ½·0.06·0.1 = 3e-3, scaled by the
+        // cross-section ratio, which lies within 10% of 1 here.
+        let w = t.work_of_fracture.unwrap();
+        assert!((w - 3e-3).abs() < 4e-4, "{w}");
+    }
+
+    #[test]
+    fn shear_of_a_synthetic_curve() {
+        // τ = G γ with G = 0.35 up to γ = 0.2, then flat at 0.07.
+        let samples: Vec<StrainSample> = (0..=200)
+            .map(|k| {
+                let e = k as f64 * 1e-3;
+                let tau = (0.35 * 2.0 * e).min(0.07);
+                StrainSample {
+                    step: k,
+                    time: k as f64,
+                    lengths: [1.0; 3],
+                    strain: [e, -e, 0.0],
+                    stress: [[tau, 0.0, 0.0], [0.0, -tau, 0.0], [0.0, 0.0, 0.0]],
+                    kinetic_energy: 0.0,
+                }
+            })
+            .collect();
+        let s = shear_properties(&samples).unwrap();
+        assert!((s.shear_modulus - 0.35).abs() < 1e-9, "{s:?}");
+        assert!((s.peak_shear_stress - 0.07).abs() < 1e-12);
+        assert!((s.residual_shear_stress - 0.07).abs() < 1e-12);
+        assert!(s.mean_stress_at_peak.abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_load_is_an_error() {
+        let mut flat = synthetic();
+        for s in &mut flat {
+            s.stress[0][0] = -1.0;
+        }
+        assert_eq!(tension_properties(&flat), Err(CurveError::NoLoad));
+    }
+}
