@@ -48,8 +48,13 @@ impl Comparison {
             Self::row("Young's modulus E", Some(t.youngs_modulus), Some(m.youngs_modulus), "E"),
             Self::row("affine (Voigt) E_aff", Some(a.youngs_modulus), None, "E"),
             Self::row("Poisson's ratio ν", Some(t.poisson_ratio), Some(TARGET_POISSON_RATIO), ""),
-            Self::row("ν from y", Some(t.poisson_ratio_y), Some(TARGET_POISSON_RATIO), ""),
-            Self::row("ν from z", Some(t.poisson_ratio_z), Some(TARGET_POISSON_RATIO), ""),
+            Self::row("apparent dσ_xx/dε_xx", Some(t.apparent_modulus), Some(m.youngs_modulus), "E"),
+            Self::row(
+                "apparent −dε_lat/dε_xx",
+                Some(t.apparent_poisson_ratio),
+                Some(TARGET_POISSON_RATIO),
+                "",
+            ),
             Self::row("peak tensile stress", Some(t.peak_stress), Some(m.strength), "E"),
             Self::row("strain at peak", Some(t.strain_at_peak), None, ""),
             Self::row(
@@ -214,9 +219,9 @@ pub fn tension_charts(
             series("σ_yy, σ_zz (held at 0)", GREY, curve(&|s| s.stress[1][1]), Style::Line),
             series("", GREY, curve(&|s| s.stress[2][2]), Style::Line),
             series(
-                &format!("fit: E = {:.3} E", t.youngs_modulus),
+                &format!("initial slope {:.3} E", t.apparent_modulus),
                 RED,
-                vec![(0.0, 0.0), (reach, t.youngs_modulus * reach)],
+                vec![(0.0, 0.0), (reach, t.apparent_modulus * reach)],
                 Style::Dashed,
             ),
             series(
@@ -235,6 +240,7 @@ pub fn tension_charts(
         notes: vec![
             format!("E = {:.3} E (target {:.3})", t.youngs_modulus, m.youngs_modulus),
             format!("ν = {:.3} (target {TARGET_POISSON_RATIO})", t.poisson_ratio),
+            format!("fit over ε_xx ≤ {:.4} (σ_xx ≤ 0.4 peak)", t.fit_strain),
             format!("peak = {:.4} E (σ_m = {:.4} E)", t.peak_stress, m.strength),
             match t.work_of_fracture {
                 Some(w) => format!("work/area = {w:.3e} (2γ = {:.3e}) E·L", 2.0 * m.surface_energy),
@@ -252,9 +258,9 @@ pub fn tension_charts(
             series("−ε_yy", BLUE, curve(&|s| -s.strain[1]), Style::Line),
             series("−ε_zz", GREY, curve(&|s| -s.strain[2]), Style::Line),
             series(
-                &format!("fit range: ν = {:.3}", t.poisson_ratio),
+                &format!("apparent ratio {:.3} (fit range)", t.apparent_poisson_ratio),
                 RED,
-                vec![(0.0, 0.0), (t.fit_strain, t.poisson_ratio * t.fit_strain)],
+                vec![(0.0, 0.0), (t.fit_strain, t.apparent_poisson_ratio * t.fit_strain)],
                 Style::Dashed,
             ),
             series(
@@ -264,10 +270,17 @@ pub fn tension_charts(
                 Style::Dashed,
             ),
         ],
-        notes: vec![format!(
-            "ν = {:.3} (y {:.3}, z {:.3}) over ε_xx ≤ {:.4}",
-            t.poisson_ratio, t.poisson_ratio_y, t.poisson_ratio_z, t.fit_strain
-        )],
+        notes: vec![
+            format!(
+                "isotropic fit ν = {:.3} over ε_xx ≤ {:.4}",
+                t.poisson_ratio, t.fit_strain
+            ),
+            format!(
+                "apparent −ε_lat/ε_xx: y {:.3}, z {:.3} (biased by the",
+                t.apparent_poisson_ratio_y, t.apparent_poisson_ratio_z
+            ),
+            "lateral stress left by the stress-free sides' lag)".into(),
+        ],
         x_range: Some((0.0, reach.max(1e-9))),
         y_range: None,
     };

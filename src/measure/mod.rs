@@ -27,7 +27,7 @@ pub use junction_outcome::{
     JunctionResult, CONFIRMING_CHECKS,
 };
 pub use stress_strain::{
-    fit_line, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
+    fit_line, isotropic_fit, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
     ShearProperties, TensionProperties, FIT_FRACTION, LOCALISED_FRACTION,
 };
 pub use raw::RawMeasurement;

@@ -48,16 +48,25 @@ pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LinearFit> {
 }
 
 /// What uniaxial tension along x gives.
+///
+/// E and ν come from the isotropic linear-elastic law fitted to all three axes over the
+/// initial range, ε_a = (σ_a − ν(σ_b + σ_c))/E, so a residual lateral stress (the
+/// stress-free sides follow with a lag) does not bias them; the apparent values from
+/// σ_xx and the lateral strains alone are given too.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TensionProperties {
-    /// Young's modulus: initial slope of σ_xx against ε_xx [E].
+    /// Young's modulus of the isotropic fit [E].
     pub youngs_modulus: f64,
-    /// Poisson's ratio −dε_lat/dε_xx, mean of the y and z axes [-].
+    /// Poisson's ratio of the isotropic fit [-].
     pub poisson_ratio: f64,
-    /// Poisson's ratio from the y axis alone [-].
-    pub poisson_ratio_y: f64,
-    /// Poisson's ratio from the z axis alone [-].
-    pub poisson_ratio_z: f64,
+    /// Apparent modulus: initial slope of σ_xx against ε_xx [E].
+    pub apparent_modulus: f64,
+    /// Apparent Poisson ratio −dε_lat/dε_xx, mean of the y and z axes [-].
+    pub apparent_poisson_ratio: f64,
+    /// Apparent Poisson ratio from the y axis alone [-].
+    pub apparent_poisson_ratio_y: f64,
+    /// Apparent Poisson ratio from the z axis alone [-].
+    pub apparent_poisson_ratio_z: f64,
     /// Largest σ_xx: the tensile strength of the DEM solid [E].
     pub peak_stress: f64,
     /// ε_xx at the peak [-].
@@ -76,6 +85,41 @@ pub struct TensionProperties {
     /// [E·L]; given when the test localised, to compare with the 2γ of the two new
     /// surfaces (the elastic energy released at fracture is part of it).
     pub work_of_fracture: Option<f64>,
+}
+
+/// The isotropic linear-elastic law fitted to samples: per axis a,
+/// ε_a − c_a = σ_a/E − (ν/E)(σ_b + σ_c) (one intercept c_a per axis), least squares over
+/// the three axes. Returns (E, ν), None when degenerate.
+pub fn isotropic_fit(samples: &[StrainSample]) -> Option<(f64, f64)> {
+    let n = samples.len() as f64;
+    if samples.len() < 3 {
+        return None;
+    }
+    let (mut saa, mut sab, mut sbb, mut sya, mut syb) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for a in 0..3 {
+        let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+        let mean = |f: &dyn Fn(&StrainSample) -> f64| samples.iter().map(f).sum::<f64>() / n;
+        let m_own = mean(&|s| s.stress[a][a]);
+        let m_other = mean(&|s| s.stress[b][b] + s.stress[c][c]);
+        let m_strain = mean(&|s| s.strain[a]);
+        for s in samples {
+            let x1 = s.stress[a][a] - m_own;
+            let x2 = -(s.stress[b][b] + s.stress[c][c] - m_other);
+            let y = s.strain[a] - m_strain;
+            saa += x1 * x1;
+            sab += x1 * x2;
+            sbb += x2 * x2;
+            sya += y * x1;
+            syb += y * x2;
+        }
+    }
+    let det = saa * sbb - sab * sab;
+    if det.abs() <= 1e-300 {
+        return None;
+    }
+    let compliance = (sya * sbb - syb * sab) / det;
+    let coupling = (syb * saa - sya * sab) / det;
+    (compliance > 0.0).then(|| (1.0 / compliance, coupling / compliance))
 }
 
 /// What pure shear (ε_xx = −ε_yy) gives, with τ = (σ_xx − σ_yy)/2 and the engineering
@@ -145,6 +189,8 @@ pub fn tension_properties(samples: &[StrainSample]) -> Result<TensionProperties,
         fit_line(&ex[..end], &lat).map(|f| -f.slope).unwrap_or(f64::NAN)
     };
     let (nu_y, nu_z) = (nu(1), nu(2));
+    let (youngs_modulus, poisson_ratio) =
+        isotropic_fit(&samples[..end]).ok_or(CurveError::TooFewPoints(end))?;
     let lateral_stress = samples[..=peak]
         .iter()
         .map(|s| s.stress[1][1].abs().max(s.stress[2][2].abs()))
@@ -163,10 +209,12 @@ pub fn tension_properties(samples: &[StrainSample]) -> Result<TensionProperties,
         work / area(&samples[samples.len() - 1])
     });
     Ok(TensionProperties {
-        youngs_modulus: e.slope,
-        poisson_ratio: 0.5 * (nu_y + nu_z),
-        poisson_ratio_y: nu_y,
-        poisson_ratio_z: nu_z,
+        youngs_modulus,
+        poisson_ratio,
+        apparent_modulus: e.slope,
+        apparent_poisson_ratio: 0.5 * (nu_y + nu_z),
+        apparent_poisson_ratio_y: nu_y,
+        apparent_poisson_ratio_z: nu_z,
         peak_stress: sx[peak],
         strain_at_peak: ex[peak],
         fit_strain: ex[end - 1],
@@ -235,8 +283,12 @@ mod tests {
     #[test]
     fn tension_of_a_synthetic_curve() {
         let t = tension_properties(&synthetic()).unwrap();
-        assert!((t.youngs_modulus - 0.9).abs() < 1e-9, "{t:?}");
-        assert!((t.poisson_ratio - 0.3).abs() < 1e-9);
+        assert!((t.apparent_modulus - 0.9).abs() < 1e-9, "{t:?}");
+        assert!((t.apparent_poisson_ratio - 0.3).abs() < 1e-9);
+        // The lateral stresses are not elastic here (constant): the isotropic fit sees
+        // the same law to within their 2e-5 E.
+        assert!((t.youngs_modulus - 0.9).abs() < 1e-3, "{t:?}");
+        assert!((t.poisson_ratio - 0.3).abs() < 1e-3);
         assert!((t.peak_stress - 0.06).abs() < 1e-3);
         assert!((t.lateral_stress - 2e-5).abs() < 1e-12);
         assert!(t.localised);
@@ -244,6 +296,33 @@ mod tests {
         // cross-section ratio, which lies within 10% of 1 here.
         let w = t.work_of_fracture.unwrap();
         assert!((w - 3e-3).abs() < 4e-4, "{w}");
+    }
+
+    #[test]
+    fn isotropic_fit_sees_through_a_lateral_stress() {
+        // E = 0.5, ν = 0.3 with a lateral stress that lags: σ_yy = σ_zz = 0.2 σ_xx.
+        let (e, nu) = (0.5, 0.3);
+        let samples: Vec<StrainSample> = (0..50)
+            .map(|k| {
+                let sx = 1e-3 * k as f64;
+                let sl = 0.2 * sx;
+                let ex = (sx - nu * 2.0 * sl) / e;
+                let el = (sl - nu * (sx + sl)) / e;
+                StrainSample {
+                    step: k,
+                    time: 0.0,
+                    lengths: [1.0; 3],
+                    strain: [ex, el, el],
+                    stress: [[sx, 0.0, 0.0], [0.0, sl, 0.0], [0.0, 0.0, sl]],
+                    kinetic_energy: 0.0,
+                }
+            })
+            .collect();
+        let (fe, fnu) = isotropic_fit(&samples).unwrap();
+        assert!((fe - e).abs() < 1e-9 && (fnu - nu).abs() < 1e-9, "{fe} {fnu}");
+        // The apparent ratio −ε_lat/ε_xx is biased by the lateral stress.
+        let apparent = -samples[49].strain[1] / samples[49].strain[0];
+        assert!((apparent - nu).abs() > 0.1, "{apparent}");
     }
 
     #[test]
