@@ -8,7 +8,9 @@ use super::calibrate_report::{
 use super::cli::{CalibrateArgs, CalibrateTest, MaterialTestArgs, SceneArgs};
 use super::{load_scene, set_threads, PackingCache};
 use crate::config::{SceneConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
-use crate::measure::{affine_moduli, shear_properties, tension_properties};
+use crate::measure::{
+    affine_moduli, shear_properties, tension_properties, FIT_STRAIN_PER_ELASTIC_LIMIT,
+};
 use crate::output::{RunDir, SeriesWriter};
 use crate::scene::{build_scene, Scene, StrainLoad, StrainSample};
 use anyhow::Context;
@@ -151,15 +153,18 @@ fn material_test(
     dir.write("config.toml", &config.to_toml())?;
     write_samples(&dir, &samples)?;
     let info = RunInfo::new(&config, &source, command_line, threads, &scene, wall);
+    let fit_strain = strain
+        .fit_strain
+        .unwrap_or(FIT_STRAIN_PER_ELASTIC_LIMIT * material.strength / material.youngs_modulus);
     let (rows, measured, charts) = match test {
         StrainTest::Tension => {
-            let t = tension_properties(&samples)?;
+            let t = tension_properties(&samples, fit_strain)?;
             let rows = Comparison::tension(&t, &material, &affine);
             let charts = tension_charts(&samples, &t, &material, &config.name);
             (rows, serde_json::to_value(t)?, charts)
         }
         StrainTest::Shear => {
-            let s = shear_properties(&samples)?;
+            let s = shear_properties(&samples, fit_strain)?;
             let rows = Comparison::shear(&s, &material, &affine);
             let charts = shear_charts(&samples, &s, &material, &config.name);
             (rows, serde_json::to_value(s)?, charts)
@@ -173,6 +178,7 @@ fn material_test(
         "run": info.to_json(),
         "strain_rate": strain.rate,
         "relaxation_time": load.relaxation_time,
+        "fit_strain": fit_strain,
         "affine": {
             "youngs_modulus": affine.youngs_modulus,
             "c_xxxx": affine.c_xxxx,

@@ -240,7 +240,7 @@ pub fn tension_charts(
         notes: vec![
             format!("E = {:.3} E (target {:.3})", t.youngs_modulus, m.youngs_modulus),
             format!("ν = {:.3} (target {TARGET_POISSON_RATIO})", t.poisson_ratio),
-            format!("fit over ε_xx ≤ {:.4} (σ_xx ≤ 0.4 peak)", t.fit_strain),
+            format!("moduli fitted over ε_xx ≤ {:.4}", t.fit_strain),
             format!("peak = {:.4} E (σ_m = {:.4} E)", t.peak_stress, m.strength),
             match t.work_of_fracture {
                 Some(w) => format!("work/area = {w:.3e} (2γ = {:.3e}) E·L", 2.0 * m.surface_energy),

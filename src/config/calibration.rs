@@ -92,6 +92,10 @@ pub struct StrainConfig {
     pub relaxation_time: Option<f64>,
     /// Steps between box updates and stress samples [-]. Default 10.
     pub control_steps: u64,
+    /// End of the initial range of ε_xx fitted for the moduli [-]; default (none):
+    /// 0.04 σ_m/E, before the packing's first rearrangement avalanche.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fit_strain: Option<f64>,
 }
 
 impl Default for StrainConfig {
@@ -102,6 +106,7 @@ impl Default for StrainConfig {
             max_strain: 0.2,
             relaxation_time: None,
             control_steps: 10,
+            fit_strain: None,
         }
     }
 }

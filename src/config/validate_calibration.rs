@@ -71,6 +71,9 @@ impl SceneConfig {
         if let Some(t) = s.relaxation_time {
             c.range("strain.relaxation_time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
         }
+        if let Some(f) = s.fit_strain {
+            c.range("strain.fit_strain", f, 0.0, s.max_strain, false, true, "(up to strain.max_strain)")?;
+        }
         c.at_least("strain.control_steps", s.control_steps, 1)
     }
 }

@@ -5,8 +5,11 @@
 use crate::scene::StrainSample;
 use serde::Serialize;
 
-/// Fraction of the peak stress up to which the initial slope is fitted [-].
-pub const FIT_FRACTION: f64 = 0.4;
+/// Default end of the fitted initial range, as a fraction of the elastic limit
+/// σ_m/E of a pair [-]: ε_xx ≤ 0.04 σ_m/E. A random cohesive packing rearranges in
+/// avalanches (kinetic-energy bursts, volume drops) from about 0.05 σ_m/E on (measured
+/// for σ_m = 0.1 E); the moduli are fitted before the first one.
+pub const FIT_STRAIN_PER_ELASTIC_LIMIT: f64 = 0.04;
 
 /// A test has localised (fractured) when its last stress is below this fraction of the
 /// peak [-].
@@ -71,8 +74,7 @@ pub struct TensionProperties {
     pub peak_stress: f64,
     /// ε_xx at the peak [-].
     pub strain_at_peak: f64,
-    /// End of the fitted range: ε_xx where σ_xx first reaches [`FIT_FRACTION`] of the
-    /// peak [-].
+    /// End of the fitted initial range of ε_xx [-].
     pub fit_strain: f64,
     /// Samples in the fit.
     pub fit_points: usize,
@@ -136,7 +138,7 @@ pub struct ShearProperties {
     pub residual_shear_stress: f64,
     /// Mean stress tr σ/3 at the peak (dilatancy under isochoric in-plane strain) [E].
     pub mean_stress_at_peak: f64,
-    /// End of the fitted range of γ [-].
+    /// End of the fitted initial range of ε_xx [-] (γ ≤ 2 × this).
     pub fit_strain: f64,
     /// Samples in the fit.
     pub fit_points: usize,
@@ -145,20 +147,24 @@ pub struct ShearProperties {
 /// Why a curve gave no properties.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CurveError {
-    /// Too few samples below the fit limit.
+    /// Too few samples in the fitted range.
     #[error(
-        "only {0} samples below {FIT_FRACTION} of the peak: lower the strain rate or \
-         raise strain.max_strain"
+        "only {0} samples with ε_xx ≤ {1:.3e}: lower the strain rate or \
+         strain.control_steps, or raise strain.fit_strain"
     )]
-    TooFewPoints(usize),
+    TooFewPoints(usize, f64),
     /// The stress never became positive.
     #[error("the stress never rose above zero")]
     NoLoad,
 }
 
-/// Index of the peak of `y` and the fit window: samples up to the first one where y
-/// reaches `FIT_FRACTION` of the peak.
-fn peak_and_window(y: &[f64]) -> Result<(usize, usize), CurveError> {
+/// Index of the peak of `y` and the end of the fit window: the samples whose ε_xx is at
+/// most `fit_strain`.
+fn peak_and_window(
+    y: &[f64],
+    samples: &[StrainSample],
+    fit_strain: f64,
+) -> Result<(usize, usize), CurveError> {
     let (peak, &top) = y
         .iter()
         .enumerate()
@@ -167,30 +173,34 @@ fn peak_and_window(y: &[f64]) -> Result<(usize, usize), CurveError> {
     if top <= 0.0 {
         return Err(CurveError::NoLoad);
     }
-    let end = y
+    let end = samples
         .iter()
-        .position(|&v| v >= FIT_FRACTION * top)
-        .unwrap_or(peak)
-        + 1;
+        .position(|s| s.strain[0] > fit_strain)
+        .unwrap_or(samples.len());
     if end < 3 {
-        return Err(CurveError::TooFewPoints(end));
+        return Err(CurveError::TooFewPoints(end, fit_strain));
     }
     Ok((peak, end))
 }
 
-/// Tension properties from samples of a tension test (x loaded).
-pub fn tension_properties(samples: &[StrainSample]) -> Result<TensionProperties, CurveError> {
+/// Tension properties from samples of a tension test (x loaded), the moduli fitted over
+/// ε_xx ≤ `fit_strain`.
+pub fn tension_properties(
+    samples: &[StrainSample],
+    fit_strain: f64,
+) -> Result<TensionProperties, CurveError> {
     let ex: Vec<f64> = samples.iter().map(|s| s.strain[0]).collect();
     let sx: Vec<f64> = samples.iter().map(|s| s.stress[0][0]).collect();
-    let (peak, end) = peak_and_window(&sx)?;
-    let e = fit_line(&ex[..end], &sx[..end]).ok_or(CurveError::TooFewPoints(end))?;
+    let (peak, end) = peak_and_window(&sx, samples, fit_strain)?;
+    let few = CurveError::TooFewPoints(end, fit_strain);
+    let e = fit_line(&ex[..end], &sx[..end]).ok_or(few.clone())?;
     let nu = |axis: usize| {
         let lat: Vec<f64> = samples[..end].iter().map(|s| s.strain[axis]).collect();
         fit_line(&ex[..end], &lat).map(|f| -f.slope).unwrap_or(f64::NAN)
     };
     let (nu_y, nu_z) = (nu(1), nu(2));
     let (youngs_modulus, poisson_ratio) =
-        isotropic_fit(&samples[..end]).ok_or(CurveError::TooFewPoints(end))?;
+        isotropic_fit(&samples[..end]).ok_or(few)?;
     let lateral_stress = samples[..=peak]
         .iter()
         .map(|s| s.stress[1][1].abs().max(s.stress[2][2].abs()))
@@ -234,11 +244,15 @@ pub fn shear_of(s: &StrainSample) -> (f64, f64) {
     )
 }
 
-/// Shear properties from samples of a pure shear test.
-pub fn shear_properties(samples: &[StrainSample]) -> Result<ShearProperties, CurveError> {
+/// Shear properties from samples of a pure shear test, the modulus fitted over
+/// ε_xx ≤ `fit_strain`.
+pub fn shear_properties(
+    samples: &[StrainSample],
+    fit_strain: f64,
+) -> Result<ShearProperties, CurveError> {
     let (g, tau): (Vec<f64>, Vec<f64>) = samples.iter().map(shear_of).unzip();
-    let (peak, end) = peak_and_window(&tau)?;
-    let fit = fit_line(&g[..end], &tau[..end]).ok_or(CurveError::TooFewPoints(end))?;
+    let (peak, end) = peak_and_window(&tau, samples, fit_strain)?;
+    let fit = fit_line(&g[..end], &tau[..end]).ok_or(CurveError::TooFewPoints(end, fit_strain))?;
     let tail = &tau[(tau.len() * 4 / 5).min(tau.len() - 1)..];
     let p = &samples[peak].stress;
     Ok(ShearProperties {
@@ -247,7 +261,7 @@ pub fn shear_properties(samples: &[StrainSample]) -> Result<ShearProperties, Cur
         strain_at_peak: g[peak],
         residual_shear_stress: tail.iter().sum::<f64>() / tail.len() as f64,
         mean_stress_at_peak: (p[0][0] + p[1][1] + p[2][2]) / 3.0,
-        fit_strain: g[end - 1],
+        fit_strain: samples[end - 1].strain[0],
         fit_points: fit.points,
     })
 }
@@ -282,7 +296,7 @@ mod tests {
 
     #[test]
     fn tension_of_a_synthetic_curve() {
-        let t = tension_properties(&synthetic()).unwrap();
+        let t = tension_properties(&synthetic(), 0.0265).unwrap();
         assert!((t.apparent_modulus - 0.9).abs() < 1e-9, "{t:?}");
         assert!((t.apparent_poisson_ratio - 0.3).abs() < 1e-9);
         // The lateral stresses are not elastic here (constant): the isotropic fit sees
@@ -342,7 +356,7 @@ mod tests {
                 }
             })
             .collect();
-        let s = shear_properties(&samples).unwrap();
+        let s = shear_properties(&samples, 0.05).unwrap();
         assert!((s.shear_modulus - 0.35).abs() < 1e-9, "{s:?}");
         assert!((s.peak_shear_stress - 0.07).abs() < 1e-12);
         assert!((s.residual_shear_stress - 0.07).abs() < 1e-12);
@@ -355,6 +369,6 @@ mod tests {
         for s in &mut flat {
             s.stress[0][0] = -1.0;
         }
-        assert_eq!(tension_properties(&flat), Err(CurveError::NoLoad));
+        assert_eq!(tension_properties(&flat, 0.01), Err(CurveError::NoLoad));
     }
 }

@@ -1,0 +1,139 @@
+//! The calibration scenes (SPEC §7): the material test's machinery on a crystal whose
+//! moduli are known exactly, the DEM solid's E and ν on a small packing, and a small
+//! junction sweep.
+
+use glam::DVec3;
+use thirdbody::config::{StrainConfig, StrainTest};
+use thirdbody::measure::{affine_moduli, tension_properties};
+use thirdbody::model::{LargePairRule, Material, PairLaw};
+use thirdbody::scene::{time_step, StrainLoad, StrainSample};
+use thirdbody::sim::{Domain, Particles, Simulation, SimulationSettings};
+
+mod common;
+use common::{build, scene_config};
+
+/// A face-centred cubic crystal of touching spheres (radius r, nearest neighbours at
+/// 2r, lattice constant 2√2 r), `cells` unit cells a side, in a periodic box.
+fn fcc(cells: usize, r: f64) -> Simulation {
+    let a = 2.0 * std::f64::consts::SQRT_2 * r;
+    let mut p = Particles::default();
+    let basis = [
+        DVec3::ZERO,
+        DVec3::new(0.5, 0.5, 0.0),
+        DVec3::new(0.5, 0.0, 0.5),
+        DVec3::new(0.0, 0.5, 0.5),
+    ];
+    for i in 0..cells {
+        for j in 0..cells {
+            for k in 0..cells {
+                for b in basis {
+                    let x = (DVec3::new(i as f64, j as f64, k as f64) + b + 0.25) * a;
+                    p.push(x, DVec3::ZERO, r, 1.0);
+                }
+            }
+        }
+    }
+    let material = Material::from_critical_length(0.1, 0.1, 0.95, LargePairRule::Strength).unwrap();
+    let law = PairLaw::new(&material);
+    let settings = SimulationSettings {
+        dt: time_step(0.1, &law, 1.0, r, r),
+        skin: 0.3 * 2.0 * r,
+        reference_diameter: 2.0 * r,
+        max_step_displacement: 0.1,
+        global_damping: 0.0,
+    };
+    let domain = Domain::new(DVec3::splat(cells as f64 * a), [true; 3]);
+    Simulation::new(p, domain, law, Vec::new(), settings)
+}
+
+/// The machinery (affine box deformation, stress-free sides, virial stress, fits) on a
+/// crystal that deforms affinely: nearest-neighbour springs k on an FCC lattice give
+/// C11 = kℓ²/V_p = 1 E, C12 = C44 = C11/2 (V_p = 4√2 r³ per particle, k = √2 r E), so
+/// tension along [100] with free sides has E = (C11 − C12)(C11 + 2 C12)/(C11 + C12) =
+/// 2/3 E and ν = C12/(C11 + C12) = 1/3 exactly; the isotropic (Voigt) average of the
+/// same springs is E_aff = 1 E, the value the model's stiffness is built on.
+#[test]
+fn an_fcc_crystal_has_its_exact_moduli() {
+    let mut sim = fcc(4, 0.005);
+    let affine = affine_moduli(&sim);
+    assert!((affine.youngs_modulus - 1.0).abs() < 1e-9, "{affine:?}");
+    assert!((affine.coordination - 12.0).abs() < 1e-12);
+    let config = StrainConfig {
+        test: StrainTest::Tension,
+        rate: 0.005,
+        max_strain: 0.005,
+        relaxation_time: None,
+        control_steps: 10,
+        fit_strain: None,
+    };
+    let load = StrainLoad::from_config(&config, sim.domain.lengths);
+    let samples = load.run(&mut sim, &mut |_| {}).unwrap();
+    let t = tension_properties(&samples, 0.004).unwrap();
+    println!("{t:?}");
+    // Bonds stay elastic (strain ≪ σ_m/E = 0.1); the fitted law is exact up to the
+    // second-order (finite) strain terms, O(ε) < 1% over ε_xx ≤ 0.004.
+    assert!((t.youngs_modulus - 2.0 / 3.0).abs() < 0.01, "E = {}", t.youngs_modulus);
+    assert!((t.poisson_ratio - 1.0 / 3.0).abs() < 0.01, "ν = {}", t.poisson_ratio);
+}
+
+/// A small tension test: an 8 d0 periodic cube (about 600 particles, σ_m = 0.1 E,
+/// d* = 0.1 L) strained to 0.6% at ε̇ = 0.01 (the rate sweep in docs/calibration.md
+/// shows E and ν converged there to 1%), the moduli fitted over ε_xx ≤ 0.4%.
+const SMALL_TENSION: &str = r#"
+version = 1
+name = "small-tension"
+seed = 2
+[material]
+strength = 0.1
+critical_length = 0.1
+[bulk]
+size = [0.08, 0.08, 0.08]
+[strain]
+test = "tension"
+rate = 0.01
+max_strain = 0.006
+"#;
+
+fn small_tension() -> (thirdbody::measure::TensionProperties, f64) {
+    let config = scene_config(SMALL_TENSION);
+    let mut scene = build(&config);
+    let affine = affine_moduli(&scene.sim);
+    let strain = config.strain.clone().unwrap();
+    let load = StrainLoad::from_config(&strain, scene.sim.domain.lengths);
+    let samples: Vec<StrainSample> = load.run(&mut scene.sim, &mut |_| {}).unwrap();
+    let t = tension_properties(&samples, 0.004).unwrap();
+    println!(
+        "{} particles: E = {:.4}, ν = {:.4}, E_aff = {:.4}, coordination {:.2}",
+        scene.sim.len(),
+        t.youngs_modulus,
+        t.poisson_ratio,
+        affine.youngs_modulus,
+        affine.coordination
+    );
+    (t, affine.youngs_modulus)
+}
+
+/// What the physics of the model guarantees: a stress-free packing of central springs
+/// is at most as stiff as its affine (Voigt) estimate, E ≤ E_aff (non-affine relaxation
+/// only lowers the energy), and that relaxation softens shear more than compression, so
+/// ν rises from the affine (Cauchy) 1/4 but stays below the 1/2 of an incompressible
+/// solid. The margins (2%, 0.02) cover the fit's noise on 600 particles.
+#[test]
+fn a_small_packing_obeys_the_affine_bounds() {
+    let (t, e_aff) = small_tension();
+    assert!(t.youngs_modulus > 0.0 && t.youngs_modulus <= 1.02 * e_aff, "E = {}, E_aff = {e_aff}", t.youngs_modulus);
+    assert!(t.poisson_ratio > 0.25 - 0.02 && t.poisson_ratio < 0.5, "ν = {}", t.poisson_ratio);
+}
+
+/// The targets of issue 7: E within 20% of 1 E and ν within 0.05 of 1/4. The model as
+/// specified does not meet them: its packings (solid fraction ≈ 0.59, coordination
+/// ≈ 8.1) have an affine bound E_aff ≈ 0.50 E, and relax to E ≈ 0.28 E, ν ≈ 0.30
+/// (docs/calibration.md). Kept, not loosened, as the record of the gap; run it with
+/// `cargo test --test calibration -- --ignored`.
+#[test]
+#[ignore = "the model gives E ≈ 0.28 E and ν ≈ 0.30 (docs/calibration.md), not E = 1, ν = 0.25"]
+fn a_small_packing_has_the_target_moduli() {
+    let (t, _) = small_tension();
+    assert!((t.youngs_modulus - 1.0).abs() < 0.2, "E = {}", t.youngs_modulus);
+    assert!((t.poisson_ratio - 0.25).abs() < 0.05, "ν = {}", t.poisson_ratio);
+}
