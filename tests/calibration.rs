@@ -137,3 +137,38 @@ fn a_small_packing_has_the_target_moduli() {
     assert!((t.youngs_modulus - 1.0).abs() < 0.2, "E = {}", t.youngs_modulus);
     assert!((t.poisson_ratio - 0.25).abs() < 0.05, "ν = {}", t.poisson_ratio);
 }
+
+/// `thirdbody calibrate tension` writes calibration.json with the targets and the
+/// charts; `thirdbody run` refuses a material test.
+#[test]
+fn the_calibrate_command_writes_its_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t");
+    let small = [
+        "--set", "bulk.size=[0.06, 0.06, 0.06]", "--set", "strain.max_strain=0.006",
+        "--set", "strain.rate=0.02",
+    ];
+    let status = common::thirdbody()
+        .args(["calibrate", "tension", "-q", "--threads", "1", "--out"])
+        .arg(&out)
+        .args(small)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["test"], "tension");
+    let rows = json["comparison"].as_array().unwrap();
+    let e = rows.iter().find(|r| r["quantity"] == "Young's modulus E").unwrap();
+    assert_eq!(e["target"], 1.0);
+    assert!(e["measured"].as_f64().unwrap() > 0.0);
+    for png in ["stress_strain.png", "lateral_strain.png"] {
+        let bytes = std::fs::read(out.join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{png}");
+    }
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/configs/calibration/tension.toml");
+    let refused = common::thirdbody().args(["run", scene, "-q"]).output().unwrap();
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("thirdbody calibrate tension"));
+}

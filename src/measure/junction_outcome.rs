@@ -230,7 +230,43 @@ pub fn bracket(results: &[(f64, JunctionOutcome)]) -> DStarBracket {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::frame::FrameParticles;
+    use crate::sim::FREE;
+    use glam::DVec3;
     use JunctionOutcome::{PlasticFlow as P, WearParticle as W};
+
+    /// Bottom body 0–1, top body 2–3, a detached chain 4–5–6 and a lone particle 7.
+    #[test]
+    fn a_frame_gives_the_detached_cluster_and_its_side() {
+        let r = 0.005;
+        let n = 8;
+        let frame = Frame {
+            step: 0,
+            time: 0.0,
+            dt: 1e-4,
+            lengths: DVec3::ONE,
+            kinetic_energy: 0.0,
+            averaged_steps: 0,
+            sliding: None,
+            particles: Some(FrameParticles {
+                position: vec![DVec3::ZERO; n],
+                velocity: vec![DVec3::ZERO; n],
+                radius: vec![r; n],
+                initial_height: vec![0.0; n],
+                body: vec![0, 0, 1, 1, FREE, FREE, FREE, FREE],
+            }),
+            pairs: Some(vec![(0, 1), (2, 3), (4, 5), (5, 6)]),
+        };
+        let (connected, count, side) = check_frame(&frame, 0.03, 0.6, 2).unwrap();
+        assert!(!connected);
+        assert_eq!(count, 3);
+        let volume = 3.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        assert!((side - (volume / (0.6 * 0.03)).sqrt()).abs() < 1e-15);
+        // Joined to the top body, the chain is no wear particle.
+        let mut joined = frame.clone();
+        joined.pairs.as_mut().unwrap().push((3, 4));
+        assert_eq!(check_frame(&joined, 0.03, 0.6, 2).unwrap().1, 0);
+    }
 
     #[test]
     fn brackets_a_monotonic_sweep() {

@@ -24,9 +24,12 @@ pub struct JunctionSetup {
 /// body above (H + d)/2, and between them the junction, the particles within d/2 of
 /// x = L_x/2; the rest of the gap is emptied. The junction is bonded to both bodies as
 /// the packing was (no interface). Centres less than `rigid_layer` from the bottom
-/// (top) of the packing form the fixed (driven) body. Returns the particles, their
-/// body tags set, and the bodies: [`BOTTOM`] fixed, [`TOP`] dragged at `velocity`
-/// without normal load.
+/// (top) of the packing form the fixed (driven) body. The test starts in steady motion,
+/// not with an impact: the top body's particles move at `velocity` along x, the
+/// junction's with the linear profile between the bodies (a sudden start would send
+/// the top body's inertia through the junction as a shock). Returns the particles,
+/// their body tags set, and the bodies: [`BOTTOM`] fixed, [`TOP`] dragged at
+/// `velocity` without normal load.
 pub fn assemble_junction(packing: &Packing, setup: &JunctionSetup) -> (Particles, Vec<RigidBody>) {
     let (lx, h) = (packing.lengths.x, packing.lengths.y);
     let d = setup.size;
@@ -46,7 +49,9 @@ pub fn assemble_junction(packing: &Packing, setup: &JunctionSetup) -> (Particles
         } else {
             FREE
         };
-        particles.push(*p, glam::DVec3::ZERO, r, setup.density);
+        let share = ((p.y - lower) / d).clamp(0.0, 1.0);
+        let v = glam::DVec3::new(setup.velocity * share, 0.0, 0.0);
+        particles.push(*p, v, r, setup.density);
         *particles.body.last_mut().expect("just pushed") = tag;
     }
     (particles, fixed_and_driven_bodies(setup.velocity, 0.0))
@@ -91,10 +96,13 @@ mod tests {
             bodies[TOP].kind,
             crate::sim::BodyKind::Driven { pressure, velocity_x } if pressure == 0.0 && velocity_x == 0.05
         ));
-        for (x, _) in p.position.iter().zip(&p.radius) {
+        for (x, v) in p.position.iter().zip(&p.velocity) {
             if x.y > 0.07 && x.y < 0.13 {
                 assert!((x.x - 0.1).abs() < 0.03, "{x:?}");
             }
+            // Steady start: at rest below the junction, at 0.05 above it.
+            let expected = 0.05 * ((x.y - 0.07) / 0.06).clamp(0.0, 1.0);
+            assert!((v.x - expected).abs() < 1e-12, "{x:?} {v:?}");
         }
     }
 }
