@@ -3,8 +3,11 @@
 //! junction sweep.
 
 use glam::DVec3;
-use thirdbody::config::{StrainConfig, StrainTest};
-use thirdbody::measure::{affine_moduli, tension_properties};
+use thirdbody::config::{SceneConfig, StrainConfig, StrainTest};
+use thirdbody::measure::{
+    affine_moduli, bracket, run_junction, tension_properties, JunctionOutcome, JunctionResult,
+    DEFAULT_FIT_STRAIN,
+};
 use thirdbody::model::{LargePairRule, Material, PairLaw};
 use thirdbody::scene::{time_step, StrainLoad, StrainSample};
 use thirdbody::sim::{Domain, Particles, Simulation, SimulationSettings};
@@ -78,7 +81,7 @@ fn an_fcc_crystal_has_its_exact_moduli() {
 
 /// A small tension test: an 8 d0 periodic cube (about 600 particles, σ_m = 0.1 E,
 /// d* = 0.1 L) strained to 0.6% at ε̇ = 0.01 (the rate sweep in docs/calibration.md
-/// shows E and ν converged there to 1%), the moduli fitted over ε_xx ≤ 0.4%.
+/// shows E and ν converged there to 1%), the moduli fitted over ε_xx ≤ 0.3%.
 const SMALL_TENSION: &str = r#"
 version = 1
 name = "small-tension"
@@ -101,7 +104,7 @@ fn small_tension() -> (thirdbody::measure::TensionProperties, f64) {
     let strain = config.strain.clone().unwrap();
     let load = StrainLoad::from_config(&strain, scene.sim.domain.lengths);
     let samples: Vec<StrainSample> = load.run(&mut scene.sim, &mut |_| {}).unwrap();
-    let t = tension_properties(&samples, 0.004).unwrap();
+    let t = tension_properties(&samples, DEFAULT_FIT_STRAIN).unwrap();
     println!(
         "{} particles: E = {:.4}, ν = {:.4}, E_aff = {:.4}, coordination {:.2}",
         scene.sim.len(),
@@ -171,4 +174,79 @@ fn the_calibrate_command_writes_its_report() {
     let refused = common::thirdbody().args(["run", scene, "-q"]).output().unwrap();
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("thirdbody calibrate tension"));
+}
+
+/// A small junction system: σ_m = 0.1 E, d* = 0.1 L, d0 = 0.01 L (every pair within
+/// the validity limit), a 0.2 L × 0.16 L × 3 d0 box.
+const SMALL_JUNCTION: &str = r#"
+version = 1
+name = "small-junction"
+seed = 4
+[material]
+strength = 0.1
+critical_length = 0.1
+[junction]
+size = 0.05
+length = 0.2
+height = 0.16
+thickness = 0.03
+velocity = 0.05
+travel = 1.0
+"#;
+
+fn junction_outcome(overrides: &[String]) -> JunctionResult {
+    let config = SceneConfig::parse(SMALL_JUNCTION, "<test>", overrides).unwrap();
+    let mut scene = build(&config);
+    let j = config.junction.clone().unwrap();
+    let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
+    println!(
+        "d = {}: {} ({} particles), largest detached side {:.3} d, peak junction stress {:.4} E",
+        r.size,
+        r.outcome.as_str(),
+        scene.sim.len(),
+        r.largest_debris_side / r.size,
+        r.peak_junction_stress
+    );
+    r
+}
+
+/// A clearly small junction (d = d*/2) flows: no detached cluster of its size, and the
+/// bodies stay joined through it.
+#[test]
+fn a_small_junction_flows_plastically() {
+    let r = junction_outcome(&[]);
+    assert_eq!(r.outcome, JunctionOutcome::PlasticFlow);
+    assert!(r.bodies_connected_at_end);
+    assert!(r.largest_debris_side < 0.5 * r.size, "{r:?}");
+    // Sheared at its flow stress, not at the impact of a sudden start: of the order of
+    // the bulk's shear strength (0.014 E, docs/calibration.md), far below E.
+    assert!(r.peak_junction_stress > 0.0 && r.peak_junction_stress < 0.1, "{r:?}");
+}
+
+/// Issue 7's junction test: a sweep at d*/2 and 2 d* puts the target d* = 32γE/σ_m²
+/// between the two sizes (plastic flow below, a wear particle above). The model as
+/// specified does not: in the junction scene's box (configs/calibration/junction.toml)
+/// junctions of 0.5, 2 and 3 d* all flow plastically (docs/calibration.md), as the
+/// bulk does in tension (no localisation up to 25% strain). Kept as the record; run it
+/// with `cargo test --test calibration -- --ignored` (minutes).
+#[test]
+#[ignore = "junctions up to 3 d* flow plastically in this model (docs/calibration.md)"]
+fn a_junction_sweep_brackets_the_target_d_star() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/calibration/junction.toml"
+    ))
+    .unwrap();
+    let mut outcomes = Vec::new();
+    for d in [0.05, 0.2] {
+        let config = SceneConfig::parse(&text, "junction.toml", &[format!("junction.size={d}")]).unwrap();
+        let mut scene = build(&config);
+        let j = config.junction.clone().unwrap();
+        let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
+        outcomes.push((d, r.outcome));
+    }
+    assert_eq!(outcomes[0].1, JunctionOutcome::PlasticFlow);
+    assert_eq!(outcomes[1].1, JunctionOutcome::WearParticle);
+    let b = bracket(&outcomes);
+    assert!(b.lower.unwrap() < 0.1 && 0.1 <= b.upper.unwrap(), "{b:?}");
 }

@@ -9,7 +9,7 @@ use super::cli::{CalibrateArgs, CalibrateTest, MaterialTestArgs, SceneArgs};
 use super::{load_scene, set_threads, PackingCache};
 use crate::config::{SceneConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
 use crate::measure::{
-    affine_moduli, shear_properties, tension_properties, FIT_STRAIN_PER_ELASTIC_LIMIT,
+    affine_moduli, shear_properties, tension_properties, DEFAULT_FIT_STRAIN,
 };
 use crate::output::{RunDir, SeriesWriter};
 use crate::scene::{build_scene, Scene, StrainLoad, StrainSample};
@@ -155,7 +155,7 @@ fn material_test(
     let info = RunInfo::new(&config, &source, command_line, threads, &scene, wall);
     let fit_strain = strain
         .fit_strain
-        .unwrap_or(FIT_STRAIN_PER_ELASTIC_LIMIT * material.strength / material.youngs_modulus);
+        .unwrap_or(DEFAULT_FIT_STRAIN);
     let (rows, measured, charts) = match test {
         StrainTest::Tension => {
             let t = tension_properties(&samples, fit_strain)?;

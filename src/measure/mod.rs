@@ -28,7 +28,7 @@ pub use junction_outcome::{
 };
 pub use stress_strain::{
     fit_line, isotropic_fit, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
-    ShearProperties, TensionProperties, FIT_STRAIN_PER_ELASTIC_LIMIT, LOCALISED_FRACTION,
+    ShearProperties, TensionProperties, DEFAULT_FIT_STRAIN, LOCALISED_FRACTION,
 };
 pub use raw::RawMeasurement;
 pub use summary::{Summary, SummaryPoint, SUMMARY_RULE};

@@ -5,11 +5,12 @@
 use crate::scene::StrainSample;
 use serde::Serialize;
 
-/// Default end of the fitted initial range, as a fraction of the elastic limit
-/// σ_m/E of a pair [-]: ε_xx ≤ 0.04 σ_m/E. A random cohesive packing rearranges in
-/// avalanches (kinetic-energy bursts, volume drops) from about 0.05 σ_m/E on (measured
-/// for σ_m = 0.1 E); the moduli are fitted before the first one.
-pub const FIT_STRAIN_PER_ELASTIC_LIMIT: f64 = 0.04;
+/// Default end of the fitted initial range of ε_xx [-]. A random cohesive packing
+/// rearranges in avalanches (kinetic-energy bursts, volume drops) from ε_xx ≈ 0.004 to
+/// 0.006 on, for all five material sets of the paper (measured at d0 = 0.01 L, see
+/// docs/calibration.md); the moduli are fitted before the first one, where they do not
+/// depend on the window (E and ν change by < 1% between 0.002 and 0.004).
+pub const DEFAULT_FIT_STRAIN: f64 = 0.003;
 
 /// A test has localised (fractured) when its last stress is below this fraction of the
 /// peak [-].
