@@ -75,8 +75,16 @@ fn an_fcc_crystal_has_its_exact_moduli() {
     println!("{t:?}");
     // Bonds stay elastic (strain ≪ σ_m/E = 0.1); the fitted law is exact up to the
     // second-order (finite) strain terms, O(ε) < 1% over ε_xx ≤ 0.004.
-    assert!((t.youngs_modulus - 2.0 / 3.0).abs() < 0.01, "E = {}", t.youngs_modulus);
-    assert!((t.poisson_ratio - 1.0 / 3.0).abs() < 0.01, "ν = {}", t.poisson_ratio);
+    assert!(
+        (t.youngs_modulus - 2.0 / 3.0).abs() < 0.01,
+        "E = {}",
+        t.youngs_modulus
+    );
+    assert!(
+        (t.poisson_ratio - 1.0 / 3.0).abs() < 0.01,
+        "ν = {}",
+        t.poisson_ratio
+    );
 }
 
 /// A small tension test: an 8 d0 periodic cube (about 600 particles, σ_m = 0.1 E,
@@ -124,8 +132,16 @@ fn small_tension() -> (thirdbody::measure::TensionProperties, f64) {
 #[test]
 fn a_small_packing_obeys_the_affine_bounds() {
     let (t, e_aff) = small_tension();
-    assert!(t.youngs_modulus > 0.0 && t.youngs_modulus <= 1.02 * e_aff, "E = {}, E_aff = {e_aff}", t.youngs_modulus);
-    assert!(t.poisson_ratio > 0.25 - 0.02 && t.poisson_ratio < 0.5, "ν = {}", t.poisson_ratio);
+    assert!(
+        t.youngs_modulus > 0.0 && t.youngs_modulus <= 1.02 * e_aff,
+        "E = {}, E_aff = {e_aff}",
+        t.youngs_modulus
+    );
+    assert!(
+        t.poisson_ratio > 0.25 - 0.02 && t.poisson_ratio < 0.5,
+        "ν = {}",
+        t.poisson_ratio
+    );
 }
 
 /// The targets of issue 7: E within 20% of 1 E and ν within 0.05 of 1/4. The model as
@@ -137,8 +153,16 @@ fn a_small_packing_obeys_the_affine_bounds() {
 #[ignore = "the model gives E ≈ 0.28 E and ν ≈ 0.30 (docs/calibration.md), not E = 1, ν = 0.25"]
 fn a_small_packing_has_the_target_moduli() {
     let (t, _) = small_tension();
-    assert!((t.youngs_modulus - 1.0).abs() < 0.2, "E = {}", t.youngs_modulus);
-    assert!((t.poisson_ratio - 0.25).abs() < 0.05, "ν = {}", t.poisson_ratio);
+    assert!(
+        (t.youngs_modulus - 1.0).abs() < 0.2,
+        "E = {}",
+        t.youngs_modulus
+    );
+    assert!(
+        (t.poisson_ratio - 0.25).abs() < 0.05,
+        "ν = {}",
+        t.poisson_ratio
+    );
 }
 
 /// `thirdbody calibrate tension` writes calibration.json with the targets and the
@@ -148,8 +172,12 @@ fn the_calibrate_command_writes_its_report() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t");
     let small = [
-        "--set", "bulk.size=[0.06, 0.06, 0.06]", "--set", "strain.max_strain=0.006",
-        "--set", "strain.rate=0.02",
+        "--set",
+        "bulk.size=[0.06, 0.06, 0.06]",
+        "--set",
+        "strain.max_strain=0.006",
+        "--set",
+        "strain.rate=0.02",
     ];
     let status = common::thirdbody()
         .args(["calibrate", "tension", "-q", "--threads", "1", "--out"])
@@ -163,15 +191,24 @@ fn the_calibrate_command_writes_its_report() {
             .unwrap();
     assert_eq!(json["test"], "tension");
     let rows = json["comparison"].as_array().unwrap();
-    let e = rows.iter().find(|r| r["quantity"] == "Young's modulus E").unwrap();
+    let e = rows
+        .iter()
+        .find(|r| r["quantity"] == "Young's modulus E")
+        .unwrap();
     assert_eq!(e["target"], 1.0);
     assert!(e["measured"].as_f64().unwrap() > 0.0);
     for png in ["stress_strain.png", "lateral_strain.png"] {
         let bytes = std::fs::read(out.join(png)).unwrap();
         assert_eq!(&bytes[1..4], b"PNG", "{png}");
     }
-    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/configs/calibration/tension.toml");
-    let refused = common::thirdbody().args(["run", scene, "-q"]).output().unwrap();
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/calibration/tension.toml"
+    );
+    let refused = common::thirdbody()
+        .args(["run", scene, "-q"])
+        .output()
+        .unwrap();
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("thirdbody calibrate tension"));
 }
@@ -220,7 +257,10 @@ fn a_small_junction_flows_plastically() {
     assert!(r.largest_debris_side < 0.5 * r.size, "{r:?}");
     // Sheared at its flow stress, not at the impact of a sudden start: of the order of
     // the bulk's shear strength (0.014 E, docs/calibration.md), far below E.
-    assert!(r.peak_junction_stress > 0.0 && r.peak_junction_stress < 0.1, "{r:?}");
+    assert!(
+        r.peak_junction_stress > 0.0 && r.peak_junction_stress < 0.1,
+        "{r:?}"
+    );
 }
 
 /// Issue 7's junction test: a sweep at d*/2 and 2 d* puts the target d* = 32γE/σ_m²
@@ -239,7 +279,8 @@ fn a_junction_sweep_brackets_the_target_d_star() {
     .unwrap();
     let mut outcomes = Vec::new();
     for d in [0.05, 0.2] {
-        let config = SceneConfig::parse(&text, "junction.toml", &[format!("junction.size={d}")]).unwrap();
+        let config =
+            SceneConfig::parse(&text, "junction.toml", &[format!("junction.size={d}")]).unwrap();
         let mut scene = build(&config);
         let j = config.junction.clone().unwrap();
         let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();

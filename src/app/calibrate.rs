@@ -10,6 +10,7 @@ use super::{load_scene, set_threads, PackingCache};
 use crate::config::{SceneConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
 use crate::measure::{
     affine_moduli, shear_properties, tension_properties, DEFAULT_FIT_STRAIN,
+    DEFAULT_SHEAR_FIT_STRAIN,
 };
 use crate::output::{RunDir, SeriesWriter};
 use crate::scene::{build_scene, Scene, StrainLoad, StrainSample};
@@ -52,7 +53,8 @@ pub(super) fn progress_bar(quiet: bool, len: u64, unit: &str) -> ProgressBar {
     } else {
         ProgressBar::new(len)
     };
-    let template = format!("{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}");
+    let template =
+        format!("{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}");
     bar.set_style(
         ProgressStyle::with_template(&template)
             .unwrap_or_else(|_| ProgressStyle::default_bar())
@@ -62,10 +64,7 @@ pub(super) fn progress_bar(quiet: bool, len: u64, unit: &str) -> ProgressBar {
 }
 
 /// Builds a scene with cached packings, saying what the packing reached.
-pub(super) fn build_calibration_scene(
-    config: &SceneConfig,
-    quiet: bool,
-) -> anyhow::Result<Scene> {
+pub(super) fn build_calibration_scene(config: &SceneConfig, quiet: bool) -> anyhow::Result<Scene> {
     let mut cache = PackingCache::default_location();
     let spinner = if quiet {
         ProgressBar::hidden()
@@ -142,7 +141,10 @@ fn material_test(
     let t0 = Instant::now();
     let samples = load.run(&mut scene.sim, &mut |s: &StrainSample| {
         bar.set_position(s.step - start);
-        bar.set_message(format!("ε_xx {:.4} σ_xx {:+.3e} E", s.strain[0], s.stress[0][0]));
+        bar.set_message(format!(
+            "ε_xx {:.4} σ_xx {:+.3e} E",
+            s.strain[0], s.stress[0][0]
+        ));
     })?;
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
@@ -153,9 +155,10 @@ fn material_test(
     dir.write("config.toml", &config.to_toml())?;
     write_samples(&dir, &samples)?;
     let info = RunInfo::new(&config, &source, command_line, threads, &scene, wall);
-    let fit_strain = strain
-        .fit_strain
-        .unwrap_or(DEFAULT_FIT_STRAIN);
+    let fit_strain = strain.fit_strain.unwrap_or(match test {
+        StrainTest::Tension => DEFAULT_FIT_STRAIN,
+        StrainTest::Shear => DEFAULT_SHEAR_FIT_STRAIN,
+    });
     let (rows, measured, charts) = match test {
         StrainTest::Tension => {
             let t = tension_properties(&samples, fit_strain)?;
@@ -205,8 +208,20 @@ fn write_samples(dir: &RunDir, samples: &[StrainSample]) -> anyhow::Result<()> {
     let mut w = SeriesWriter::create(
         &dir.file("stress_strain.csv"),
         &[
-            "step", "time", "l_x", "l_y", "l_z", "strain_xx", "strain_yy", "strain_zz",
-            "stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz", "stress_yz",
+            "step",
+            "time",
+            "l_x",
+            "l_y",
+            "l_z",
+            "strain_xx",
+            "strain_yy",
+            "strain_zz",
+            "stress_xx",
+            "stress_yy",
+            "stress_zz",
+            "stress_xy",
+            "stress_xz",
+            "stress_yz",
             "kinetic_energy",
         ],
     )?;
@@ -215,9 +230,19 @@ fn write_samples(dir: &RunDir, samples: &[StrainSample]) -> anyhow::Result<()> {
         .map(|s| {
             let mut r = vec![s.step.to_string(), format!("{:.9e}", s.time)];
             let v = [
-                s.lengths[0], s.lengths[1], s.lengths[2], s.strain[0], s.strain[1],
-                s.strain[2], s.stress[0][0], s.stress[1][1], s.stress[2][2], s.stress[0][1],
-                s.stress[0][2], s.stress[1][2], s.kinetic_energy,
+                s.lengths[0],
+                s.lengths[1],
+                s.lengths[2],
+                s.strain[0],
+                s.strain[1],
+                s.strain[2],
+                s.stress[0][0],
+                s.stress[1][1],
+                s.stress[2][2],
+                s.stress[0][1],
+                s.stress[0][2],
+                s.stress[1][2],
+                s.kinetic_energy,
             ];
             r.extend(v.iter().map(|x| format!("{x:.9e}")));
             r

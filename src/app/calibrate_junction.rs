@@ -6,7 +6,9 @@ use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, RED};
 use super::cli::JunctionSweepArgs;
 use super::set_threads;
 use crate::config::JUNCTION_SCENE;
-use crate::measure::{bracket, run_junction, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult};
+use crate::measure::{
+    bracket, run_junction, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
+};
 use crate::output::{draw_chart, Chart, RunDir, Series, SeriesWriter, Style};
 use anyhow::Context;
 use std::time::Instant;
@@ -28,20 +30,36 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
     };
     sizes.sort_by(f64::total_cmp);
     sizes.dedup();
-    let dir = RunDir::create(args.out.as_deref(), &format!("calibrate-junction-{}", base.name))?;
+    let dir = RunDir::create(
+        args.out.as_deref(),
+        &format!("calibrate-junction-{}", base.name),
+    )?;
     dir.write("config.toml", &base.to_toml())?;
     let mut csv = SeriesWriter::create(
         &dir.file("junction_checks.csv"),
         &[
-            "size", "step", "travel", "travel_over_size", "shear_force", "junction_stress",
-            "bodies_connected", "debris_particles", "debris_side",
+            "size",
+            "step",
+            "travel",
+            "travel_over_size",
+            "shear_force",
+            "junction_stress",
+            "bodies_connected",
+            "debris_particles",
+            "debris_side",
         ],
     )?;
     let mut results: Vec<(JunctionResult, usize, f64)> = Vec::new();
     let mut info = None;
-    let mut run_one = |d: f64, results: &mut Vec<(JunctionResult, usize, f64)>| -> anyhow::Result<()> {
-        let (config, _) = load_calibration_scene(&args.scene, EMBEDDED, &[format!("junction.size={d:?}")])?;
-        let junction = config.junction.clone().context("the scene lost its [junction]")?;
+    let mut run_one = |d: f64,
+                       results: &mut Vec<(JunctionResult, usize, f64)>|
+     -> anyhow::Result<()> {
+        let (config, _) =
+            load_calibration_scene(&args.scene, EMBEDDED, &[format!("junction.size={d:?}")])?;
+        let junction = config
+            .junction
+            .clone()
+            .context("the scene lost its [junction]")?;
         let mut scene = build_calibration_scene(&config, args.quiet)?;
         let thickness = scene.sim.domain.lengths.z;
         let steps = crate::scene::run_and_frame_steps(&config, scene.sim.settings.dt).0;
@@ -96,7 +114,9 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             scene.sim.len(),
             wall
         );
-        info.get_or_insert_with(|| RunInfo::new(&config, &source, command_line, threads, &scene, wall));
+        info.get_or_insert_with(|| {
+            RunInfo::new(&config, &source, command_line, threads, &scene, wall)
+        });
         results.push((result, scene.sim.len(), wall));
         Ok(())
     };
@@ -138,14 +158,41 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         })).collect::<Vec<_>>(),
     });
     dir.write("calibration.json", &serde_json::to_string_pretty(&json)?)?;
-    let wear_fraction = base.junction.as_ref().map(|j| j.wear_fraction).unwrap_or(0.5);
-    draw_chart(&dir.file("junction.png"), &outcome_chart(&results, &b, target, wear_fraction, &base.name), (1000, 700))?;
-    draw_chart(&dir.file("junction_stress.png"), &stress_chart(&results, &base.name), (1000, 700))?;
-    let fmt = |v: Option<f64>| v.map(|x| format!("{x:.4} L ({:.2} d*)", x / target)).unwrap_or_else(|| "none".into());
-    println!("junction sweep `{}` ({source}), target d* = 32γE/σ_m² = {target:.4} L", base.name);
-    println!("  largest plastic size below the first wear particle: {}", fmt(b.lower));
-    println!("  smallest size giving a wear particle:               {}", fmt(b.upper));
-    println!("  estimate (geometric mean):                          {}", fmt(b.estimate));
+    let wear_fraction = base
+        .junction
+        .as_ref()
+        .map(|j| j.wear_fraction)
+        .unwrap_or(0.5);
+    draw_chart(
+        &dir.file("junction.png"),
+        &outcome_chart(&results, &b, target, wear_fraction, &base.name),
+        (1000, 700),
+    )?;
+    draw_chart(
+        &dir.file("junction_stress.png"),
+        &stress_chart(&results, &base.name),
+        (1000, 700),
+    )?;
+    let fmt = |v: Option<f64>| {
+        v.map(|x| format!("{x:.4} L ({:.2} d*)", x / target))
+            .unwrap_or_else(|| "none".into())
+    };
+    println!(
+        "junction sweep `{}` ({source}), target d* = 32γE/σ_m² = {target:.4} L",
+        base.name
+    );
+    println!(
+        "  largest plastic size below the first wear particle: {}",
+        fmt(b.lower)
+    );
+    println!(
+        "  smallest size giving a wear particle:               {}",
+        fmt(b.upper)
+    );
+    println!(
+        "  estimate (geometric mean):                          {}",
+        fmt(b.estimate)
+    );
     println!(
         "  target inside the bracket: {}; outcomes monotonic in d: {}",
         contains(&b, target),
@@ -156,7 +203,8 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
 }
 
 fn bracket_of(results: &[(JunctionResult, usize, f64)]) -> DStarBracket {
-    let pairs: Vec<(f64, JunctionOutcome)> = results.iter().map(|r| (r.0.size, r.0.outcome)).collect();
+    let pairs: Vec<(f64, JunctionOutcome)> =
+        results.iter().map(|r| (r.0.size, r.0.outcome)).collect();
     bracket(&pairs)
 }
 
@@ -192,8 +240,18 @@ fn outcome_chart(
         style: Style::Dashed,
     };
     let mut series = vec![
-        Series { label: "plastic flow".into(), colour: BLUE, points: pick(JunctionOutcome::PlasticFlow), style: Style::Markers },
-        Series { label: "wear particle".into(), colour: RED, points: pick(JunctionOutcome::WearParticle), style: Style::Markers },
+        Series {
+            label: "plastic flow".into(),
+            colour: BLUE,
+            points: pick(JunctionOutcome::PlasticFlow),
+            style: Style::Markers,
+        },
+        Series {
+            label: "wear particle".into(),
+            colour: RED,
+            points: pick(JunctionOutcome::WearParticle),
+            style: Style::Markers,
+        },
         Series {
             label: format!("wear threshold {wear_fraction} d"),
             colour: GREY,
@@ -206,7 +264,11 @@ fn outcome_chart(
         series.push(vertical("bracket", ORANGE, l));
     }
     if let Some(u) = b.upper {
-        series.push(vertical(if b.lower.is_some() { "" } else { "bracket" }, ORANGE, u));
+        series.push(vertical(
+            if b.lower.is_some() { "" } else { "bracket" },
+            ORANGE,
+            u,
+        ));
     }
     let fmt = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "?".into());
     Chart {
@@ -228,7 +290,16 @@ fn outcome_chart(
 }
 
 fn stress_chart(results: &[(JunctionResult, usize, f64)], name: &str) -> Chart {
-    let palette = [BLUE, ORANGE, GREEN, RED, (148, 103, 189), (140, 86, 75), (227, 119, 194), GREY];
+    let palette = [
+        BLUE,
+        ORANGE,
+        GREEN,
+        RED,
+        (148, 103, 189),
+        (140, 86, 75),
+        (227, 119, 194),
+        GREY,
+    ];
     let series = results
         .iter()
         .enumerate()

@@ -45,17 +45,37 @@ impl Comparison {
     /// Rows of a tension test.
     pub fn tension(t: &TensionProperties, m: &Material, a: &AffineModuli) -> Vec<Comparison> {
         vec![
-            Self::row("Young's modulus E", Some(t.youngs_modulus), Some(m.youngs_modulus), "E"),
+            Self::row(
+                "Young's modulus E",
+                Some(t.youngs_modulus),
+                Some(m.youngs_modulus),
+                "E",
+            ),
             Self::row("affine (Voigt) E_aff", Some(a.youngs_modulus), None, "E"),
-            Self::row("Poisson's ratio ν", Some(t.poisson_ratio), Some(TARGET_POISSON_RATIO), ""),
-            Self::row("apparent dσ_xx/dε_xx", Some(t.apparent_modulus), Some(m.youngs_modulus), "E"),
+            Self::row(
+                "Poisson's ratio ν",
+                Some(t.poisson_ratio),
+                Some(TARGET_POISSON_RATIO),
+                "",
+            ),
+            Self::row(
+                "apparent dσ_xx/dε_xx",
+                Some(t.apparent_modulus),
+                Some(m.youngs_modulus),
+                "E",
+            ),
             Self::row(
                 "apparent −dε_lat/dε_xx",
                 Some(t.apparent_poisson_ratio),
                 Some(TARGET_POISSON_RATIO),
                 "",
             ),
-            Self::row("peak tensile stress", Some(t.peak_stress), Some(m.strength), "E"),
+            Self::row(
+                "peak tensile stress",
+                Some(t.peak_stress),
+                Some(m.strength),
+                "E",
+            ),
             Self::row("strain at peak", Some(t.strain_at_peak), None, ""),
             Self::row(
                 "work of fracture / area",
@@ -63,7 +83,12 @@ impl Comparison {
                 Some(2.0 * m.surface_energy),
                 "E·L",
             ),
-            Self::row("largest lateral |σ| to peak", Some(t.lateral_stress), Some(0.0), "E"),
+            Self::row(
+                "largest lateral |σ| to peak",
+                Some(t.lateral_stress),
+                Some(0.0),
+                "E",
+            ),
             Self::row("coordination", Some(a.coordination), None, ""),
         ]
     }
@@ -72,9 +97,19 @@ impl Comparison {
     pub fn shear(s: &ShearProperties, m: &Material, a: &AffineModuli) -> Vec<Comparison> {
         let g_target = m.youngs_modulus / (2.0 * (1.0 + TARGET_POISSON_RATIO));
         vec![
-            Self::row("shear modulus G", Some(s.shear_modulus), Some(g_target), "E"),
+            Self::row(
+                "shear modulus G",
+                Some(s.shear_modulus),
+                Some(g_target),
+                "E",
+            ),
             // Isotropic affine estimate: μ = Σ k ℓ²/(15 V) = 0.4 E_aff.
-            Self::row("affine (Voigt) G_aff", Some(0.4 * a.youngs_modulus), None, "E"),
+            Self::row(
+                "affine (Voigt) G_aff",
+                Some(0.4 * a.youngs_modulus),
+                None,
+                "E",
+            ),
             Self::row(
                 "shear strength τ_m (peak)",
                 Some(s.peak_shear_stress),
@@ -94,7 +129,12 @@ impl Comparison {
                 "E",
             ),
             Self::row("shear strain at peak", Some(s.strain_at_peak), None, ""),
-            Self::row("mean stress at peak", Some(s.mean_stress_at_peak), None, "E"),
+            Self::row(
+                "mean stress at peak",
+                Some(s.mean_stress_at_peak),
+                None,
+                "E",
+            ),
             Self::row("coordination", Some(a.coordination), None, ""),
         ]
     }
@@ -132,7 +172,9 @@ pub fn print_comparison(title: &str, rows: &[Comparison]) {
             r.quantity,
             num(r.measured),
             num(r.target),
-            r.ratio().map(|x| format!("{x:.3}")).unwrap_or_else(|| "—".into()),
+            r.ratio()
+                .map(|x| format!("{x:.3}"))
+                .unwrap_or_else(|| "—".into()),
             r.unit
         );
     }
@@ -208,7 +250,8 @@ pub fn tension_charts(
     name: &str,
 ) -> Vec<(String, Chart)> {
     let e_max = samples.last().map(|s| s.strain[0]).unwrap_or(0.0);
-    let curve = |f: &dyn Fn(&StrainSample) -> f64| samples.iter().map(|s| (s.strain[0], f(s))).collect();
+    let curve =
+        |f: &dyn Fn(&StrainSample) -> f64| samples.iter().map(|s| (s.strain[0], f(s))).collect();
     let reach = (1.5 * t.strain_at_peak).min(e_max);
     let stress = Chart {
         title: format!("{name}: uniaxial tension"),
@@ -216,7 +259,12 @@ pub fn tension_charts(
         y_label: "stress [E]".into(),
         series: vec![
             series("σ_xx", BLUE, curve(&|s| s.stress[0][0]), Style::Line),
-            series("σ_yy, σ_zz (held at 0)", GREY, curve(&|s| s.stress[1][1]), Style::Line),
+            series(
+                "σ_yy, σ_zz (held at 0)",
+                GREY,
+                curve(&|s| s.stress[1][1]),
+                Style::Line,
+            ),
             series("", GREY, curve(&|s| s.stress[2][2]), Style::Line),
             series(
                 &format!("initial slope {:.3} E", t.apparent_modulus),
@@ -238,12 +286,18 @@ pub fn tension_charts(
             ),
         ],
         notes: vec![
-            format!("E = {:.3} E (target {:.3})", t.youngs_modulus, m.youngs_modulus),
+            format!(
+                "E = {:.3} E (target {:.3})",
+                t.youngs_modulus, m.youngs_modulus
+            ),
             format!("ν = {:.3} (target {TARGET_POISSON_RATIO})", t.poisson_ratio),
             format!("moduli fitted over ε_xx ≤ {:.4}", t.fit_strain),
             format!("peak = {:.4} E (σ_m = {:.4} E)", t.peak_stress, m.strength),
             match t.work_of_fracture {
-                Some(w) => format!("work/area = {w:.3e} (2γ = {:.3e}) E·L", 2.0 * m.surface_energy),
+                Some(w) => format!(
+                    "work/area = {w:.3e} (2γ = {:.3e}) E·L",
+                    2.0 * m.surface_energy
+                ),
                 None => "no localisation: no work of fracture".into(),
             },
         ],
@@ -260,7 +314,10 @@ pub fn tension_charts(
             series(
                 &format!("apparent ratio {:.3} (fit range)", t.apparent_poisson_ratio),
                 RED,
-                vec![(0.0, 0.0), (t.fit_strain, t.apparent_poisson_ratio * t.fit_strain)],
+                vec![
+                    (0.0, 0.0),
+                    (t.fit_strain, t.apparent_poisson_ratio * t.fit_strain),
+                ],
                 Style::Dashed,
             ),
             series(
@@ -301,7 +358,12 @@ pub fn shear_charts(
     let g_max = tau.last().map(|p| p.0).unwrap_or(0.0);
     let mean: Vec<(f64, f64)> = samples
         .iter()
-        .map(|x| (shear_of(x).0, (x.stress[0][0] + x.stress[1][1] + x.stress[2][2]) / 3.0))
+        .map(|x| {
+            (
+                shear_of(x).0,
+                (x.stress[0][0] + x.stress[1][1] + x.stress[2][2]) / 3.0,
+            )
+        })
         .collect();
     let target_tau = TARGET_SHEAR_RATIO * m.strength;
     let g_target = m.youngs_modulus / (2.0 * (1.0 + TARGET_POISSON_RATIO));

@@ -93,7 +93,8 @@ pub struct StrainConfig {
     /// Steps between box updates and stress samples [-]. Default 10.
     pub control_steps: u64,
     /// End of the initial range of ε_xx fitted for the moduli [-]; default (none):
-    /// 0.003, before the packing's first rearrangement avalanche.
+    /// 0.003 in tension, 0.001 in shear, before the packing's first rearrangement
+    /// avalanche.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fit_strain: Option<f64>,
 }

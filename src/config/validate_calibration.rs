@@ -17,7 +17,15 @@ impl SceneConfig {
         let d0 = self.particles.diameter;
         c.range("junction.length", j.length, 0.0, INF, false, false, "L")?;
         c.range("junction.height", j.height, 0.0, INF, false, false, "L")?;
-        c.range("junction.thickness", j.thickness, 0.0, INF, false, false, "L")?;
+        c.range(
+            "junction.thickness",
+            j.thickness,
+            0.0,
+            INF,
+            false,
+            false,
+            "L",
+        )?;
         periodic_ok("junction.length", j.length)?;
         periodic_ok("junction.thickness", j.thickness)?;
         // The packing is generated periodic in y too.
@@ -42,7 +50,15 @@ impl SceneConfig {
             true,
             "L (up to L_x/2 and to H − 2 (rigid_layer + 2) d0)",
         )?;
-        c.range("junction.velocity", j.velocity, 0.0, 1.0, false, true, "√(E/ρ)")?;
+        c.range(
+            "junction.velocity",
+            j.velocity,
+            0.0,
+            1.0,
+            false,
+            true,
+            "√(E/ρ)",
+        )?;
         c.range("junction.travel", j.travel, 0.0, INF, false, false, "× d")?;
         c.range(
             "junction.check_every",
@@ -69,10 +85,26 @@ impl SceneConfig {
         c.range("strain.rate", s.rate, 0.0, 1.0, false, true, "√(E/ρ)/L")?;
         c.range("strain.max_strain", s.max_strain, 0.0, 1.0, false, true, "")?;
         if let Some(t) = s.relaxation_time {
-            c.range("strain.relaxation_time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
+            c.range(
+                "strain.relaxation_time",
+                t,
+                0.0,
+                INF,
+                false,
+                false,
+                "L/√(E/ρ)",
+            )?;
         }
         if let Some(f) = s.fit_strain {
-            c.range("strain.fit_strain", f, 0.0, s.max_strain, false, true, "(up to strain.max_strain)")?;
+            c.range(
+                "strain.fit_strain",
+                f,
+                0.0,
+                s.max_strain,
+                false,
+                true,
+                "(up to strain.max_strain)",
+            )?;
         }
         c.at_least("strain.control_steps", s.control_steps, 1)
     }

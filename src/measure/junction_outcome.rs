@@ -2,10 +2,10 @@
 //! connected components of the interaction graph; and the bracket a sweep over the
 //! junction size d puts on d*.
 
-use crate::analysis::{find_clusters, BodyTag};
+use crate::analysis::find_clusters;
 use crate::config::JunctionConfig;
 use crate::frame::{Frame, FrameContent};
-use crate::scene::{SceneKind, BOTTOM, TOP};
+use crate::scene::{SceneKind, TOP};
 use crate::sim::{BlowUp, Simulation};
 use serde::Serialize;
 
@@ -87,22 +87,19 @@ pub fn check_frame(
 ) -> Option<(bool, u32, f64)> {
     let p = frame.particles.as_ref()?;
     let pairs = frame.pairs.as_ref()?;
-    let tags: Vec<BodyTag> = p
-        .body
-        .iter()
-        .map(|&b| match b as usize {
-            BOTTOM => BodyTag::Bottom,
-            TOP => BodyTag::Top,
-            _ => BodyTag::Free,
-        })
-        .collect();
+    let tags = super::raw::body_tags(&p.body);
     let report = find_clusters(p.radius.len(), pairs, &tags, &p.radius);
     let largest = report
         .wear_particles_min(min_particles)
         .first()
         .map(|&c| report.clusters[c]);
     let (count, side) = largest
-        .map(|c| (c.particles, (c.volume / (solid_fraction * thickness)).sqrt()))
+        .map(|c| {
+            (
+                c.particles,
+                (c.volume / (solid_fraction * thickness)).sqrt(),
+            )
+        })
         .unwrap_or((0, 0.0));
     Some((report.bodies_connected, count, side))
 }

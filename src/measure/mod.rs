@@ -26,9 +26,10 @@ pub use junction_outcome::{
     bracket, check_frame, run_junction, DStarBracket, JunctionCheck, JunctionOutcome,
     JunctionResult, CONFIRMING_CHECKS,
 };
+pub use raw::RawMeasurement;
 pub use stress_strain::{
     fit_line, isotropic_fit, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
-    ShearProperties, TensionProperties, DEFAULT_FIT_STRAIN, LOCALISED_FRACTION,
+    ShearProperties, TensionProperties, DEFAULT_FIT_STRAIN, DEFAULT_SHEAR_FIT_STRAIN,
+    LOCALISED_FRACTION,
 };
-pub use raw::RawMeasurement;
 pub use summary::{Summary, SummaryPoint, SUMMARY_RULE};

@@ -71,15 +71,7 @@ impl RawMeasurement {
             .into_iter()
             .map(|f| f / s.initial_density)
             .collect();
-        let tags: Vec<BodyTag> = p
-            .body
-            .iter()
-            .map(|&b| match b as usize {
-                BOTTOM => BodyTag::Bottom,
-                TOP => BodyTag::Top,
-                _ => BodyTag::Free,
-            })
-            .collect();
+        let tags = body_tags(&p.body);
         let clusters = find_clusters(p.radius.len(), pairs, &tags, &p.radius);
         let wear = clusters.wear_particles_min(min_wear_particles);
         let largest = wear.first().map(|&k| clusters.clusters[k]);
@@ -113,4 +105,16 @@ impl RawMeasurement {
             rigid_fraction: (s.rigid_layer + s.diameter) / h,
         })
     }
+}
+
+/// The cluster analysis' tag of each particle of a two-body scene (body index
+/// [`BOTTOM`], [`TOP`], or free).
+pub fn body_tags(body: &[u8]) -> Vec<BodyTag> {
+    body.iter()
+        .map(|&b| match b as usize {
+            BOTTOM => BodyTag::Bottom,
+            TOP => BodyTag::Top,
+            _ => BodyTag::Free,
+        })
+        .collect()
 }

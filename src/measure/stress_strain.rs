@@ -12,6 +12,11 @@ use serde::Serialize;
 /// depend on the window (E and ν change by < 1% between 0.002 and 0.004).
 pub const DEFAULT_FIT_STRAIN: f64 = 0.003;
 
+/// Default end of the fitted initial range of ε_xx in pure shear [-]: shear starts
+/// rearranging earlier, from ε_xx ≈ 0.001 to 0.002 (γ ≈ 0.002–0.004), and the slope
+/// fitted up to 0.001 agrees with E/(2(1 + ν)) of the tension test.
+pub const DEFAULT_SHEAR_FIT_STRAIN: f64 = 0.001;
+
 /// A test has localised (fractured) when its last stress is below this fraction of the
 /// peak [-].
 pub const LOCALISED_FRACTION: f64 = 0.1;
@@ -197,11 +202,12 @@ pub fn tension_properties(
     let e = fit_line(&ex[..end], &sx[..end]).ok_or(few.clone())?;
     let nu = |axis: usize| {
         let lat: Vec<f64> = samples[..end].iter().map(|s| s.strain[axis]).collect();
-        fit_line(&ex[..end], &lat).map(|f| -f.slope).unwrap_or(f64::NAN)
+        fit_line(&ex[..end], &lat)
+            .map(|f| -f.slope)
+            .unwrap_or(f64::NAN)
     };
     let (nu_y, nu_z) = (nu(1), nu(2));
-    let (youngs_modulus, poisson_ratio) =
-        isotropic_fit(&samples[..end]).ok_or(few)?;
+    let (youngs_modulus, poisson_ratio) = isotropic_fit(&samples[..end]).ok_or(few)?;
     let lateral_stress = samples[..=peak]
         .iter()
         .map(|s| s.stress[1][1].abs().max(s.stress[2][2].abs()))
@@ -213,7 +219,8 @@ pub fn tension_properties(
         let work: f64 = samples
             .windows(2)
             .map(|w| {
-                let mean_force = 0.5 * (w[0].stress[0][0] * area(&w[0]) + w[1].stress[0][0] * area(&w[1]));
+                let mean_force =
+                    0.5 * (w[0].stress[0][0] * area(&w[0]) + w[1].stress[0][0] * area(&w[1]));
                 mean_force * (w[1].lengths[0] - w[0].lengths[0])
             })
             .sum();
@@ -334,7 +341,10 @@ mod tests {
             })
             .collect();
         let (fe, fnu) = isotropic_fit(&samples).unwrap();
-        assert!((fe - e).abs() < 1e-9 && (fnu - nu).abs() < 1e-9, "{fe} {fnu}");
+        assert!(
+            (fe - e).abs() < 1e-9 && (fnu - nu).abs() < 1e-9,
+            "{fe} {fnu}"
+        );
         // The apparent ratio −ε_lat/ε_xx is biased by the lateral stress.
         let apparent = -samples[49].strain[1] / samples[49].strain[0];
         assert!((apparent - nu).abs() > 0.1, "{apparent}");

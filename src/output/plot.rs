@@ -59,7 +59,9 @@ fn data_range(series: &[Series], pick: impl Fn(&(f64, f64)) -> f64) -> (f64, f64
         .iter()
         .flat_map(|s| s.points.iter().map(&pick))
         .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
@@ -75,8 +77,12 @@ pub fn draw_chart(path: &Path, chart: &Chart, size: (u32, u32)) -> anyhow::Resul
     let root = BitMapBackend::new(path, size).into_drawing_area();
     let err = |e: &dyn std::fmt::Display| anyhow::anyhow!("drawing {}: {e}", path.display());
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (x0, x1) = chart.x_range.unwrap_or_else(|| data_range(&chart.series, |p| p.0));
-    let (y0, y1) = chart.y_range.unwrap_or_else(|| data_range(&chart.series, |p| p.1));
+    let (x0, x1) = chart
+        .x_range
+        .unwrap_or_else(|| data_range(&chart.series, |p| p.0));
+    let (y0, y1) = chart
+        .y_range
+        .unwrap_or_else(|| data_range(&chart.series, |p| p.1));
     let mut plot = ChartBuilder::on(&root)
         .caption(&chart.title, (FONT_NAME, 22))
         .margin(16)
@@ -95,7 +101,11 @@ pub fn draw_chart(path: &Path, chart: &Chart, size: (u32, u32)) -> anyhow::Resul
     for s in &chart.series {
         let colour = RGBColor(s.colour.0, s.colour.1, s.colour.2);
         let style = ShapeStyle::from(colour).stroke_width(2);
-        let points = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite());
+        let points = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0.is_finite() && p.1.is_finite());
         let drawn = match s.style {
             Style::Line => plot.draw_series(LineSeries::new(points, style)),
             Style::Dashed => plot.draw_series(DashedLineSeries::new(points, 8, 6, style)),
@@ -121,7 +131,13 @@ pub fn draw_chart(path: &Path, chart: &Chart, size: (u32, u32)) -> anyhow::Resul
         let area = plot.plotting_area();
         let (px, py) = area.get_pixel_range();
         let line = 20;
-        let width = 11 * chart.notes.iter().map(|n| n.chars().count()).max().unwrap_or(0) as i32;
+        let width = 11
+            * chart
+                .notes
+                .iter()
+                .map(|n| n.chars().count())
+                .max()
+                .unwrap_or(0) as i32;
         let height = line * chart.notes.len() as i32 + 10;
         let (left, top) = (px.start + 12, py.start + 12);
         root.draw(&Rectangle::new(

@@ -1,9 +1,9 @@
 //! Builds a runnable scene from its configuration: only the parts it declares.
 
 use super::{
-    assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing,
-    time_step, JunctionSetup, Packing, PackingProgress, PackingReport, PackingSpec,
-    SizeDistribution, SlidingSetup, StrainLoad,
+    assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing, time_step,
+    JunctionSetup, Packing, PackingProgress, PackingReport, PackingSpec, SizeDistribution,
+    SlidingSetup, StrainLoad,
 };
 use crate::config::{Interface, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};

@@ -69,7 +69,11 @@ mod tests {
         let mut positions = Vec::new();
         for i in 0..20 {
             for j in 0..20 {
-                positions.push(DVec3::new(0.005 + 0.01 * i as f64, 0.005 + 0.01 * j as f64, 0.005));
+                positions.push(DVec3::new(
+                    0.005 + 0.01 * i as f64,
+                    0.005 + 0.01 * j as f64,
+                    0.005,
+                ));
             }
         }
         let n = positions.len();

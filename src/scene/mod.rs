@@ -12,11 +12,11 @@ mod strain;
 
 pub use builder::*;
 pub use derived::Derived;
+pub use junction::{assemble_junction, JunctionSetup};
 pub use packing::*;
 pub use sizes::SizeDistribution;
-pub use junction::{assemble_junction, JunctionSetup};
 pub use sliding::{
-    assemble_sliding, assemble_sliding_independent, fixed_and_driven_bodies, SlidingSetup,
-    BOTTOM, TOP,
+    assemble_sliding, assemble_sliding_independent, fixed_and_driven_bodies, SlidingSetup, BOTTOM,
+    TOP,
 };
 pub use strain::{AxisControl, StrainLoad, StrainSample};

@@ -125,8 +125,8 @@ impl StrainLoad {
             AxisControl::Rate(r) if r > 0.0 => r,
             _ => return 0,
         };
-        let intervals = ((1.0 + self.max_strain).ln() / (rate * dt * self.control_steps as f64))
-            .ceil() as u64;
+        let intervals =
+            ((1.0 + self.max_strain).ln() / (rate * dt * self.control_steps as f64)).ceil() as u64;
         intervals * self.control_steps
     }
 }
