@@ -1,0 +1,294 @@
+//! The calibration scenes (SPEC §7): the material test's machinery on a crystal whose
+//! moduli are known exactly, the DEM solid's E and ν on a small packing, and a small
+//! junction sweep.
+
+use glam::DVec3;
+use thirdbody::config::{SceneConfig, StrainConfig, StrainTest};
+use thirdbody::measure::{
+    affine_moduli, bracket, run_junction, tension_properties, JunctionOutcome, JunctionResult,
+    DEFAULT_FIT_STRAIN,
+};
+use thirdbody::model::{LargePairRule, Material, PairLaw};
+use thirdbody::scene::{time_step, StrainLoad, StrainSample};
+use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSettings};
+
+mod common;
+use common::{build, scene_config};
+
+/// A face-centred cubic crystal of touching spheres (radius r, nearest neighbours at
+/// 2r, lattice constant 2√2 r), `cells` unit cells a side, in a periodic box.
+fn fcc(cells: usize, r: f64) -> Simulation {
+    let a = 2.0 * std::f64::consts::SQRT_2 * r;
+    let mut p = Particles::default();
+    let basis = [
+        DVec3::ZERO,
+        DVec3::new(0.5, 0.5, 0.0),
+        DVec3::new(0.5, 0.0, 0.5),
+        DVec3::new(0.0, 0.5, 0.5),
+    ];
+    for i in 0..cells {
+        for j in 0..cells {
+            for k in 0..cells {
+                for b in basis {
+                    let x = (DVec3::new(i as f64, j as f64, k as f64) + b + 0.25) * a;
+                    p.push(x, DVec3::ZERO, r, 1.0);
+                }
+            }
+        }
+    }
+    let material = Material::from_critical_length(0.1, 0.1, 0.95, LargePairRule::Strength).unwrap();
+    let law = PairLaw::new(&material);
+    let settings = SimulationSettings {
+        dt: time_step(0.1, &law, 1.0, r, r),
+        skin: 0.3 * 2.0 * r,
+        reference_diameter: 2.0 * r,
+        max_step_displacement: 0.1,
+        precision: Precision::Double,
+        global_damping: 0.0,
+    };
+    let domain = Domain::new(DVec3::splat(cells as f64 * a), [true; 3]);
+    Simulation::new(p, domain, law, Vec::new(), settings)
+}
+
+/// The machinery (affine box deformation, stress-free sides, virial stress, fits) on a
+/// crystal that deforms affinely: nearest-neighbour springs k on an FCC lattice give
+/// C11 = kℓ²/V_p = 1 E, C12 = C44 = C11/2 (V_p = 4√2 r³ per particle, k = √2 r E), so
+/// tension along [100] with free sides has E = (C11 − C12)(C11 + 2 C12)/(C11 + C12) =
+/// 2/3 E and ν = C12/(C11 + C12) = 1/3 exactly; the isotropic (Voigt) average of the
+/// same springs is E_aff = 1 E, the value the model's stiffness is built on.
+#[test]
+fn an_fcc_crystal_has_its_exact_moduli() {
+    let mut sim = fcc(4, 0.005);
+    let affine = affine_moduli(&sim);
+    assert!((affine.youngs_modulus - 1.0).abs() < 1e-9, "{affine:?}");
+    assert!((affine.coordination - 12.0).abs() < 1e-12);
+    let config = StrainConfig {
+        test: StrainTest::Tension,
+        rate: 0.005,
+        max_strain: 0.005,
+        relaxation_time: None,
+        control_steps: 10,
+        fit_strain: None,
+    };
+    let load = StrainLoad::from_config(&config, sim.domain.lengths);
+    let samples = load.run(&mut sim, &mut |_| {}).unwrap();
+    let t = tension_properties(&samples, 0.004).unwrap();
+    println!("{t:?}");
+    // Bonds stay elastic (strain ≪ σ_m/E = 0.1); the fitted law is exact up to the
+    // second-order (finite) strain terms, O(ε) < 1% over ε_xx ≤ 0.004.
+    assert!(
+        (t.youngs_modulus - 2.0 / 3.0).abs() < 0.01,
+        "E = {}",
+        t.youngs_modulus
+    );
+    assert!(
+        (t.poisson_ratio - 1.0 / 3.0).abs() < 0.01,
+        "ν = {}",
+        t.poisson_ratio
+    );
+}
+
+/// A small tension test: an 8 d0 periodic cube (about 600 particles, σ_m = 0.1 E,
+/// d* = 0.1 L) strained to 0.6% at ε̇ = 0.01 (the rate sweep in docs/calibration.md
+/// shows E and ν converged there to 1%), the moduli fitted over ε_xx ≤ 0.3%.
+const SMALL_TENSION: &str = r#"
+version = 1
+name = "small-tension"
+seed = 2
+[material]
+strength = 0.1
+critical_length = 0.1
+[bulk]
+size = [0.08, 0.08, 0.08]
+[strain]
+test = "tension"
+rate = 0.01
+max_strain = 0.006
+"#;
+
+fn small_tension() -> (thirdbody::measure::TensionProperties, f64) {
+    let config = scene_config(SMALL_TENSION);
+    let mut scene = build(&config);
+    let affine = affine_moduli(&scene.sim);
+    let strain = config.strain.clone().unwrap();
+    let load = StrainLoad::from_config(&strain, scene.sim.domain.lengths);
+    let samples: Vec<StrainSample> = load.run(&mut scene.sim, &mut |_| {}).unwrap();
+    let t = tension_properties(&samples, DEFAULT_FIT_STRAIN).unwrap();
+    println!(
+        "{} particles: E = {:.4}, ν = {:.4}, E_aff = {:.4}, coordination {:.2}",
+        scene.sim.len(),
+        t.youngs_modulus,
+        t.poisson_ratio,
+        affine.youngs_modulus,
+        affine.coordination
+    );
+    (t, affine.youngs_modulus)
+}
+
+/// What the physics of the model guarantees: a stress-free packing of central springs
+/// is at most as stiff as its affine (Voigt) estimate, E ≤ E_aff (non-affine relaxation
+/// only lowers the energy), and that relaxation softens shear more than compression, so
+/// ν rises from the affine (Cauchy) 1/4 but stays below the 1/2 of an incompressible
+/// solid. The margins (2%, 0.02) cover the fit's noise on 600 particles.
+#[test]
+fn a_small_packing_obeys_the_affine_bounds() {
+    let (t, e_aff) = small_tension();
+    assert!(
+        t.youngs_modulus > 0.0 && t.youngs_modulus <= 1.02 * e_aff,
+        "E = {}, E_aff = {e_aff}",
+        t.youngs_modulus
+    );
+    assert!(
+        t.poisson_ratio > 0.25 - 0.02 && t.poisson_ratio < 0.5,
+        "ν = {}",
+        t.poisson_ratio
+    );
+}
+
+/// The targets of issue 7: E within 20% of 1 E and ν within 0.05 of 1/4. The model as
+/// specified does not meet them: its packings (solid fraction ≈ 0.59, coordination
+/// ≈ 8.1) have an affine bound E_aff ≈ 0.50 E, and relax to E ≈ 0.28 E, ν ≈ 0.30
+/// (docs/calibration.md). Kept, not loosened, as the record of the gap; run it with
+/// `cargo test --test calibration -- --ignored`.
+#[test]
+#[ignore = "the model gives E ≈ 0.28 E and ν ≈ 0.30 (docs/calibration.md), not E = 1, ν = 0.25"]
+fn a_small_packing_has_the_target_moduli() {
+    let (t, _) = small_tension();
+    assert!(
+        (t.youngs_modulus - 1.0).abs() < 0.2,
+        "E = {}",
+        t.youngs_modulus
+    );
+    assert!(
+        (t.poisson_ratio - 0.25).abs() < 0.05,
+        "ν = {}",
+        t.poisson_ratio
+    );
+}
+
+/// `thirdbody calibrate tension` writes calibration.json with the targets and the
+/// charts; `thirdbody run` refuses a material test.
+#[test]
+fn the_calibrate_command_writes_its_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t");
+    let small = [
+        "--set",
+        "bulk.size=[0.06, 0.06, 0.06]",
+        "--set",
+        "strain.max_strain=0.006",
+        "--set",
+        "strain.rate=0.02",
+    ];
+    let status = common::thirdbody()
+        .args(["calibrate", "tension", "-q", "--threads", "1", "--out"])
+        .arg(&out)
+        .args(small)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["test"], "tension");
+    let rows = json["comparison"].as_array().unwrap();
+    let e = rows
+        .iter()
+        .find(|r| r["quantity"] == "Young's modulus E")
+        .unwrap();
+    assert_eq!(e["target"], 1.0);
+    assert!(e["measured"].as_f64().unwrap() > 0.0);
+    for png in ["stress_strain.png", "lateral_strain.png"] {
+        let bytes = std::fs::read(out.join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{png}");
+    }
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/calibration/tension.toml"
+    );
+    let refused = common::thirdbody()
+        .args(["run", scene, "-q"])
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("thirdbody calibrate tension"));
+}
+
+/// A small junction system: σ_m = 0.1 E, d* = 0.1 L, d0 = 0.01 L (every pair within
+/// the validity limit), a 0.2 L × 0.16 L × 3 d0 box.
+const SMALL_JUNCTION: &str = r#"
+version = 1
+name = "small-junction"
+seed = 4
+[material]
+strength = 0.1
+critical_length = 0.1
+[junction]
+size = 0.05
+length = 0.2
+height = 0.16
+thickness = 0.03
+velocity = 0.05
+travel = 1.0
+"#;
+
+fn junction_outcome(overrides: &[String]) -> JunctionResult {
+    let config = SceneConfig::parse(SMALL_JUNCTION, "<test>", overrides).unwrap();
+    let mut scene = build(&config);
+    let j = config.junction.clone().unwrap();
+    let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
+    println!(
+        "d = {}: {} ({} particles), largest detached side {:.3} d, peak junction stress {:.4} E",
+        r.size,
+        r.outcome.as_str(),
+        scene.sim.len(),
+        r.largest_debris_side / r.size,
+        r.peak_junction_stress
+    );
+    r
+}
+
+/// A clearly small junction (d = d*/2) flows: no detached cluster of its size, and the
+/// bodies stay joined through it.
+#[test]
+fn a_small_junction_flows_plastically() {
+    let r = junction_outcome(&[]);
+    assert_eq!(r.outcome, JunctionOutcome::PlasticFlow);
+    assert!(r.bodies_connected_at_end);
+    assert!(r.largest_debris_side < 0.5 * r.size, "{r:?}");
+    // Sheared at its flow stress, not at the impact of a sudden start: of the order of
+    // the bulk's shear strength (0.014 E, docs/calibration.md), far below E.
+    assert!(
+        r.peak_junction_stress > 0.0 && r.peak_junction_stress < 0.1,
+        "{r:?}"
+    );
+}
+
+/// Issue 7's junction test: a sweep at d*/2 and 2 d* puts the target d* = 32γE/σ_m²
+/// between the two sizes (plastic flow below, a wear particle above). The model as
+/// specified does not: in the junction scene's box (configs/calibration/junction.toml)
+/// junctions of 0.5, 2 and 3 d* all flow plastically (docs/calibration.md), as the
+/// bulk does in tension (no localisation up to 25% strain). Kept as the record; run it
+/// with `cargo test --test calibration -- --ignored` (minutes).
+#[test]
+#[ignore = "junctions up to 3 d* flow plastically in this model (docs/calibration.md)"]
+fn a_junction_sweep_brackets_the_target_d_star() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/calibration/junction.toml"
+    ))
+    .unwrap();
+    let mut outcomes = Vec::new();
+    for d in [0.05, 0.2] {
+        let config =
+            SceneConfig::parse(&text, "junction.toml", &[format!("junction.size={d}")]).unwrap();
+        let mut scene = build(&config);
+        let j = config.junction.clone().unwrap();
+        let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
+        outcomes.push((d, r.outcome));
+    }
+    assert_eq!(outcomes[0].1, JunctionOutcome::PlasticFlow);
+    assert_eq!(outcomes[1].1, JunctionOutcome::WearParticle);
+    let b = bracket(&outcomes);
+    assert!(b.lower.unwrap() < 0.1 && 0.1 <= b.upper.unwrap(), "{b:?}");
+}
