@@ -137,6 +137,52 @@ impl Frame {
     }
 }
 
+/// A particle snapshot for dump files, taken without touching the simulation (the
+/// interval averages of the frames are left alone, so dumping changes no result).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParticleDump {
+    /// Step number.
+    pub step: u64,
+    /// Simulated time [L/√(E/ρ)].
+    pub time: f64,
+    /// Cell lengths [L] (y: current height H for sliding scenes).
+    pub lengths: DVec3,
+    /// Lower corner of the cell [L] (y: bottom of the system for sliding scenes).
+    pub origin: DVec3,
+    /// Periodicity per axis.
+    pub periodic: [bool; 3],
+    /// Per-particle data, in id order.
+    pub particles: FrameParticles,
+    /// Interacting pairs by id (gap ≤ δ_cut), each once.
+    pub pairs: Vec<(u32, u32)>,
+}
+
+impl ParticleDump {
+    /// Takes a snapshot of `sim`.
+    pub fn capture(sim: &Simulation, kind: &SceneKind) -> ParticleDump {
+        let mut lengths = sim.domain.lengths;
+        let mut origin = DVec3::ZERO;
+        if let SceneKind::Sliding {
+            initial_height,
+            bottom,
+            ..
+        } = *kind
+        {
+            lengths.y = initial_height + sim.bodies[TOP].displacement.y;
+            origin.y = bottom;
+        }
+        ParticleDump {
+            step: sim.step,
+            time: sim.time,
+            lengths,
+            origin,
+            periodic: sim.domain.periodic,
+            particles: snapshot_particles(sim),
+            pairs: interacting_pairs(sim),
+        }
+    }
+}
+
 fn snapshot_particles(sim: &Simulation) -> FrameParticles {
     let p = &sim.particles;
     let n = p.len();

@@ -1,12 +1,13 @@
 //! thirdbody: a coarse-grained discrete element simulator of adhesive wear and
 //! third-body layer formation, after Pham-Ba & Molinari (Tribology Letters 2023).
 //!
-//! The core (`model`, `sim`, `scene`, `analysis`, `config`) knows nothing of files,
+//! The core (`model`, `sim`, `scene`, `analysis`, `config`, `measure`, `checkpoint`) knows nothing of files,
 //! viewers or the command line; the `app` and `output` layers do.
 #![warn(missing_docs)]
 
 pub mod analysis;
 pub mod app;
+pub mod checkpoint;
 pub mod config;
 pub mod frame;
 pub mod measure;

@@ -97,6 +97,37 @@ pub fn steady_mean(values: &[f64], skip_fraction: f64) -> Option<f64> {
     (!rest.is_empty()).then(|| rest.iter().sum::<f64>() / rest.len() as f64)
 }
 
+impl MovingAverage {
+    /// Appends the exact state (the retained samples and the ring position).
+    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+        w.seq(&self.ring, |w, &x| w.f64(x));
+        w.usize(self.next);
+    }
+
+    /// Restores a state written by [`MovingAverage::encode_state`] from an average of
+    /// the same window.
+    pub fn decode_state(
+        &mut self,
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<(), crate::checkpoint::DecodeError> {
+        let ring = r.seq("moving average", 8, |r| r.f64("moving average sample"))?;
+        let next = r.usize("moving average slot")?;
+        if ring.len() > self.window || next >= self.window {
+            return Err(crate::checkpoint::DecodeError::Invalid {
+                what: "moving average",
+                detail: format!(
+                    "{} samples at slot {next} for a window of {}",
+                    ring.len(),
+                    self.window
+                ),
+            });
+        }
+        self.ring = ring;
+        self.next = next;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -225,6 +225,43 @@ impl RegimeTracker {
     }
 }
 
+impl RegimeTracker {
+    /// Appends the exact state (current label, time and frames per regime, changes).
+    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+        w.u8(self.current.map_or(u8::MAX, |r| r.index() as u8));
+        self.time.iter().for_each(|&t| w.f64(t));
+        self.frames.iter().for_each(|&f| w.u64(f));
+        w.usize(self.changes);
+    }
+
+    /// Reads a state written by [`RegimeTracker::encode_state`].
+    pub fn decode_state(
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<Self, crate::checkpoint::DecodeError> {
+        let current = match r.u8("regime")? {
+            u8::MAX => None,
+            k => Some(*Regime::ALL.get(k as usize).ok_or_else(|| {
+                crate::checkpoint::DecodeError::Invalid {
+                    what: "regime",
+                    detail: format!("index {k}"),
+                }
+            })?),
+        };
+        let mut t = RegimeTracker {
+            current,
+            ..Self::default()
+        };
+        for x in &mut t.time {
+            *x = r.f64("time in regime")?;
+        }
+        for f in &mut t.frames {
+            *f = r.u64("frames in regime")?;
+        }
+        t.changes = r.usize("regime changes")?;
+        Ok(t)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -225,6 +225,39 @@ impl WindowedProfile {
     }
 }
 
+impl WindowedProfile {
+    /// Appends the exact state (the ring of per-frame sums and counts).
+    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+        w.seq(&self.sums, |w, &x| w.f64(x));
+        w.seq(&self.counts, |w, &c| w.u32(c));
+        w.usize(self.next);
+        w.usize(self.filled);
+    }
+
+    /// Restores a state written by [`WindowedProfile::encode_state`] from a profile of
+    /// the same bins and window.
+    pub fn decode_state(
+        &mut self,
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<(), crate::checkpoint::DecodeError> {
+        use crate::checkpoint::expect_len;
+        let sums = r.seq("velocity profile sums", 8, |r| r.f64("velocity sum"))?;
+        expect_len("velocity profile sums", sums.len(), self.sums.len())?;
+        let counts = r.seq("velocity profile counts", 4, |r| r.u32("velocity count"))?;
+        expect_len("velocity profile counts", counts.len(), self.counts.len())?;
+        let next = r.usize("velocity profile slot")?;
+        let filled = r.usize("velocity profile frames")?;
+        if next >= self.window || filled > self.window {
+            return Err(crate::checkpoint::DecodeError::Invalid {
+                what: "velocity profile",
+                detail: format!("slot {next}, {filled} frames for a window of {}", self.window),
+            });
+        }
+        (self.sums, self.counts, self.next, self.filled) = (sums, counts, next, filled);
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -32,6 +32,70 @@ pub enum Command {
     /// Recompute the measurements and summary of a finished run with other thresholds
     /// or windows.
     Analyze(AnalyzeArgs),
+    /// Run the members of a sweep file (a base scene and a grid or list of overrides),
+    /// skipping finished ones and resuming interrupted ones.
+    Sweep(SweepArgs),
+    /// Tables and figures of a sweep (the paper's Fig. 4, 5a, 5b and p_T vs τ_m ρ_TBL/ρ0).
+    Report(ReportArgs),
+    /// Write the particles of a scene (as built, step 0) or of a run's checkpoint as a
+    /// LAMMPS data file (atom_style sphere) or an extended XYZ file.
+    Export(ExportArgs),
+}
+
+/// `sweep` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct SweepArgs {
+    /// The sweep file (TOML).
+    pub file: PathBuf,
+    /// Members run at once (each gets --threads / jobs threads).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Run only member K (0-based, in the order `--list` shows): one task of a
+    /// scheduler's job array.
+    #[arg(long)]
+    pub member: Option<usize>,
+    /// Print a Slurm array batch script running one member per task, and exit.
+    #[arg(long)]
+    pub emit_slurm: bool,
+    /// List the members with their folders and state, and exit.
+    #[arg(long)]
+    pub list: bool,
+    /// Output folder of the sweep (overrides the sweep file's `out`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads in all (default: all cores), split among the jobs.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Wall-time limit per task in the Slurm script (HH:MM:SS).
+    #[arg(long, default_value = "24:00:00")]
+    pub slurm_time: String,
+    /// Quiet: no progress line.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// `report` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct ReportArgs {
+    /// The sweep's output folder.
+    pub sweep_dir: PathBuf,
+    /// Where to write the table and figures (default SWEEP_DIR/report).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `export` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct ExportArgs {
+    /// Scene and overrides (ignored with --checkpoint).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Export the state in this run folder's checkpoint instead of a freshly built scene.
+    #[arg(long)]
+    pub checkpoint: Option<PathBuf>,
+    /// Output file; `.xyz` writes extended XYZ, anything else a LAMMPS data file.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// `analyze` arguments; each option overrides the run's `[measurements]` value.
@@ -99,6 +163,15 @@ pub struct RunArgs {
     /// Quiet: no progress bar, only warnings and errors.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Write a checkpoint every so often: steps (`20000`), simulated time (`5t`),
+    /// sliding distance (`2.5L`) or wall time (`10min`). A run always writes one when
+    /// it ends or is interrupted (Ctrl-C, SIGTERM).
+    #[arg(long, value_name = "INTERVAL")]
+    pub checkpoint_every: Option<super::schedule::Every>,
+    /// Continue the run in RUN_DIR from its checkpoint, bit-identically, appending to
+    /// its outputs. `--steps`/`--distance` then set a new total length (from step 0).
+    #[arg(long, value_name = "RUN_DIR", conflicts_with = "out")]
+    pub resume: Option<PathBuf>,
 }
 
 /// `check` arguments.

@@ -1,13 +1,20 @@
-//! The command-line application: scene loading, `run`, `check` and `bench`. This layer
+//! The command-line application: scene loading, `run` (with checkpoints and resume),
+//! `check`, `bench`, `analyze`, `sweep`, `report` and `export`. This layer
 //! owns files, threads, signals and terminal output; the core stays free of them.
 
 mod analyze;
 mod bench;
 mod check;
+mod checkpoint_file;
 pub mod cli;
+mod export;
 mod packing_cache;
 mod recorder;
+mod report;
+mod resume;
 mod run;
+pub mod schedule;
+mod sweep;
 
 pub use packing_cache::PackingCache;
 pub use run::{run, RunOutcome};
@@ -25,7 +32,11 @@ pub fn main() -> ExitCode {
         None => cli.run.scene.threads,
         Some(cli::Command::Run(a)) => a.scene.threads,
         Some(cli::Command::Bench(a)) => a.scene.threads,
-        Some(cli::Command::Check(_)) | Some(cli::Command::Analyze(_)) => None,
+        Some(cli::Command::Export(a)) => a.scene.threads,
+        Some(cli::Command::Sweep(a)) => a.threads,
+        Some(cli::Command::Report(_))
+        | Some(cli::Command::Check(_))
+        | Some(cli::Command::Analyze(_)) => None,
     };
     let result = set_threads(threads).and_then(|_| {
         // Work inside the pool, so every parallel loop starts on a worker thread
@@ -36,6 +47,9 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Check(args)) => check::check(&args),
             Some(cli::Command::Bench(args)) => bench::bench(&args),
             Some(cli::Command::Analyze(args)) => analyze::analyze(&args),
+            Some(cli::Command::Sweep(args)) => sweep::sweep(&args, &command_line),
+            Some(cli::Command::Report(args)) => report::report(&args),
+            Some(cli::Command::Export(args)) => export::export(&args),
         })
     });
     match result {

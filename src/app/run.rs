@@ -1,12 +1,17 @@
-//! `thirdbody run`: build the scene, step it, write frames as the run goes.
+//! `thirdbody run`: build the scene (or restore it from a checkpoint), step it, write
+//! frames, dumps and checkpoints as the run goes.
 
 use super::check::human_duration;
 use super::cli::RunArgs;
-use super::recorder::{write_summary, Recorder};
+use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
+use super::resume::prepare_resume;
+use super::schedule::Every;
 use super::{load_scene, set_threads, PackingCache};
-use crate::frame::{Frame, FrameContent};
+use crate::config::SceneConfig;
+use crate::frame::{Frame, FrameContent, ParticleDump};
 use crate::output::{timestamp, RunDir};
-use crate::scene::{build_scene, PackingProgress};
+use crate::scene::{build_scene, dump_steps, PackingProgress, SceneKind};
+use crate::sim::Simulation;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -18,28 +23,67 @@ use std::time::Instant;
 pub struct RunOutcome {
     /// The run folder.
     pub dir: PathBuf,
-    /// "completed" or "interrupted".
+    /// "completed", "interrupted" or "blew-up".
     pub status: String,
-    /// Steps done.
+    /// Steps done by this invocation.
     pub steps: u64,
 }
 
-fn interrupt_flag() -> Arc<AtomicBool> {
+/// A run ready to step: built from a scene, or restored from a checkpoint.
+pub(super) struct Prepared {
+    /// The effective configuration.
+    pub config: SceneConfig,
+    /// The simulation at its first step to do.
+    pub sim: Simulation,
+    /// What the scene is.
+    pub kind: SceneKind,
+    /// Total run length from step 0.
+    pub run_steps: u64,
+    /// Steps between frames.
+    pub frame_steps: u64,
+    /// The run folder.
+    pub dir: RunDir,
+    /// Recorder state of the checkpoint (None for a new run).
+    pub recorder_state: Option<Vec<u8>>,
+    /// Checkpoint interval.
+    pub checkpoint_every: Option<Every>,
+}
+
+pub(super) fn interrupt_flag() -> Arc<AtomicBool> {
     static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
     FLAG.get_or_init(|| {
         let flag = Arc::new(AtomicBool::new(false));
         let f = flag.clone();
-        // SIGINT and SIGTERM: finish the current step, write the last frame, exit.
+        // SIGINT and SIGTERM: finish the current step, write the last frame and a
+        // checkpoint, flush, exit.
         let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
         flag
     })
     .clone()
 }
 
-/// Runs a scene as the command line asks. A blow-up ends the run with an error after
-/// the rows already written are flushed and `status.json` records what happened.
+/// Runs a scene as the command line asks, or resumes one (`--resume`). A blow-up ends
+/// the run with an error after the rows already written are flushed and `status.json`
+/// records what happened.
 pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
     let threads = set_threads(args.scene.threads)?;
+    let prepared = match &args.resume {
+        Some(dir) => match prepare_resume(args, dir, command_line, threads)? {
+            Some(p) => p,
+            None => {
+                return Ok(RunOutcome {
+                    dir: dir.clone(),
+                    status: "completed".into(),
+                    steps: 0,
+                })
+            }
+        },
+        None => prepare_new(args, command_line, threads)?,
+    };
+    drive(prepared, args.quiet)
+}
+
+fn prepare_new(args: &RunArgs, command_line: &str, threads: usize) -> anyhow::Result<Prepared> {
     let mut overrides = args.scene.set.clone();
     if let Some(d) = args.distance {
         overrides.push(format!("run = {{ distance = {d:?} }}"));
@@ -82,7 +126,7 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         spinner.tick();
     };
     let t_build = Instant::now();
-    let mut scene = build_scene(&config, &mut cache, &mut on_packing)?;
+    let scene = build_scene(&config, &mut cache, &mut on_packing)?;
     spinner.finish_and_clear();
     for (k, r) in scene.packings.iter().enumerate() {
         say(format!(
@@ -138,6 +182,8 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         })).collect::<Vec<_>>(),
     });
     dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
+    // A folder reused for a new run: an old checkpoint must not be resumed by mistake.
+    let _ = std::fs::remove_file(dir.file(super::checkpoint_file::CHECKPOINT_FILE));
     say(format!(
         "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
         scene.sim.len(),
@@ -146,12 +192,57 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         scene.frame_steps,
         dir.path.display()
     ));
+    Ok(Prepared {
+        config,
+        sim: scene.sim,
+        kind: scene.kind,
+        run_steps: scene.run_steps,
+        frame_steps: scene.frame_steps,
+        dir,
+        recorder_state: None,
+        checkpoint_every: args.checkpoint_every,
+    })
+}
 
+/// Steps a prepared run to its end (or an interruption), with frames every
+/// `frame_steps` and at the last step, dumps and checkpoints. Frame, dump and checkpoint
+/// steps are counted from step 0, so a resumed run writes them where an uninterrupted
+/// one would.
+fn drive(p: Prepared, quiet: bool) -> anyhow::Result<RunOutcome> {
+    let Prepared {
+        config,
+        mut sim,
+        kind,
+        run_steps,
+        frame_steps,
+        dir,
+        recorder_state,
+        checkpoint_every,
+    } = p;
+    let say = |s: String| {
+        if !quiet {
+            eprintln!("{s}");
+        }
+    };
+    let velocity = match kind {
+        SceneKind::Sliding { velocity, .. } => Some(velocity),
+        _ => None,
+    };
+    let dt = sim.settings.dt;
+    let checkpoint_steps = match &checkpoint_every {
+        Some(e) => e.steps(dt, velocity)?,
+        None => None,
+    };
+    let checkpoint_wall = match checkpoint_every {
+        Some(Every::Wall(d)) => Some(d),
+        _ => None,
+    };
+    let dumps = dump_steps(&config, dt);
     let interrupted = interrupt_flag();
     let bar = if quiet {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(scene.run_steps)
+        ProgressBar::new(run_steps)
     };
     bar.set_style(
         ProgressStyle::with_template(
@@ -160,43 +251,79 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         .unwrap_or_else(|_| ProgressStyle::default_bar())
         .progress_chars("=> "),
     );
+    bar.set_position(sim.step);
+    bar.reset_eta();
     // Sliding scenes are measured: frames carry particles and interacting pairs.
-    let sliding = matches!(scene.kind, crate::scene::SceneKind::Sliding { .. });
+    let sliding = matches!(kind, SceneKind::Sliding { .. });
     let content = FrameContent {
         particles: sliding,
         pairs: sliding,
     };
-    let first = Frame::capture(&mut scene.sim, &scene.kind, content);
-    let recorder = Recorder::start(&config, &dir, &first, bar.clone())?;
-    drop(first);
+    let context = CheckpointContext {
+        config_toml: config.to_toml(),
+        kind,
+        run_steps,
+        frame_steps,
+    };
+    let resumed_from = recorder_state.as_ref().map(|_| sim.step);
+    let recorder = match &recorder_state {
+        None => {
+            let first = Frame::capture(&mut sim, &kind, content);
+            let r = Recorder::start(&config, &dir, &first, context, bar.clone())?;
+            if dumps.is_some() {
+                r.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
+            }
+            r
+        }
+        Some(state) => Recorder::resume(&config, &dir, state, context, bar.clone())?,
+    };
+    drop(recorder_state);
     let t0 = Instant::now();
-    let start_step = scene.sim.step;
+    let start_step = sim.step;
+    let mut last_checkpoint = Instant::now();
     let mut status = "completed".to_string();
     let mut failure = None;
     let mut capture_seconds = 0.0;
-    while scene.sim.step - start_step < scene.run_steps {
+    while sim.step < run_steps {
         if interrupted.load(Ordering::SeqCst) {
             status = "interrupted".into();
             break;
         }
-        if let Err(e) = scene.sim.step() {
+        if let Err(e) = sim.step() {
             status = "blew-up".into();
             failure = Some(e);
             break;
         }
-        let done = scene.sim.step - start_step;
-        if done % scene.frame_steps == 0 || done == scene.run_steps {
+        let s = sim.step;
+        if s % frame_steps == 0 || s == run_steps {
             let tc = Instant::now();
-            let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
+            let frame = Frame::capture(&mut sim, &kind, content);
             capture_seconds += tc.elapsed().as_secs_f64();
-            if let Some(s) = &frame.sliding {
-                bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", s.distance, s.p_t_top));
+            if let Some(f) = &frame.sliding {
+                bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", f.distance, f.p_t_top));
             }
-            recorder.send(frame)?;
+            recorder.send(Record::Frame(frame))?;
         }
-        if done % 64 == 0 {
-            bar.set_position(done);
+        if dumps.is_some_and(|d| s % d == 0) {
+            recorder.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
         }
+        let periodic = checkpoint_steps.is_some_and(|c| s % c == 0)
+            || (s % 64 == 0 && checkpoint_wall.is_some_and(|w| last_checkpoint.elapsed() >= w));
+        if periodic && s < run_steps {
+            let mut w = crate::checkpoint::Writer::new();
+            sim.encode_state(&mut w);
+            recorder.send(Record::Checkpoint(w.bytes))?;
+            last_checkpoint = Instant::now();
+        }
+        if s % 64 == 0 {
+            bar.set_position(s);
+        }
+    }
+    // The final checkpoint: the run can be resumed (interrupted) or extended (completed).
+    if failure.is_none() {
+        let mut w = crate::checkpoint::Writer::new();
+        sim.encode_state(&mut w);
+        recorder.send(Record::Checkpoint(w.bytes))?;
     }
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
@@ -213,18 +340,26 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
             fmt_opt(s.p_t_over_tau_m)
         ));
     }
-    let steps = scene.sim.step - start_step;
-    let rate = scene.sim.len() as f64 * steps as f64 / wall.max(1e-9);
-    let t = scene.sim.timers;
+    let steps = sim.step - start_step;
+    let rate = sim.len() as f64 * steps as f64 / wall.max(1e-9);
+    let t = sim.timers;
+    let (ck_count, ck_bytes, ck_seconds) = recording.checkpoints;
     let outcome = serde_json::json!({
         "status": status,
         "message": failure.as_ref().map(|e| e.to_string()),
         "steps": steps,
+        "step": sim.step,
+        "run_steps": run_steps,
+        "resumed_from_step": resumed_from,
         "frames": recording.frames,
+        "dumps": recording.dumps,
+        "checkpoints": ck_count,
+        "checkpoint_bytes": ck_bytes,
+        "checkpoint_seconds": ck_seconds,
         "frame_capture_seconds": capture_seconds,
         "measurement_seconds": recording.measure_seconds,
         "write_seconds": recording.write_seconds,
-        "time": scene.sim.time,
+        "time": sim.time,
         "wall_seconds": wall,
         "particle_steps_per_second": rate,
         "stage_seconds": {
@@ -239,10 +374,16 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
         anyhow::bail!("{e}\n(outputs so far are in {})", dir.path.display());
     }
     say(format!(
-        "{status}: {steps} steps in {} ({:.3e} particle-steps/s); outputs in {}",
+        "{status} at step {} of {run_steps}: {steps} steps in {} ({:.3e} particle-steps/s); outputs in {}{}",
+        sim.step,
         human_duration(wall),
         rate,
-        dir.path.display()
+        dir.path.display(),
+        if status == "interrupted" {
+            format!("; continue with `thirdbody run --resume {}`", dir.path.display())
+        } else {
+            String::new()
+        }
     ));
     Ok(RunOutcome {
         dir: dir.path,

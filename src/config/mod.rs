@@ -7,12 +7,14 @@ mod error;
 mod overrides;
 mod scene;
 mod sections;
+mod sweep;
 mod validate;
 
 pub use error::ConfigError;
 pub use overrides::apply_override;
 pub use scene::*;
 pub use sections::*;
+pub use sweep::{Axis, Member, MemberSpec, SweepFile, SWEEP_VERSION};
 
 /// The embedded default scene (`configs/default.toml`).
 pub const DEFAULT_SCENE: &str = include_str!("../../configs/default.toml");

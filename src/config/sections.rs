@@ -144,6 +144,14 @@ pub struct OutputConfig {
     /// Frame interval in steps (overrides `frame_time`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub frame_steps: Option<u64>,
+    /// Particle dump interval in simulated time [L/√(E/ρ)]: an extended XYZ file
+    /// `dumps/frame_<step>.xyz` (OVITO, ParaView) every so often. Default: no dumps.
+    /// Ignored when `dump_steps` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dump_time: Option<f64>,
+    /// Particle dump interval in steps (overrides `dump_time`). Default: no dumps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dump_steps: Option<u64>,
 }
 
 impl Default for OutputConfig {
@@ -151,6 +159,8 @@ impl Default for OutputConfig {
         OutputConfig {
             frame_time: 0.5,
             frame_steps: None,
+            dump_time: None,
+            dump_steps: None,
         }
     }
 }

@@ -153,6 +153,12 @@ impl SceneConfig {
         if let Some(s) = self.output.frame_steps {
             c.at_least("output.frame_steps", s, 1)?;
         }
+        if let Some(t) = self.output.dump_time {
+            c.range("output.dump_time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
+        }
+        if let Some(s) = self.output.dump_steps {
+            c.at_least("output.dump_steps", s, 1)?;
+        }
 
         let q = &self.measurements;
         c.at_least("measurements.bins", q.bins as u64, 8)?;

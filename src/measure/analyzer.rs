@@ -157,3 +157,27 @@ impl Analyzer {
         }
     }
 }
+
+impl Analyzer {
+    /// Appends the exact state of the windows, the regime tracker and the last frame
+    /// time, so that a resumed run observes its next frames as an uninterrupted run would.
+    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+        self.profile.encode_state(w);
+        self.thickness.encode_state(w);
+        self.tracker.encode_state(w);
+        w.opt_f64(self.last_time);
+    }
+
+    /// Restores a state written by [`Analyzer::encode_state`] into an analyzer made with
+    /// the same settings.
+    pub fn decode_state(
+        &mut self,
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<(), crate::checkpoint::DecodeError> {
+        self.profile.decode_state(r)?;
+        self.thickness.decode_state(r)?;
+        self.tracker = RegimeTracker::decode_state(r)?;
+        self.last_time = r.opt_f64("last frame time")?;
+        Ok(())
+    }
+}

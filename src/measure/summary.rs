@@ -129,3 +129,39 @@ impl Summary {
         }
     }
 }
+
+impl SummaryPoint {
+    /// Appends the point, bit for bit.
+    pub fn encode(&self, w: &mut crate::checkpoint::Writer) {
+        for v in [self.distance, self.time, self.h_tbl_over_h] {
+            w.f64(v);
+        }
+        w.opt_f64(self.rho_tbl);
+        w.f64(self.p_t);
+        w.f64(self.p_n);
+        w.u8(self.regime.index() as u8);
+    }
+
+    /// Reads a point written by [`SummaryPoint::encode`].
+    pub fn decode(
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<Self, crate::checkpoint::DecodeError> {
+        Ok(SummaryPoint {
+            distance: r.f64("summary distance")?,
+            time: r.f64("summary time")?,
+            h_tbl_over_h: r.f64("summary h_TBL/H")?,
+            rho_tbl: r.opt_f64("summary ρ_TBL")?,
+            p_t: r.f64("summary p_T")?,
+            p_n: r.f64("summary p_N")?,
+            regime: {
+                let k = r.u8("summary regime")?;
+                *Regime::ALL
+                    .get(k as usize)
+                    .ok_or_else(|| crate::checkpoint::DecodeError::Invalid {
+                        what: "summary regime",
+                        detail: format!("index {k}"),
+                    })?
+            },
+        })
+    }
+}

@@ -103,35 +103,84 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
     r
 }
 
-/// A CSV file written row by row, each row flushed.
+/// A CSV file written row by row, each row flushed. Knows its length in bytes, so a
+/// checkpoint can record where the file ended and a resumed run can cut it back there.
 pub struct SeriesWriter {
     out: BufWriter<File>,
     columns: usize,
+    len: u64,
 }
 
 impl SeriesWriter {
     /// Creates the file and writes the header.
     pub fn create(path: &Path, columns: &[&str]) -> std::io::Result<Self> {
-        let mut out = BufWriter::new(File::create(path)?);
-        writeln!(out, "{}", columns.join(","))?;
-        out.flush()?;
-        Ok(SeriesWriter {
-            out,
+        let mut w = SeriesWriter {
+            out: BufWriter::new(File::create(path)?),
             columns: columns.len(),
+            len: 0,
+        };
+        w.line(&columns.join(","))?;
+        w.out.flush()?;
+        Ok(w)
+    }
+
+    /// Opens an existing file for appending after cutting it to its first `len` bytes
+    /// (the rows written after a checkpoint are dropped: the resumed run writes them
+    /// again). Fails when the file is shorter than `len`.
+    pub fn resume(path: &Path, columns: usize, len: u64) -> std::io::Result<Self> {
+        let file = std::fs::OpenOptions::new().read(true).write(true).open(path)?;
+        let actual = file.metadata()?.len();
+        if actual < len {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::UnexpectedEof,
+                format!(
+                    "{} has {actual} bytes, fewer than the {len} the checkpoint recorded",
+                    path.display()
+                ),
+            ));
+        }
+        file.set_len(len)?;
+        let mut file = file;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0))?;
+        Ok(SeriesWriter {
+            out: BufWriter::new(file),
+            columns,
+            len,
         })
+    }
+
+    /// Bytes in the file (everything written is flushed).
+    pub fn len(&self) -> u64 {
+        self.len
+    }
+
+    /// True when nothing was written, not even the header.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Number of columns.
+    pub fn columns(&self) -> usize {
+        self.columns
+    }
+
+    fn line(&mut self, text: &str) -> std::io::Result<()> {
+        writeln!(self.out, "{text}")?;
+        self.len += text.len() as u64 + 1;
+        Ok(())
     }
 
     /// Appends a row and flushes it to the file.
     pub fn write(&mut self, values: &[String]) -> std::io::Result<()> {
         debug_assert_eq!(values.len(), self.columns);
-        writeln!(self.out, "{}", values.join(","))?;
+        self.line(&values.join(","))?;
         self.out.flush()
     }
 
     /// Appends several rows, flushing once.
     pub fn write_many(&mut self, rows: &[Vec<String>]) -> std::io::Result<()> {
         for values in rows {
-            writeln!(self.out, "{}", values.join(","))?;
+            self.line(&values.join(","))?;
         }
         self.out.flush()
     }

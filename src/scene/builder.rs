@@ -192,6 +192,17 @@ pub fn run_and_frame_steps(config: &SceneConfig, dt: f64) -> (u64, u64) {
     (run.max(1), frame.max(1))
 }
 
+/// Steps between particle dumps, from `[output]` (`dump_steps`, else `dump_time`); None
+/// without dumps.
+pub fn dump_steps(config: &SceneConfig, dt: f64) -> Option<u64> {
+    config.output.dump_steps.or_else(|| {
+        config
+            .output
+            .dump_time
+            .map(|t| (t / dt).round().max(1.0) as u64)
+    })
+}
+
 /// Builds the scene.
 pub fn build_scene(
     config: &SceneConfig,

@@ -10,6 +10,7 @@ mod pair_table;
 mod particles;
 mod reduce;
 mod simulation;
+mod snapshot;
 
 pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};
@@ -20,3 +21,4 @@ pub use pair_table::{PairEntry, PairTable};
 pub use particles::{Particles, FREE};
 pub use reduce::{chunked_sum, CHUNK};
 pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};
+pub use snapshot::{state_fingerprint, RestoreError};

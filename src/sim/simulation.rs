@@ -62,10 +62,10 @@ pub struct Simulation {
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
     /// Sum over steps of each body's force, since the last [`Simulation::take_body_force_means`].
-    body_force_sum: Vec<DVec3>,
-    body_force_samples: u64,
-    max_cutoff: f64,
-    max_radius: f64,
+    pub(super) body_force_sum: Vec<DVec3>,
+    pub(super) body_force_samples: u64,
+    pub(super) max_cutoff: f64,
+    pub(super) max_radius: f64,
     /// Stage timings.
     pub timers: StepTimers,
 }

@@ -1,0 +1,59 @@
+//! `thirdbody export`: the particles of a scene as built (its packings assembled, step
+//! 0) or of a run's checkpoint, as a LAMMPS data file (atom_style sphere) or an extended
+//! XYZ file.
+
+use super::checkpoint_file::read_checkpoint;
+use super::cli::ExportArgs;
+use super::{load_scene, PackingCache};
+use crate::checkpoint::Reader;
+use crate::config::SceneConfig;
+use crate::frame::ParticleDump;
+use crate::model::PairLaw;
+use crate::output::{write_lammps_data, write_xyz};
+use crate::scene::build_scene;
+use crate::sim::Simulation;
+use anyhow::Context;
+use std::io::Write;
+
+/// Writes the export file.
+pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
+    let (config, dump, title) = match &args.checkpoint {
+        Some(dir) => {
+            let c = read_checkpoint(dir)?;
+            let config = SceneConfig::parse(&c.config_toml, &dir.display().to_string(), &[])?;
+            let law = PairLaw::new(&config.material()?);
+            let sim = Simulation::decode_state(&mut Reader::new(&c.simulation), law)?;
+            let title = format!("`{}` at step {} (checkpoint of {})", config.name, sim.step, dir.display());
+            let dump = ParticleDump::capture(&sim, &c.kind);
+            (config, dump, title)
+        }
+        None => {
+            let (config, source) =
+                load_scene(args.scene.scene.as_deref(), &args.scene.set, args.scene.seed)?;
+            let mut cache = PackingCache::default_location();
+            let scene = build_scene(&config, &mut cache, &mut |_| {})?;
+            let title = format!("`{}` from {source}, seed {}, as built", config.name, config.seed);
+            let dump = ParticleDump::capture(&scene.sim, &scene.kind);
+            (config, dump, title)
+        }
+    };
+    let path = &args.out;
+    let file = std::fs::File::create(path)
+        .with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = std::io::BufWriter::new(file);
+    let xyz = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
+    if xyz {
+        write_xyz(&mut w, &dump, config.measurements.min_wear_particles)
+    } else {
+        write_lammps_data(&mut w, &dump, config.particles.density, &title)
+    }
+    .and_then(|_| w.flush())
+    .with_context(|| format!("cannot write {}", path.display()))?;
+    eprintln!(
+        "{} particles written to {} ({})",
+        dump.particles.radius.len(),
+        path.display(),
+        if xyz { "extended XYZ" } else { "LAMMPS data, atom_style sphere" }
+    );
+    Ok(())
+}

@@ -1,0 +1,3 @@
+//! placeholder
+use super::cli::ReportArgs;
+pub fn report(_a: &ReportArgs) -> anyhow::Result<()> { anyhow::bail!("todo") }

@@ -1,0 +1,490 @@
+//! `thirdbody sweep FILE`: run the members of a sweep, each in its own folder
+//! `<out>/<label>/` (a run folder), so results made on separate machines merge by
+//! copying folders. Finished members are skipped, interrupted ones resumed from their
+//! checkpoint, the others started. `--jobs N` runs N members at once as child
+//! processes; `--member K` runs member K in this process (a scheduler's array task);
+//! `--emit-slurm` prints a Slurm array script doing that.
+
+use super::checkpoint_file::CHECKPOINT_FILE;
+use super::check::human_duration;
+use super::cli::{RunArgs, SceneArgs, SweepArgs};
+use super::run::interrupt_flag;
+use crate::config::{Member, RunConfig, SceneConfig, SweepFile};
+use crate::scene::{run_and_frame_steps, scene_time_step};
+use anyhow::{bail, Context};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+/// A sweep read from its file, with every member's effective configuration.
+struct Sweep {
+    file: SweepFile,
+    /// The sweep file's absolute path.
+    path: PathBuf,
+    scene: Option<PathBuf>,
+    out: PathBuf,
+    members: Vec<Planned>,
+}
+
+/// A member with its configuration and length.
+struct Planned {
+    member: Member,
+    config: SceneConfig,
+    run_steps: u64,
+    dir: PathBuf,
+}
+
+/// Where a member stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum MemberState {
+    /// Not started (or started and killed before its first checkpoint).
+    Pending,
+    /// Has a checkpoint short of its end.
+    Resumable(u64),
+    /// Completed its run length.
+    Done,
+    /// Blew up; not retried.
+    Failed,
+}
+
+impl MemberState {
+    fn as_str(self) -> String {
+        match self {
+            MemberState::Pending => "pending".into(),
+            MemberState::Resumable(s) => format!("resumable at step {s}"),
+            MemberState::Done => "done".into(),
+            MemberState::Failed => "failed (blew up; see its status.json)".into(),
+        }
+    }
+}
+
+fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
+    let path = std::fs::canonicalize(&args.file)
+        .with_context(|| format!("cannot read sweep file {}", args.file.display()))?;
+    let name = path.display().to_string();
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("cannot read sweep file {name}"))?;
+    let file = SweepFile::parse(&text, &name)?;
+    if let Some(c) = &file.checkpoint_every {
+        c.parse::<super::schedule::Every>()
+            .map_err(|e| anyhow::anyhow!("{name}: key `checkpoint_every`: {e}"))?;
+    }
+    let base = path.parent().unwrap_or(Path::new("."));
+    let scene = file.scene.as_ref().map(|s| base.join(s));
+    let out = args
+        .out
+        .clone()
+        .or_else(|| file.out.clone())
+        .unwrap_or_else(|| PathBuf::from("sweeps").join(&file.name));
+    let mut members = Vec::new();
+    for member in file.members(&name)? {
+        let (config, _) = super::load_scene(scene.as_deref(), &member.set, None)
+            .with_context(|| format!("sweep member {} `{}`", member.index, member.label))?;
+        let dt = scene_time_step(&config)?;
+        let (run_steps, _) = run_and_frame_steps(&config, dt);
+        let dir = out.join(&member.label);
+        members.push(Planned {
+            member,
+            config,
+            run_steps,
+            dir,
+        });
+    }
+    Ok(Sweep {
+        file,
+        path,
+        scene,
+        out,
+        members,
+    })
+}
+
+/// Reads where a member's folder stands; fails when the folder holds a run of another
+/// configuration (the sweep file changed under it).
+fn state_of(p: &Planned) -> anyhow::Result<MemberState> {
+    let config_path = p.dir.join("config.toml");
+    let Ok(text) = std::fs::read_to_string(&config_path) else {
+        return Ok(MemberState::Pending);
+    };
+    let on_disk = SceneConfig::parse(&text, &config_path.display().to_string(), &[])?;
+    let strip = |c: &SceneConfig| SceneConfig {
+        run: RunConfig::default(),
+        ..c.clone()
+    };
+    if strip(&on_disk) != strip(&p.config) {
+        bail!(
+            "{} holds a run of another configuration than member `{}` of the sweep file: move it away, or restore the sweep file",
+            p.dir.display(),
+            p.member.label
+        );
+    }
+    let status: Option<serde_json::Value> = std::fs::read_to_string(p.dir.join("status.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let step = status.as_ref().and_then(|s| s["step"].as_u64());
+    match status.as_ref().and_then(|s| s["status"].as_str()) {
+        Some("completed") if step.is_some_and(|s| s >= p.run_steps) => {
+            return Ok(MemberState::Done)
+        }
+        Some("blew-up") => return Ok(MemberState::Failed),
+        _ => {}
+    }
+    if p.dir.join(CHECKPOINT_FILE).exists() {
+        let step = last_series_step(&p.dir).unwrap_or(0);
+        return Ok(MemberState::Resumable(step));
+    }
+    Ok(MemberState::Pending)
+}
+
+/// Step of the last row of a run's `series.csv` (its progress), if any.
+fn last_series_step(dir: &Path) -> Option<u64> {
+    use std::io::{Read, Seek, SeekFrom};
+    let mut f = std::fs::File::open(dir.join("series.csv")).ok()?;
+    let len = f.metadata().ok()?.len();
+    let from = len.saturating_sub(4096);
+    f.seek(SeekFrom::Start(from)).ok()?;
+    let mut tail = String::new();
+    f.read_to_string(&mut tail).ok()?;
+    tail.lines()
+        .rev()
+        .find_map(|l| l.split(',').next().and_then(|s| s.parse().ok()))
+}
+
+/// The `run` arguments of a member: a new run, or a resume.
+fn run_args(sweep: &Sweep, p: &Planned, threads: Option<usize>, quiet: bool) -> anyhow::Result<RunArgs> {
+    let resume = matches!(state_of(p)?, MemberState::Resumable(_));
+    let checkpoint_every = match &sweep.file.checkpoint_every {
+        Some(c) => Some(c.parse().map_err(|e: String| anyhow::anyhow!(e))?),
+        None => None,
+    };
+    Ok(if resume {
+        RunArgs {
+            scene: SceneArgs {
+                threads,
+                ..SceneArgs::default()
+            },
+            steps: Some(p.run_steps),
+            quiet,
+            checkpoint_every,
+            resume: Some(p.dir.clone()),
+            ..RunArgs::default()
+        }
+    } else {
+        RunArgs {
+            scene: SceneArgs {
+                scene: sweep.scene.clone(),
+                set: p.member.set.clone(),
+                seed: None,
+                threads,
+            },
+            out: Some(p.dir.clone()),
+            quiet,
+            checkpoint_every,
+            ..RunArgs::default()
+        }
+    })
+}
+
+/// The same arguments as a command line for a child process.
+fn command_for(exe: &Path, a: &RunArgs) -> Command {
+    let mut c = Command::new(exe);
+    c.arg("run");
+    if let Some(s) = &a.scene.scene {
+        c.arg(s);
+    }
+    for s in &a.scene.set {
+        c.arg("--set").arg(s);
+    }
+    if let Some(t) = a.scene.threads {
+        c.arg("--threads").arg(t.to_string());
+    }
+    if let Some(d) = &a.out {
+        c.arg("--out").arg(d);
+    }
+    if let Some(r) = &a.resume {
+        c.arg("--resume").arg(r);
+    }
+    if let Some(s) = a.steps {
+        c.arg("--steps").arg(s.to_string());
+    }
+    if let Some(e) = &a.checkpoint_every {
+        c.arg("--checkpoint-every").arg(e.to_string());
+    }
+    if a.quiet {
+        c.arg("-q");
+    }
+    c
+}
+
+fn write_index(sweep: &Sweep) -> anyhow::Result<()> {
+    std::fs::create_dir_all(&sweep.out)
+        .with_context(|| format!("cannot create {}", sweep.out.display()))?;
+    let index = serde_json::json!({
+        "name": sweep.file.name,
+        "sweep_file": sweep.path,
+        "scene": sweep.scene,
+        "members": sweep.members.iter().map(|p| serde_json::json!({
+            "index": p.member.index,
+            "label": p.member.label,
+            "set": p.member.set,
+            "run_steps": p.run_steps,
+        })).collect::<Vec<_>>(),
+    });
+    let path = sweep.out.join("sweep.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&index)?)
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Runs the sweep as the command line asks.
+pub fn sweep(args: &SweepArgs, command_line: &str) -> anyhow::Result<()> {
+    let sweep = load(args)?;
+    if args.emit_slurm {
+        print!("{}", slurm_script(&sweep, args)?);
+        return Ok(());
+    }
+    if args.list {
+        for p in &sweep.members {
+            println!(
+                "{:>3}  {:<32} {:>10} steps  {}  [{}]",
+                p.member.index,
+                p.member.label,
+                p.run_steps,
+                state_of(p)?.as_str(),
+                p.member.set.join(" ")
+            );
+        }
+        return Ok(());
+    }
+    write_index(&sweep)?;
+    if let Some(k) = args.member {
+        let Some(p) = sweep.members.get(k) else {
+            bail!(
+                "--member {k}: the sweep has members 0..{} (see `thirdbody sweep {} --list`)",
+                sweep.members.len().saturating_sub(1),
+                args.file.display()
+            );
+        };
+        return match state_of(p)? {
+            MemberState::Done => {
+                eprintln!("member {k} `{}`: already done", p.member.label);
+                Ok(())
+            }
+            MemberState::Failed => bail!("member {k} `{}` blew up earlier; see {}", p.member.label, p.dir.display()),
+            _ => {
+                let a = run_args(&sweep, p, args.threads, args.quiet)?;
+                super::run(&a, command_line).map(|_| ())
+            }
+        };
+    }
+    run_all(&sweep, args)
+}
+
+struct Running {
+    index: usize,
+    child: Child,
+    started: Instant,
+}
+
+fn run_all(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<()> {
+    let jobs = args.jobs.max(1);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = (args.threads.unwrap_or(cores) / jobs).max(1);
+    let exe = std::env::current_exe().context("cannot find the thirdbody executable")?;
+    let mut queue = Vec::new();
+    let mut done_steps = vec![0u64; sweep.members.len()];
+    let mut failed = Vec::new();
+    for (k, p) in sweep.members.iter().enumerate() {
+        match state_of(p)? {
+            MemberState::Done => done_steps[k] = p.run_steps,
+            MemberState::Failed => failed.push(k),
+            MemberState::Resumable(s) => {
+                done_steps[k] = s;
+                queue.push(k);
+            }
+            MemberState::Pending => queue.push(k),
+        }
+    }
+    let total: u64 = sweep.members.iter().map(|p| p.run_steps).sum();
+    let at_start: u64 = done_steps.iter().sum();
+    let say = |s: String| {
+        if !args.quiet {
+            eprintln!("{s}");
+        }
+    };
+    say(format!(
+        "sweep `{}`: {} members ({} done, {} to run, {} failed), {jobs} at a time with {threads} threads each → {}",
+        sweep.file.name,
+        sweep.members.len(),
+        sweep.members.len() - queue.len() - failed.len(),
+        queue.len(),
+        failed.len(),
+        sweep.out.display()
+    ));
+    for &k in &failed {
+        eprintln!(
+            "warning: member {k} `{}` blew up earlier and is skipped (see {})",
+            sweep.members[k].member.label,
+            sweep.members[k].dir.display()
+        );
+    }
+    queue.reverse();
+    let interrupted = interrupt_flag();
+    let mut running: Vec<Running> = Vec::new();
+    let t0 = Instant::now();
+    let mut last_line = Instant::now();
+    let mut errors = Vec::new();
+    let mut signalled = false;
+    loop {
+        let stop = interrupted.load(Ordering::SeqCst);
+        if stop && !signalled {
+            // Forward the interruption (a terminal's Ctrl-C reaches the children too;
+            // a `kill` of this process only reaches it).
+            for r in &running {
+                send_term(&r.child);
+            }
+            signalled = true;
+        }
+        while !stop && running.len() < jobs {
+            let Some(k) = queue.pop() else { break };
+            let p = &sweep.members[k];
+            let a = run_args(sweep, p, Some(threads), true)?;
+            std::fs::create_dir_all(&p.dir)
+                .with_context(|| format!("cannot create {}", p.dir.display()))?;
+            let log = std::fs::File::create(p.dir.join("run.log"))
+                .with_context(|| format!("cannot create {}", p.dir.join("run.log").display()))?;
+            let child = command_for(&exe, &a)
+                .stdout(Stdio::null())
+                .stderr(log)
+                .spawn()
+                .with_context(|| format!("cannot start member {k}"))?;
+            say(format!(
+                "member {k} `{}`: {}",
+                p.member.label,
+                if a.resume.is_some() { "resuming" } else { "starting" }
+            ));
+            running.push(Running {
+                index: k,
+                child,
+                started: Instant::now(),
+            });
+        }
+        if running.is_empty() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(250));
+        let mut still = Vec::new();
+        for mut r in running {
+            match r.child.try_wait()? {
+                None => still.push(r),
+                Some(code) => {
+                    let p = &sweep.members[r.index];
+                    let state = state_of(p)?;
+                    if state == MemberState::Done {
+                        done_steps[r.index] = p.run_steps;
+                    }
+                    let line = format!(
+                        "member {} `{}`: {} after {}",
+                        r.index,
+                        p.member.label,
+                        if code.success() { state.as_str() } else { format!("failed ({code})") },
+                        human_duration(r.started.elapsed().as_secs_f64())
+                    );
+                    if !code.success() {
+                        errors.push(format!("{line}; see {}", p.dir.join("run.log").display()));
+                    }
+                    say(line);
+                }
+            }
+        }
+        running = still;
+        for r in &running {
+            if let Some(s) = last_series_step(&sweep.members[r.index].dir) {
+                done_steps[r.index] = s;
+            }
+        }
+        if last_line.elapsed() >= Duration::from_secs(30) {
+            last_line = Instant::now();
+            let done: u64 = done_steps.iter().sum();
+            let rate = (done - at_start.min(done)) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
+            let eta = if rate > 0.0 {
+                human_duration(total.saturating_sub(done) as f64 / rate)
+            } else {
+                "unknown".into()
+            };
+            say(format!(
+                "sweep: {:.1}% of {} steps, {} running, {} queued, elapsed {}, ETA {eta}",
+                100.0 * done as f64 / total.max(1) as f64,
+                total,
+                running.len(),
+                queue.len(),
+                human_duration(t0.elapsed().as_secs_f64())
+            ));
+        }
+    }
+    if interrupted.load(Ordering::SeqCst) {
+        say(format!(
+            "sweep interrupted after {}: members wrote checkpoints; run the same command again to resume",
+            human_duration(t0.elapsed().as_secs_f64())
+        ));
+        return Ok(());
+    }
+    if !errors.is_empty() {
+        bail!("{} member(s) failed:\n{}", errors.len(), errors.join("\n"));
+    }
+    say(format!(
+        "sweep `{}` finished in {}; tables and figures: thirdbody report {}",
+        sweep.file.name,
+        human_duration(t0.elapsed().as_secs_f64()),
+        sweep.out.display()
+    ));
+    Ok(())
+}
+
+#[cfg(unix)]
+fn send_term(child: &Child) {
+    // SAFETY: kill(2) on the id of a child this process started and has not reaped.
+    unsafe {
+        libc::kill(child.id() as libc::pid_t, libc::SIGTERM);
+    }
+}
+
+#[cfg(not(unix))]
+fn send_term(_child: &Child) {}
+
+fn slurm_script(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<String> {
+    let exe = std::env::current_exe().context("cannot find the thirdbody executable")?;
+    let out = std::path::absolute(&sweep.out)?;
+    let n = sweep.members.len();
+    let cpus = args.threads.unwrap_or(4);
+    let q = |p: &Path| format!("'{}'", p.display().to_string().replace('\'', "'\\''"));
+    Ok(format!(
+        r#"#!/bin/bash
+# Slurm array job for the thirdbody sweep `{name}`: {n} members, one per task
+# (task K runs `thirdbody sweep FILE --member K`, in its own folder {out_disp}/<label>).
+# Submit: sbatch this-script.sh. A task near its time limit gets SIGTERM 5 minutes
+# early, writes a checkpoint and exits; submitting the script again skips the
+# finished members and resumes the interrupted ones from their checkpoints.
+#SBATCH --job-name=thirdbody-{name}
+#SBATCH --array=0-{last}
+#SBATCH --cpus-per-task={cpus}
+#SBATCH --ntasks=1
+#SBATCH --time={time}
+#SBATCH --signal=B:TERM@300
+#SBATCH --output={out_disp}/slurm-%A_%a.log
+#SBATCH --open-mode=append
+set -euo pipefail
+mkdir -p {out}
+export THIRDBODY_CACHE="${{THIRDBODY_CACHE:-{cache}}}"
+exec {exe} sweep {file} --member "$SLURM_ARRAY_TASK_ID" --out {out} --threads "${{SLURM_CPUS_PER_TASK:-{cpus}}}" -q
+"#,
+        name = sweep.file.name,
+        last = n.saturating_sub(1),
+        time = args.slurm_time,
+        out_disp = out.display(),
+        out = q(&out),
+        cache = out.join("packings").display(),
+        exe = q(&exe),
+        file = q(&sweep.path),
+    ))
+}

@@ -1,0 +1,235 @@
+//! The exact state of a simulation as bytes, and the simulation rebuilt from them, such
+//! that stepping the restored simulation gives the same bits as stepping the original.
+//!
+//! What makes this exact: the particles are stored in their current (cell-sorted) order
+//! together with the positions the neighbour list was built from. On restore, the list
+//! is rebuilt from those built positions, which are already in cell order, so the sort
+//! is the identity and the grid, the slabs, the list rows and the pair table come out as
+//! they were; the displacement since the build, which decides the next rebuild, is
+//! measured against the same positions. Forces, body masses and the body-force
+//! accumulators are stored, not recomputed (a sum in another order would differ in the
+//! last bit). The step has no random numbers, so there is no generator state to keep.
+
+use super::{BodyKind, Domain, NeighbourList, PairTable, Particles, RigidBody, Simulation};
+use super::{SimulationSettings, StepTimers, MAX_BODIES};
+use crate::checkpoint::{expect_len, DecodeError, Reader, Writer};
+use crate::model::PairLaw;
+use thiserror::Error;
+
+/// Why a stored state cannot be restored.
+#[derive(Debug, Error)]
+pub enum RestoreError {
+    /// The bytes are not a valid state.
+    #[error("simulation state: {0}")]
+    Decode(#[from] DecodeError),
+    /// The stored particles are not in the order their neighbour list was built in.
+    #[error("simulation state: the particles are not in neighbour-list order ({0} out of place); the checkpoint was not written by this program version")]
+    NotSorted(usize),
+}
+
+fn put_particles(w: &mut Writer, p: &Particles) {
+    w.usize(p.len());
+    for v in [&p.position, &p.velocity, &p.force] {
+        v.iter().for_each(|x| w.dvec3(*x));
+    }
+    for v in [&p.radius, &p.mass, &p.damping_inv_mass, &p.initial_height] {
+        v.iter().for_each(|x| w.f64(*x));
+    }
+    p.body.iter().for_each(|&b| w.u8(b));
+    p.id.iter().for_each(|&i| w.u32(i));
+}
+
+fn get_particles(r: &mut Reader) -> Result<Particles, DecodeError> {
+    // 3 vectors, 4 scalars, a body byte and an id per particle.
+    let n = r.len("particle count", 3 * 24 + 4 * 8 + 1 + 4)?;
+    let vecs = |r: &mut Reader, what| (0..n).map(|_| r.dvec3(what)).collect::<Result<Vec<_>, _>>();
+    let position = vecs(r, "positions")?;
+    let velocity = vecs(r, "velocities")?;
+    let force = vecs(r, "forces")?;
+    let scalars = |r: &mut Reader, what| (0..n).map(|_| r.f64(what)).collect::<Result<Vec<_>, _>>();
+    let radius = scalars(r, "radii")?;
+    let mass = scalars(r, "masses")?;
+    let damping_inv_mass = scalars(r, "damping masses")?;
+    let initial_height = scalars(r, "initial heights")?;
+    let body = (0..n).map(|_| r.u8("bodies")).collect::<Result<Vec<_>, _>>()?;
+    let id = (0..n).map(|_| r.u32("ids")).collect::<Result<Vec<_>, _>>()?;
+    Ok(Particles {
+        position,
+        velocity,
+        force,
+        radius,
+        mass,
+        damping_inv_mass,
+        initial_height,
+        body,
+        id,
+    })
+}
+
+fn put_body(w: &mut Writer, b: &RigidBody) {
+    w.str(&b.name);
+    match b.kind {
+        BodyKind::Fixed => w.u8(0),
+        BodyKind::Driven {
+            velocity_x,
+            pressure,
+        } => {
+            w.u8(1);
+            w.f64(velocity_x);
+            w.f64(pressure);
+        }
+    }
+    w.f64(b.mass);
+    w.dvec3(b.velocity);
+    w.dvec3(b.displacement);
+    w.dvec3(b.force);
+}
+
+fn get_body(r: &mut Reader) -> Result<RigidBody, DecodeError> {
+    let name = r.str("body name")?;
+    let kind = match r.u8("body kind")? {
+        0 => BodyKind::Fixed,
+        1 => BodyKind::Driven {
+            velocity_x: r.f64("body velocity")?,
+            pressure: r.f64("body pressure")?,
+        },
+        k => {
+            return Err(DecodeError::Invalid {
+                what: "body kind",
+                detail: format!("tag {k}"),
+            })
+        }
+    };
+    Ok(RigidBody {
+        name,
+        kind,
+        mass: r.f64("body mass")?,
+        velocity: r.dvec3("body velocity")?,
+        displacement: r.dvec3("body displacement")?,
+        force: r.dvec3("body force")?,
+    })
+}
+
+impl Simulation {
+    /// Appends the exact state (particles in their current order, built positions,
+    /// bodies, box, settings, step, time, body-force accumulators) to `w`. The pair law
+    /// is not stored: the caller rebuilds it from the configuration.
+    pub fn encode_state(&self, w: &mut Writer) {
+        put_particles(w, &self.particles);
+        self.neighbours
+            .built_positions
+            .iter()
+            .for_each(|x| w.dvec3(*x));
+        w.u64(self.neighbours.builds);
+        w.seq(&self.bodies, put_body);
+        w.dvec3(self.domain.lengths);
+        self.domain.periodic.iter().for_each(|&p| w.bool(p));
+        let s = &self.settings;
+        for v in [
+            s.dt,
+            s.skin,
+            s.reference_diameter,
+            s.max_step_displacement,
+            s.global_damping,
+        ] {
+            w.f64(v);
+        }
+        w.u64(self.step);
+        w.f64(self.time);
+        w.seq(&self.body_force_sum, |w, v| w.dvec3(*v));
+        w.u64(self.body_force_samples);
+    }
+
+    /// Rebuilds a simulation from [`Simulation::encode_state`] bytes and its pair law;
+    /// stepping it gives the same bits as stepping the simulation that was stored.
+    pub fn decode_state(r: &mut Reader, law: PairLaw) -> Result<Simulation, RestoreError> {
+        let mut particles = get_particles(r)?;
+        let n = particles.len();
+        let built = (0..n)
+            .map(|_| r.dvec3("built positions"))
+            .collect::<Result<Vec<_>, _>>()?;
+        let builds = r.u64("list builds")?;
+        let bodies = r.seq("bodies", 8, get_body)?;
+        if bodies.len() > MAX_BODIES {
+            return Err(DecodeError::Invalid {
+                what: "bodies",
+                detail: format!("{} bodies, at most {MAX_BODIES}", bodies.len()),
+            }
+            .into());
+        }
+        let lengths = r.dvec3("box lengths")?;
+        let mut periodic = [false; 3];
+        for p in &mut periodic {
+            *p = r.bool("periodicity")?;
+        }
+        let settings = SimulationSettings {
+            dt: r.f64("dt")?,
+            skin: r.f64("skin")?,
+            reference_diameter: r.f64("d0")?,
+            max_step_displacement: r.f64("blow-up threshold")?,
+            global_damping: r.f64("global damping")?,
+        };
+        let step = r.u64("step")?;
+        let time = r.f64("time")?;
+        let body_force_sum = r.seq("body force sums", 24, |r| r.dvec3("body force sum"))?;
+        expect_len("body force sums", body_force_sum.len(), bodies.len())?;
+        let body_force_samples = r.u64("body force samples")?;
+        let domain = Domain::new(lengths, periodic);
+        let (r_min, r_max) = particles.radius_range();
+        let max_cutoff = law.max_cutoff(r_min, r_max);
+        // Rebuild the list exactly as it was built: from the built positions, which are
+        // already in cell order (the sort must be the identity).
+        let current = std::mem::replace(&mut particles.position, built);
+        let mut neighbours = NeighbourList::default();
+        let reach = max_cutoff + settings.skin;
+        let order = neighbours.sort_order(&particles.position, &domain, 2.0 * r_max + reach);
+        let misplaced = order.iter().enumerate().filter(|&(k, &o)| k != o).count();
+        if misplaced > 0 {
+            return Err(RestoreError::NotSorted(misplaced));
+        }
+        neighbours.build(&particles, &domain, reach);
+        neighbours.builds = builds;
+        let mut pair_table = PairTable::default();
+        pair_table.fill(&neighbours, &particles, &law);
+        particles.position = current;
+        Ok(Simulation {
+            particles,
+            domain,
+            law,
+            bodies,
+            neighbours,
+            pair_table,
+            settings,
+            step,
+            time,
+            body_force_sum,
+            body_force_samples,
+            max_cutoff,
+            max_radius: r_max,
+            timers: StepTimers::default(),
+        })
+    }
+}
+
+/// The bytes of a state, for tests and comparisons: every particle field in id order
+/// and the bodies (the order the particles happen to be sorted in is left out).
+pub fn state_fingerprint(sim: &Simulation) -> Vec<u8> {
+    let p = &sim.particles;
+    let mut order: Vec<usize> = (0..p.len()).collect();
+    order.sort_by_key(|&i| p.id[i]);
+    let mut w = Writer::new();
+    for i in order {
+        w.u32(p.id[i]);
+        for v in [p.position[i], p.velocity[i], p.force[i]] {
+            w.dvec3(v);
+        }
+    }
+    for b in &sim.bodies {
+        w.dvec3(b.velocity);
+        w.dvec3(b.displacement);
+        w.dvec3(b.force);
+    }
+    w.u64(sim.step);
+    w.f64(sim.time);
+    w.bytes
+}
