@@ -9,7 +9,7 @@ use anyhow::{bail, Context};
 use std::collections::HashMap;
 
 /// Reads a CSV file into its header and rows.
-fn read_csv(path: &std::path::Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+pub(super) fn read_csv(path: &std::path::Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     let mut lines = text.lines();

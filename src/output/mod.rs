@@ -1,6 +1,7 @@
 //! Outputs written from frames: the run folder, its metadata, the time series, the
 //! profiles, particle dumps (extended XYZ) and LAMMPS data files.
 
+mod figures;
 mod lammps_data;
 mod profiles;
 mod run_dir;
@@ -9,6 +10,7 @@ mod xyz_dump;
 
 pub use profiles::{profile_rows, PROFILE_COLUMNS};
 pub use run_dir::{timestamp, RunDir};
+pub use figures::{write_figure, Figure, Mark, Marker, Series};
 pub use lammps_data::write_lammps_data;
 pub use series::{series_columns, series_row, SeriesWriter, MEASUREMENT_COLUMNS};
 pub use xyz_dump::{dump_file_name, write_xyz, XYZ_COLUMNS, XYZ_PROPERTIES};
