@@ -91,7 +91,7 @@ pub fn write_xyz(
         let wear = cl.is_wear_particle() && cl.particles >= min_wear_particles;
         writeln!(
             out,
-            "P {:.9e} {:.9e} {:.9e} {i} {:.6e} {:.6e} {:.6e} {:.6e} {:.6e} {body} {c} {}",
+            "P {:.9e} {:.9e} {:.9e} {i} {:.9e} {:.9e} {:.6e} {:.6e} {:.6e} {body} {c} {}",
             x.x, x.y, x.z, p.radius[i], p.initial_height[i], v.x, v.y, v.z, wear as u8
         )?;
     }
