@@ -29,6 +29,21 @@ pub struct FrameParticles {
     pub body: Vec<u8>,
 }
 
+impl FrameParticles {
+    /// Each particle's rigid body as a cluster tag (sliding scenes: bottom, top, free).
+    pub fn body_tags(&self) -> Vec<crate::analysis::BodyTag> {
+        use crate::analysis::BodyTag;
+        self.body
+            .iter()
+            .map(|&b| match b as usize {
+                BOTTOM => BodyTag::Bottom,
+                TOP => BodyTag::Top,
+                _ => BodyTag::Free,
+            })
+            .collect()
+    }
+}
+
 /// Quantities of the sliding system, averaged over the frame interval where stated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlidingState {

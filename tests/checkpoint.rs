@@ -3,18 +3,8 @@
 //! foreign checkpoints are refused with the reason.
 
 mod common;
-use common::thirdbody;
+use common::{thirdbody, TINY};
 use std::path::Path;
-
-/// A tiny measured sliding system (about 370 particles), a frame every 50 steps.
-const TINY: [&str; 6] = [
-    "--set",
-    "sliding.length=0.1",
-    "--set",
-    "sliding.height=0.1",
-    "--set",
-    "output.frame_steps=50",
-];
 const OUTPUTS: [&str; 5] = [
     "series.csv",
     "profiles.csv",

@@ -50,3 +50,13 @@ pub fn thirdbody() -> std::process::Command {
     );
     c
 }
+
+/// Overrides making the embedded scene tiny (about 370 particles), a frame every 50 steps.
+pub const TINY: [&str; 6] = [
+    "--set",
+    "sliding.length=0.1",
+    "--set",
+    "sliding.height=0.1",
+    "--set",
+    "output.frame_steps=50",
+];

@@ -33,6 +33,11 @@ impl Regime {
     pub fn index(self) -> usize {
         self as usize
     }
+
+    /// The regime at position `k` of [`Regime::ALL`].
+    pub fn from_index(k: u8) -> Option<Regime> {
+        Regime::ALL.get(k as usize).copied()
+    }
 }
 
 impl fmt::Display for Regime {
@@ -240,12 +245,10 @@ impl RegimeTracker {
     ) -> Result<Self, crate::checkpoint::DecodeError> {
         let current = match r.u8("regime")? {
             u8::MAX => None,
-            k => Some(*Regime::ALL.get(k as usize).ok_or_else(|| {
-                crate::checkpoint::DecodeError::Invalid {
-                    what: "regime",
-                    detail: format!("index {k}"),
-                }
-            })?),
+            k => Some(
+                Regime::from_index(k)
+                    .ok_or_else(|| crate::checkpoint::DecodeError::tag("regime", k))?,
+            ),
         };
         let mut t = RegimeTracker {
             current,

@@ -63,6 +63,10 @@ pub struct SweepArgs {
     /// Output folder of the sweep (overrides the sweep file's `out`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Override a field of every member, after the sweep file's overrides (repeatable),
+    /// e.g. `--set "run={ distance = 3.0 }"` for a shorter variant (use another --out).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Worker threads in all (default: all cores), split among the jobs.
     #[arg(long)]
     pub threads: Option<usize>,

@@ -143,6 +143,9 @@ fn opt(v: Option<f64>, digits: usize) -> String {
     v.map(|x| format!("{x:.digits$}")).unwrap_or_default()
 }
 
+/// Separator of the shared leading cells (replaced by each table's own).
+const SEP: &str = "\u{1f}";
+
 fn tables(results: &[Result]) -> (String, String) {
     let mut csv = String::from(
         "member,p_n_imposed,d_star,sigma_m,status,distance,frames_used,h_tbl_over_h,rho_tbl_over_rho0,rho_tbl_std,p_t,p_n,tau_m_rho_tbl,p_t_over_tau_m_rho_tbl,regime,large_particles_from\n",
@@ -155,14 +158,18 @@ fn tables(results: &[Result]) -> (String, String) {
             (Some(p), Some(t)) if t > 0.0 => Some(p / t),
             _ => None,
         };
+        let head = [
+            r.label.clone(),
+            r.pressure.to_string(),
+            r.d_star.to_string(),
+            r.strength.to_string(),
+            r.status.clone(),
+        ]
+        .join(SEP);
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            r.label,
-            r.pressure,
-            r.d_star,
-            r.strength,
-            r.status,
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            head.replace(SEP, ","),
             r.distance,
             r.frames_used,
             opt(r.h_tbl, 6),
@@ -182,12 +189,8 @@ fn tables(results: &[Result]) -> (String, String) {
         };
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} | {} |",
-            r.label,
-            r.pressure,
-            r.d_star,
-            r.strength,
-            r.status,
+            "| {} | {:.2} | {} | {} | {} | {} | {} | {} |",
+            head.replace(SEP, " | "),
             r.distance,
             opt(r.h_tbl, 3),
             rho,
@@ -285,32 +288,28 @@ fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     written.push(stem);
     // Fig. 5a and 5b.
     let at_s: Vec<&Result> = results.iter().filter(|r| close(r.strength, s_ref)).collect();
-    let stem = out.join("fig5a_rho_vs_pressure_by_dstar");
-    write_figure(
-        &stem,
-        &Figure {
-            title: format!("TBL density against p_N, σ_m = {s_ref} E (cf. Fig. 5a)"),
+    let density_figure = |name: &str, title: String, series: Vec<Series>| {
+        let stem = out.join(name);
+        let figure = Figure {
+            title,
             x_label: "p_N [E]".into(),
             y_label: "ρ_TBL / ρ0".into(),
-            series: density_lines(&at_s, |r| r.d_star, |v| format!("d* = {v} L")),
+            series,
             equality_line: false,
             y_range: None,
-        },
-    )?;
-    written.push(stem);
-    let stem = out.join("fig5b_rho_vs_pressure_by_strength");
-    write_figure(
-        &stem,
-        &Figure {
-            title: format!("TBL density against p_N, d* = {d_ref} L (cf. Fig. 5b)"),
-            x_label: "p_N [E]".into(),
-            y_label: "ρ_TBL / ρ0".into(),
-            series: density_lines(&at_d, |r| r.strength, |v| format!("σ_m = {v} E")),
-            equality_line: false,
-            y_range: None,
-        },
-    )?;
-    written.push(stem);
+        };
+        write_figure(&stem, &figure).map(|_| stem)
+    };
+    written.push(density_figure(
+        "fig5a_rho_vs_pressure_by_dstar",
+        format!("TBL density against p_N, σ_m = {s_ref} E (cf. Fig. 5a)"),
+        density_lines(&at_s, |r| r.d_star, |v| format!("d* = {v} L")),
+    )?);
+    written.push(density_figure(
+        "fig5b_rho_vs_pressure_by_strength",
+        format!("TBL density against p_N, d* = {d_ref} L (cf. Fig. 5b)"),
+        density_lines(&at_d, |r| r.strength, |v| format!("σ_m = {v} E")),
+    )?);
     // p_T against τ_m ρ_TBL/ρ0.
     let regimes = [
         ("mixed", Marker::Circle, 0),

@@ -78,7 +78,8 @@ fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
         .or_else(|| file.out.clone())
         .unwrap_or_else(|| PathBuf::from("sweeps").join(&file.name));
     let mut members = Vec::new();
-    for member in file.members(&name)? {
+    for mut member in file.members(&name)? {
+        member.set.extend(args.set.iter().cloned());
         let (config, _) = super::load_scene(scene.as_deref(), &member.set, None)
             .with_context(|| format!("sweep member {} `{}`", member.index, member.label))?;
         let dt = scene_time_step(&config)?;

@@ -28,6 +28,16 @@ pub enum DecodeError {
     },
 }
 
+impl DecodeError {
+    /// An unknown enum tag `tag` of `what`.
+    pub fn tag(what: &'static str, tag: u8) -> Self {
+        DecodeError::Invalid {
+            what,
+            detail: format!("unknown tag {tag}"),
+        }
+    }
+}
+
 /// Appends encoded values to a byte buffer.
 #[derive(Debug, Default)]
 pub struct Writer {

@@ -123,12 +123,7 @@ fn get_kind(r: &mut Reader) -> Result<SceneKind, DecodeError> {
         },
         1 => SceneKind::Bulk,
         2 => SceneKind::Particles,
-        k => {
-            return Err(DecodeError::Invalid {
-                what: "scene kind",
-                detail: format!("tag {k}"),
-            })
-        }
+        k => return Err(DecodeError::tag("scene kind", k)),
     })
 }
 

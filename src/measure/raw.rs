@@ -1,8 +1,7 @@
 //! The window-independent part of a frame's measurements.
 
-use crate::analysis::{accumulate_velocity, find_clusters, solid_fraction_profile, Bins, BodyTag};
+use crate::analysis::{accumulate_velocity, find_clusters, solid_fraction_profile, Bins};
 use crate::frame::Frame;
-use crate::scene::{BOTTOM, TOP};
 
 /// What one frame gives, before any time averaging.
 #[derive(Debug, Clone, PartialEq)]
@@ -71,16 +70,7 @@ impl RawMeasurement {
             .into_iter()
             .map(|f| f / s.initial_density)
             .collect();
-        let tags: Vec<BodyTag> = p
-            .body
-            .iter()
-            .map(|&b| match b as usize {
-                BOTTOM => BodyTag::Bottom,
-                TOP => BodyTag::Top,
-                _ => BodyTag::Free,
-            })
-            .collect();
-        let clusters = find_clusters(p.radius.len(), pairs, &tags, &p.radius);
+        let clusters = find_clusters(p.radius.len(), pairs, &p.body_tags(), &p.radius);
         let wear = clusters.wear_particles_min(min_wear_particles);
         let largest = wear.first().map(|&k| clusters.clusters[k]);
         Some(RawMeasurement {

@@ -155,12 +155,8 @@ impl SummaryPoint {
             p_n: r.f64("summary p_N")?,
             regime: {
                 let k = r.u8("summary regime")?;
-                *Regime::ALL
-                    .get(k as usize)
-                    .ok_or_else(|| crate::checkpoint::DecodeError::Invalid {
-                        what: "summary regime",
-                        detail: format!("index {k}"),
-                    })?
+                Regime::from_index(k)
+                    .ok_or_else(|| crate::checkpoint::DecodeError::tag("summary regime", k))?
             },
         })
     }

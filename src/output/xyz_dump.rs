@@ -8,9 +8,8 @@
 //! Time=<t> step=<n> units="E=rho=L=1"`. Then one line per particle, in id order, with
 //! the columns of [`XYZ_COLUMNS`].
 
-use crate::analysis::{find_clusters, BodyTag};
+use crate::analysis::find_clusters;
 use crate::frame::ParticleDump;
-use crate::scene::{BOTTOM, TOP};
 use crate::sim::FREE;
 use std::io::Write;
 
@@ -49,16 +48,7 @@ pub fn write_xyz(
 ) -> std::io::Result<()> {
     let p = &dump.particles;
     let n = p.radius.len();
-    let tags: Vec<BodyTag> = p
-        .body
-        .iter()
-        .map(|&b| match b as usize {
-            BOTTOM => BodyTag::Bottom,
-            TOP => BodyTag::Top,
-            _ => BodyTag::Free,
-        })
-        .collect();
-    let clusters = find_clusters(n, &dump.pairs, &tags, &p.radius);
+    let clusters = find_clusters(n, &dump.pairs, &p.body_tags(), &p.radius);
     let l = dump.lengths;
     let o = dump.origin;
     let flag = |b: bool| if b { "T" } else { "F" };

@@ -93,12 +93,7 @@ fn get_body(r: &mut Reader) -> Result<RigidBody, DecodeError> {
             velocity_x: r.f64("body velocity")?,
             pressure: r.f64("body pressure")?,
         },
-        k => {
-            return Err(DecodeError::Invalid {
-                what: "body kind",
-                detail: format!("tag {k}"),
-            })
-        }
+        k => return Err(DecodeError::tag("body kind", k)),
     };
     Ok(RigidBody {
         name,
