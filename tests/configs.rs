@@ -1,7 +1,7 @@
 //! Every scene file in `configs/` parses and passes `check`; bad input gets an error
 //! naming the file, the key, the value and the accepted range.
 
-use thirdbody::config::SceneConfig;
+use thirdbody::config::{SceneConfig, SweepFile};
 use thirdbody::scene::Derived;
 
 fn scene_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
@@ -27,6 +27,25 @@ fn every_shipped_scene_parses_and_checks() {
         files.len() >= 19,
         "expected the default, 15 paper runs and 3 regimes: {files:?}"
     );
+    let (sweeps, files): (Vec<_>, Vec<_>) = files.into_iter().partition(|f| {
+        f.file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with("sweep"))
+    });
+    // Sweep files: every member is a valid scene.
+    assert!(sweeps.len() >= 2, "the paper's sweeps: {sweeps:?}");
+    for f in &sweeps {
+        let name = f.display().to_string();
+        let sweep = SweepFile::parse(&std::fs::read_to_string(f).unwrap(), &name)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let base = sweep.scene.as_ref().expect("the paper sweeps name their base scene");
+        let text = std::fs::read_to_string(f.parent().unwrap().join(base)).unwrap();
+        let members = sweep.members(&name).unwrap();
+        assert_eq!(members.len(), 15, "{name}");
+        for m in members {
+            let config = SceneConfig::parse(&text, &name, &m.set).unwrap_or_else(|e| panic!("{e}"));
+            Derived::of(&config).unwrap_or_else(|e| panic!("{name} member {}: {e}", m.label));
+        }
+    }
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
         let config = SceneConfig::parse(&text, &f.display().to_string(), &[])
