@@ -54,6 +54,11 @@ impl Result {
     }
 }
 
+/// `x` rounded to 10 significant digits (0.04999999999999999 → 0.05), for labels.
+fn tidy(x: f64) -> f64 {
+    format!("{x:.9e}").parse().unwrap_or(x)
+}
+
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-6 * a.abs().max(b.abs())
 }
@@ -122,9 +127,9 @@ fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default(),
-        pressure: sliding.pressure,
-        d_star: config.material()?.critical_length(),
-        strength: config.material.strength,
+        pressure: tidy(sliding.pressure),
+        d_star: tidy(config.material()?.critical_length()),
+        strength: tidy(config.material.strength),
         status,
         distance: thickness.last().map_or(0.0, |t| t.0),
         frames_used: summary["frames_used"].as_u64().unwrap_or(0),
