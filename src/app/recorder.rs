@@ -39,7 +39,7 @@ const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "
 /// What the recorder is sent.
 pub enum Record {
     /// A frame: a row of every table.
-    Frame(Frame),
+    Frame(Box<Frame>),
     /// A particle dump.
     Dump(Box<ParticleDump>),
     /// Write a checkpoint with this simulation state (from `Simulation::encode_state`).
@@ -193,7 +193,7 @@ impl Recorder {
             frames: 0,
         };
         let recorder = Self::spawn(config, dir, state, context, bar)?;
-        recorder.send(Record::Frame(first.clone()))?;
+        recorder.send(Record::Frame(Box::new(first.clone())))?;
         Ok(recorder)
     }
 

@@ -302,7 +302,7 @@ fn drive(p: Prepared, quiet: bool) -> anyhow::Result<RunOutcome> {
             if let Some(f) = &frame.sliding {
                 bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", f.distance, f.p_t_top));
             }
-            recorder.send(Record::Frame(frame))?;
+            recorder.send(Record::Frame(Box::new(frame)))?;
         }
         if dumps.is_some_and(|d| s % d == 0) {
             recorder.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;

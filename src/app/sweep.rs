@@ -466,6 +466,8 @@ fn slurm_script(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<String> {
 # Submit: sbatch this-script.sh. A task near its time limit gets SIGTERM 5 minutes
 # early, writes a checkpoint and exits; submitting the script again skips the
 # finished members and resumes the interrupted ones from their checkpoints.
+# Create the output folder first (Slurm opens the log files before the script runs):
+#   mkdir -p {out}
 #SBATCH --job-name=thirdbody-{name}
 #SBATCH --array=0-{last}
 #SBATCH --cpus-per-task={cpus}
