@@ -33,6 +33,11 @@ impl Regime {
     pub fn index(self) -> usize {
         self as usize
     }
+
+    /// The regime at position `k` of [`Regime::ALL`].
+    pub fn from_index(k: u8) -> Option<Regime> {
+        Regime::ALL.get(k as usize).copied()
+    }
 }
 
 impl fmt::Display for Regime {
@@ -222,6 +227,41 @@ impl RegimeTracker {
     /// Number of label changes so far.
     pub fn changes(&self) -> usize {
         self.changes
+    }
+}
+
+impl RegimeTracker {
+    /// Appends the exact state (current label, time and frames per regime, changes).
+    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+        w.u8(self.current.map_or(u8::MAX, |r| r.index() as u8));
+        self.time.iter().for_each(|&t| w.f64(t));
+        self.frames.iter().for_each(|&f| w.u64(f));
+        w.usize(self.changes);
+    }
+
+    /// Reads a state written by [`RegimeTracker::encode_state`].
+    pub fn decode_state(
+        r: &mut crate::checkpoint::Reader,
+    ) -> Result<Self, crate::checkpoint::DecodeError> {
+        let current = match r.u8("regime")? {
+            u8::MAX => None,
+            k => Some(
+                Regime::from_index(k)
+                    .ok_or_else(|| crate::checkpoint::DecodeError::tag("regime", k))?,
+            ),
+        };
+        let mut t = RegimeTracker {
+            current,
+            ..Self::default()
+        };
+        for x in &mut t.time {
+            *x = r.f64("time in regime")?;
+        }
+        for f in &mut t.frames {
+            *f = r.u64("frames in regime")?;
+        }
+        t.changes = r.usize("regime changes")?;
+        Ok(t)
     }
 }
 

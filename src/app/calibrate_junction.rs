@@ -9,7 +9,7 @@ use crate::config::JUNCTION_SCENE;
 use crate::measure::{
     bracket, run_junction, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
 };
-use crate::output::{draw_chart, Chart, RunDir, Series, SeriesWriter, Style};
+use crate::output::{draw_chart, Chart, ChartSeries as Series, RunDir, SeriesWriter, Style};
 use anyhow::Context;
 use std::time::Instant;
 

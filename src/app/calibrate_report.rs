@@ -4,7 +4,7 @@
 use crate::config::SceneConfig;
 use crate::measure::{shear_of, AffineModuli, ShearProperties, TensionProperties};
 use crate::model::Material;
-use crate::output::{timestamp, Chart, Series, Style};
+use crate::output::{timestamp, Chart, ChartSeries as Series, Style};
 use crate::scene::{Scene, StrainSample};
 
 /// Target Poisson ratio of the model (no tangential forces) [-].

@@ -1,6 +1,6 @@
-//! The command-line application: scene loading, `run`, `check`, `bench`, `analyze` and
-//! `calibrate`. This layer owns files, threads, signals and terminal output; the core
-//! stays free of them.
+//! The command-line application: scene loading, `run` (with checkpoints and resume),
+//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report` and `export`. This layer
+//! owns files, threads, signals and terminal output; the core stays free of them.
 
 mod analyze;
 mod bench;
@@ -8,10 +8,16 @@ mod calibrate;
 mod calibrate_junction;
 mod calibrate_report;
 mod check;
+mod checkpoint_file;
 pub mod cli;
+mod export;
 mod packing_cache;
 mod recorder;
+mod report;
+mod resume;
 mod run;
+pub mod schedule;
+mod sweep;
 
 pub use packing_cache::PackingCache;
 pub use run::{run, RunOutcome};
@@ -33,7 +39,11 @@ pub fn main() -> ExitCode {
             cli::CalibrateTest::Tension(t) | cli::CalibrateTest::Shear(t) => t.scene.threads,
             cli::CalibrateTest::Junction(j) => j.scene.threads,
         },
-        Some(cli::Command::Check(_)) | Some(cli::Command::Analyze(_)) => None,
+        Some(cli::Command::Export(a)) => a.scene.threads,
+        Some(cli::Command::Sweep(a)) => a.threads,
+        Some(cli::Command::Report(_))
+        | Some(cli::Command::Check(_))
+        | Some(cli::Command::Analyze(_)) => None,
     };
     let result = set_threads(threads).and_then(|_| {
         // Work inside the pool, so every parallel loop starts on a worker thread
@@ -45,6 +55,9 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Bench(args)) => bench::bench(&args),
             Some(cli::Command::Analyze(args)) => analyze::analyze(&args),
             Some(cli::Command::Calibrate(args)) => calibrate::calibrate(&args, &command_line),
+            Some(cli::Command::Sweep(args)) => sweep::sweep(&args, &command_line),
+            Some(cli::Command::Report(args)) => report::report(&args),
+            Some(cli::Command::Export(args)) => export::export(&args),
         })
     });
     match result {

@@ -8,6 +8,7 @@ mod error;
 mod overrides;
 mod scene;
 mod sections;
+mod sweep;
 mod validate;
 mod validate_calibration;
 
@@ -16,6 +17,7 @@ pub use error::ConfigError;
 pub use overrides::apply_override;
 pub use scene::*;
 pub use sections::*;
+pub use sweep::{Axis, Member, MemberSpec, SweepFile, SWEEP_VERSION};
 
 /// The embedded default scene (`configs/default.toml`).
 pub const DEFAULT_SCENE: &str = include_str!("../../configs/default.toml");

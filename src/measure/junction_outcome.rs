@@ -87,8 +87,7 @@ pub fn check_frame(
 ) -> Option<(bool, u32, f64)> {
     let p = frame.particles.as_ref()?;
     let pairs = frame.pairs.as_ref()?;
-    let tags = super::raw::body_tags(&p.body);
-    let report = find_clusters(p.radius.len(), pairs, &tags, &p.radius);
+    let report = find_clusters(p.radius.len(), pairs, &p.body_tags(), &p.radius);
     let largest = report
         .wear_particles_min(min_particles)
         .first()

@@ -1,12 +1,19 @@
-//! Outputs written from frames: the run folder, its metadata, the time series and the
-//! profiles; PNG charts of the calibration results.
+//! Outputs written from frames: the run folder, its metadata, the time series, the
+//! profiles, particle dumps (extended XYZ), LAMMPS data files, the sweep figures and
+//! the calibration charts.
 
+mod figures;
+mod lammps_data;
 mod plot;
 mod profiles;
 mod run_dir;
 mod series;
+mod xyz_dump;
 
-pub use plot::{draw_chart, Chart, Series, Style};
+pub use figures::{write_figure, Figure, Mark, Marker, Series};
+pub use lammps_data::write_lammps_data;
+pub use plot::{draw_chart, Chart, Series as ChartSeries, Style};
 pub use profiles::{profile_rows, PROFILE_COLUMNS};
 pub use run_dir::{timestamp, RunDir};
 pub use series::{series_columns, series_row, SeriesWriter, MEASUREMENT_COLUMNS};
+pub use xyz_dump::{dump_file_name, write_xyz, XYZ_COLUMNS, XYZ_PROPERTIES};

@@ -11,6 +11,7 @@ mod particles;
 mod precision;
 mod reduce;
 mod simulation;
+mod snapshot;
 
 pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};
@@ -22,3 +23,4 @@ pub use particles::{Particles, FREE};
 pub use precision::{Precision, Real};
 pub use reduce::{chunked_sum, CHUNK};
 pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};
+pub use snapshot::{state_fingerprint, RestoreError};

@@ -68,14 +68,14 @@ pub struct Simulation {
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
     /// Sum over steps of each body's force, since the last [`Simulation::take_body_force_means`].
-    body_force_sum: Vec<DVec3>,
-    body_force_samples: u64,
-    max_cutoff: f64,
-    max_radius: f64,
+    pub(super) body_force_sum: Vec<DVec3>,
+    pub(super) body_force_samples: u64,
+    pub(super) max_cutoff: f64,
+    pub(super) max_radius: f64,
     /// The skin in use [L]: `settings.skin`, or less in a box too thin for it.
-    effective_skin: f64,
+    pub(super) effective_skin: f64,
     /// Box lengths at the last neighbour list build [L] (see [`Simulation::scale_box`]).
-    lengths_at_build: DVec3,
+    pub(super) lengths_at_build: DVec3,
     /// Stage timings.
     pub timers: StepTimers,
 }
@@ -198,17 +198,7 @@ impl Simulation {
             .position
             .par_iter_mut()
             .for_each(|p| *p = domain.wrap(*p));
-        // A listed pair keeps the periodic image it had at the build, so no pair may
-        // come within reach through a second image before the next build: on every
-        // periodic axis, L/2 ≥ 2 r_max + δ_cut + skin. A box too thin for the configured
-        // skin gets a smaller one (more frequent builds, same forces).
-        let interaction = 2.0 * self.max_radius + self.max_cutoff;
-        let half_min = (0..3)
-            .filter(|&a| domain.periodic[a])
-            .map(|a| 0.5 * domain.lengths[a])
-            .fold(f64::INFINITY, f64::min);
-        self.effective_skin = self.settings.skin.min((half_min - interaction).max(0.0));
-        let reach = self.max_cutoff + self.effective_skin;
+        let reach = self.list_reach();
         let order = self.neighbours.sort_order(
             &self.particles.position,
             &domain,
@@ -217,6 +207,30 @@ impl Simulation {
         if order.iter().enumerate().any(|(k, &o)| o != k) {
             self.particles.permute(&order);
         }
+        self.build_list(reach);
+        self.timers.neighbours += t0.elapsed();
+    }
+
+    /// Sets the skin in use for the current box and returns the list reach δ_cut,max +
+    /// skin [L]. A listed pair keeps the periodic image it had at the build, so no pair
+    /// may come within reach through a second image before the next build: on every
+    /// periodic axis, L/2 ≥ 2 r_max + δ_cut + skin. A box too thin for the configured
+    /// skin gets a smaller one (more frequent builds, same forces).
+    pub(super) fn list_reach(&mut self) -> f64 {
+        let domain = self.domain;
+        let interaction = 2.0 * self.max_radius + self.max_cutoff;
+        let half_min = (0..3)
+            .filter(|&a| domain.periodic[a])
+            .map(|a| 0.5 * domain.lengths[a])
+            .fold(f64::INFINITY, f64::min);
+        self.effective_skin = self.settings.skin.min((half_min - interaction).max(0.0));
+        self.max_cutoff + self.effective_skin
+    }
+
+    /// Builds the list for particles already in cell order (the last
+    /// [`NeighbourList::sort_order`]) and the pair table of the precision in use.
+    pub(super) fn build_list(&mut self, reach: f64) {
+        let domain = self.domain;
         self.neighbours.build(&self.particles, &domain, reach);
         match self.settings.precision {
             Precision::Double => {
@@ -231,7 +245,6 @@ impl Simulation {
             }
         }
         self.lengths_at_build = domain.lengths;
-        self.timers.neighbours += t0.elapsed();
     }
 
     /// Evaluates pair forces and the bodies' total forces at the current state.
