@@ -72,7 +72,6 @@ fn time_step_factor_from_small_to_past_the_stability_limit() {
     let mut scene = sliding(&["integration.dt_factor=1.0"]);
     match scene.sim.run(3000) {
         Err(BlowUp::TooFast { .. }) | Err(BlowUp::NonFinite { .. }) => {}
-        Err(e) => panic!("dt_factor 1.0: unexpected error {e}"),
         Ok(()) => panic!("dt_factor 1.0 must blow up"),
     }
 }

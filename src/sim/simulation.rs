@@ -70,12 +70,12 @@ pub struct Simulation {
     /// Sum over steps of each body's force, since the last [`Simulation::take_body_force_means`].
     pub(super) body_force_sum: Vec<DVec3>,
     pub(super) body_force_samples: u64,
-    pub(super) max_cutoff: f64,
-    pub(super) max_radius: f64,
+    max_cutoff: f64,
+    max_radius: f64,
     /// The skin in use [L]: `settings.skin`, or less in a box too thin for it.
-    pub(super) effective_skin: f64,
+    effective_skin: f64,
     /// Box lengths at the last neighbour list build [L] (see [`Simulation::scale_box`]).
-    pub(super) lengths_at_build: DVec3,
+    lengths_at_build: DVec3,
     /// Stage timings.
     pub timers: StepTimers,
 }
@@ -112,10 +112,24 @@ impl Simulation {
                 particles.velocity[i] = b.velocity;
             }
         }
+        let mut sim = Self::unbuilt(particles, domain, law, bodies, settings);
+        sim.rebuild();
+        sim.evaluate_forces();
+        sim
+    }
+
+    /// The simulation at step 0 with its derived ranges set and no neighbour list yet
+    /// (the caller builds it: [`Simulation::rebuild`], or a checkpoint's exact rebuild).
+    pub(super) fn unbuilt(
+        particles: Particles,
+        domain: Domain,
+        law: PairLaw,
+        bodies: Vec<RigidBody>,
+        settings: SimulationSettings,
+    ) -> Self {
         let (r_min, r_max) = particles.radius_range();
-        let max_cutoff = law.max_cutoff(r_min, r_max);
         let nb = bodies.len();
-        let mut sim = Simulation {
+        Simulation {
             particles,
             domain,
             law,
@@ -128,15 +142,12 @@ impl Simulation {
             time: 0.0,
             body_force_sum: vec![DVec3::ZERO; nb],
             body_force_samples: 0,
-            max_cutoff,
+            max_cutoff: law.max_cutoff(r_min, r_max),
             max_radius: r_max,
             effective_skin: settings.skin,
             lengths_at_build: domain.lengths,
             timers: StepTimers::default(),
-        };
-        sim.rebuild();
-        sim.evaluate_forces();
-        sim
+        }
     }
 
     /// Number of particles.
@@ -199,11 +210,7 @@ impl Simulation {
             .par_iter_mut()
             .for_each(|p| *p = domain.wrap(*p));
         let reach = self.list_reach();
-        let order = self.neighbours.sort_order(
-            &self.particles.position,
-            &domain,
-            2.0 * self.max_radius + reach,
-        );
+        let order = self.cell_order(reach);
         if order.iter().enumerate().any(|(k, &o)| o != k) {
             self.particles.permute(&order);
         }
@@ -225,6 +232,14 @@ impl Simulation {
             .fold(f64::INFINITY, f64::min);
         self.effective_skin = self.settings.skin.min((half_min - interaction).max(0.0));
         self.max_cutoff + self.effective_skin
+    }
+
+    /// Lays out the cell grid for the list reach `reach` [L] and returns the particles'
+    /// cell order (see [`NeighbourList::sort_order`]).
+    pub(super) fn cell_order(&mut self, reach: f64) -> Vec<usize> {
+        let width = 2.0 * self.max_radius + reach;
+        self.neighbours
+            .sort_order(&self.particles.position, &self.domain, width)
     }
 
     /// Builds the list for particles already in cell order (the last

@@ -10,8 +10,8 @@
 //! accumulators are stored, not recomputed (a sum in another order would differ in the
 //! last bit). The step has no random numbers, so there is no generator state to keep.
 
-use super::{BodyKind, Domain, NeighbourList, PairTable, Particles, RigidBody, Simulation};
-use super::{Precision, SimulationSettings, StepTimers, MAX_BODIES};
+use super::{BodyKind, Domain, Particles, RigidBody, Simulation};
+use super::{Precision, SimulationSettings, MAX_BODIES};
 use crate::checkpoint::{expect_len, DecodeError, Reader, Writer};
 use crate::model::PairLaw;
 use thiserror::Error;
@@ -180,34 +180,16 @@ impl Simulation {
         expect_len("body force sums", body_force_sum.len(), bodies.len())?;
         let body_force_samples = r.u64("body force samples")?;
         let domain = Domain::new(lengths, periodic);
-        let (r_min, r_max) = particles.radius_range();
-        let max_cutoff = law.max_cutoff(r_min, r_max);
-        let mut sim = Simulation {
-            particles,
-            domain,
-            law,
-            bodies,
-            neighbours: NeighbourList::default(),
-            pair_table: PairTable::default(),
-            pair_table_mixed: PairTable::default(),
-            settings,
-            step,
-            time,
-            body_force_sum,
-            body_force_samples,
-            max_cutoff,
-            max_radius: r_max,
-            effective_skin: settings.skin,
-            lengths_at_build: lengths,
-            timers: StepTimers::default(),
-        };
+        let mut sim = Simulation::unbuilt(particles, domain, law, bodies, settings);
+        sim.step = step;
+        sim.time = time;
+        sim.body_force_sum = body_force_sum;
+        sim.body_force_samples = body_force_samples;
         // Rebuild the list exactly as it was built: from the built positions, which are
         // already in cell order (the sort must be the identity).
         let current = std::mem::replace(&mut sim.particles.position, built);
         let reach = sim.list_reach();
-        let order =
-            sim.neighbours
-                .sort_order(&sim.particles.position, &domain, 2.0 * r_max + reach);
+        let order = sim.cell_order(reach);
         let misplaced = order.iter().enumerate().filter(|&(k, &o)| k != o).count();
         if misplaced > 0 {
             return Err(RestoreError::NotSorted(misplaced));
