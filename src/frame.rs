@@ -172,20 +172,28 @@ pub struct ParticleDump {
     pub pairs: Vec<(u32, u32)>,
 }
 
+/// The cell the particles fill, read without touching the simulation: its lengths [L]
+/// (y: the current height H for sliding scenes) and its lower corner [L] (y: the bottom
+/// of the system for sliding scenes).
+pub fn cell(sim: &Simulation, kind: &SceneKind) -> (DVec3, DVec3) {
+    let mut lengths = sim.domain.lengths;
+    let mut origin = DVec3::ZERO;
+    if let SceneKind::Sliding {
+        initial_height,
+        bottom,
+        ..
+    } = *kind
+    {
+        lengths.y = initial_height + sim.bodies[TOP].displacement.y;
+        origin.y = bottom;
+    }
+    (lengths, origin)
+}
+
 impl ParticleDump {
     /// Takes a snapshot of `sim`.
     pub fn capture(sim: &Simulation, kind: &SceneKind) -> ParticleDump {
-        let mut lengths = sim.domain.lengths;
-        let mut origin = DVec3::ZERO;
-        if let SceneKind::Sliding {
-            initial_height,
-            bottom,
-            ..
-        } = *kind
-        {
-            lengths.y = initial_height + sim.bodies[TOP].displacement.y;
-            origin.y = bottom;
-        }
+        let (lengths, origin) = cell(sim, kind);
         ParticleDump {
             step: sim.step,
             time: sim.time,

@@ -133,11 +133,21 @@ fn without_ffmpeg_the_frames_are_kept_as_png() {
 #[test]
 fn bad_video_settings_are_refused_before_the_run() {
     let tmp = tempfile::tempdir().unwrap();
-    for (args, expect) in [
-        (vec!["--set", "video.width=641"], "`video.width` = 641"),
-        (vec!["--set", "video.fps=1000"], "`video.fps` = 1000"),
+    let mp4 = tmp.path().join("x.mp4");
+    let mp4 = mp4.to_str().unwrap();
+    for (video, args, expect) in [
+        (
+            mp4,
+            vec!["--set", "video.width=641"],
+            vec!["`video.width` = 641"],
+        ),
+        (
+            mp4,
+            vec!["--set", "video.fps=1000"],
+            vec!["`video.fps` = 1000"],
+        ),
+        ("clip.avi", vec![], vec!["clip.avi", ".mp4"]),
     ] {
-        let mp4 = tmp.path().join("x.mp4");
         let out = thirdbody()
             .arg("run")
             .args(TINY)
@@ -147,7 +157,7 @@ fn bad_video_settings_are_refused_before_the_run() {
                 "-q",
                 "--headless",
                 "--video",
-                mp4.to_str().unwrap(),
+                video,
                 "--out",
             ])
             .arg(tmp.path().join("bad"))
@@ -155,26 +165,9 @@ fn bad_video_settings_are_refused_before_the_run() {
             .output()
             .unwrap();
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success() && stderr.contains(expect), "{stderr}");
+        assert!(
+            !out.status.success() && expect.iter().all(|e| stderr.contains(e)),
+            "{stderr}"
+        );
     }
-    let out = thirdbody()
-        .arg("run")
-        .args(TINY)
-        .args([
-            "--steps",
-            "10",
-            "-q",
-            "--headless",
-            "--video",
-            "clip.avi",
-            "--out",
-        ])
-        .arg(tmp.path().join("avi"))
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        !out.status.success() && stderr.contains("clip.avi") && stderr.contains(".mp4"),
-        "{stderr}"
-    );
 }

@@ -281,7 +281,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
     let resumed_from = recorder_state.as_ref().map(|_| sim.step);
     #[cfg(feature = "rerun")]
     let mut sinks =
-        super::viewer::start_sinks(viewer, &config, &dir, view_extent(&sim, &kind), &say)?;
+        super::viewer::start_sinks(viewer, &config, &dir, crate::frame::cell(&sim, &kind), &say)?;
     #[cfg(not(feature = "rerun"))]
     let mut sinks = Vec::new();
     let video = super::video::start_video_sink(args.video.as_deref(), &config, &say)?;
@@ -428,24 +428,6 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
 }
 
 /// One line per view sink: frames written and dropped, and any error (always shown).
-/// The box the view shows: lengths [L] (y: the current height H for sliding scenes)
-/// and the bottom of the system [L]; read without touching the simulation.
-#[cfg_attr(not(feature = "rerun"), allow(dead_code))]
-fn view_extent(sim: &Simulation, kind: &SceneKind) -> (glam::DVec3, f64) {
-    let mut lengths = sim.domain.lengths;
-    match *kind {
-        SceneKind::Sliding {
-            initial_height,
-            bottom,
-            ..
-        } => {
-            lengths.y = initial_height + sim.bodies[crate::scene::TOP].displacement.y;
-            (lengths, bottom)
-        }
-        _ => (lengths, 0.0),
-    }
-}
-
 fn report_sink(s: &crate::output::SinkReport, say: &dyn Fn(String)) {
     let dropped = if s.frames_dropped > 0 {
         format!(", {} dropped (viewer busy)", s.frames_dropped)

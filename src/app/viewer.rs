@@ -233,7 +233,7 @@ pub fn start_sinks(
     args: &ViewerArgs,
     config: &SceneConfig,
     dir: &RunDir,
-    extent: (DVec3, f64),
+    cell: (DVec3, DVec3),
     say: &dyn Fn(String),
 ) -> anyhow::Result<Vec<FrameSink>> {
     let plan = plan(args, &dir.path, &ViewerAvailability::detect())?;
@@ -253,7 +253,7 @@ pub fn start_sinks(
     };
     plan.destinations
         .iter()
-        .map(|d| crate::output::rerun::start(d, &options, extent))
+        .map(|d| crate::output::rerun::start(d, &options, cell))
         .collect()
 }
 

@@ -70,12 +70,12 @@ pub struct RecordingOptions {
     pub view: ViewSettings,
 }
 
-/// Opens the stream of `destination` and starts its sink thread. `extent` (the box
-/// lengths [L] and the bottom of the system [L]) sizes the blueprint's eye.
+/// Opens the stream of `destination` and starts its sink thread. `cell` (lengths and
+/// lower corner [L], from [`crate::frame::cell`]) sizes the blueprint's eye.
 pub fn start(
     destination: &Destination,
     options: &RecordingOptions,
-    extent: (DVec3, f64),
+    cell: (DVec3, DVec3),
 ) -> anyhow::Result<FrameSink> {
     let builder = RecordingStreamBuilder::new(APPLICATION_ID)
         .recording_id(options.recording_id.clone())
@@ -85,10 +85,10 @@ pub fn start(
         .open(builder)
         .map_err(|e| anyhow::anyhow!("{}: {e:#}", destination.describe()))?;
     if options.blueprint {
-        let (lengths, bottom) = extent;
+        let (lengths, origin) = cell;
         let eye = Eye {
             lengths: lengths.as_vec3().to_array(),
-            bottom: bottom as f32,
+            bottom: origin.y as f32,
         };
         blueprint::send(&rec, eye)?;
     }
