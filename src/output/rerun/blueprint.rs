@@ -1,10 +1,11 @@
 //! The viewer layout, in code: the particles large on the left, the two profiles
 //! beside them, the time series and the regime log below; the 3D eye looks along −z.
 //!
-//! The Rust blueprint API (0.36) has no setter for a 3D view's properties, so the
-//! blueprint is rendered to messages, and the eye (`EyeControls3D`) and the hidden
-//! ground grid (`LineGrid3D`) are added at the view's blueprint path, in the same
-//! blueprint store, before it is sent.
+//! The Rust blueprint API (0.36) has no setter for a view's properties, so the
+//! blueprint is rendered to messages, and the eye (`EyeControls3D`), the hidden ground
+//! grid (`LineGrid3D`) and the time axis of every plot (`TimeAxis`: the whole run, not
+//! the viewer's default window of a few frames around the time cursor) are added at the
+//! views' blueprint paths, in the same blueprint store, before it is sent.
 
 use super::paths::*;
 use rerun::blueprint::components::{PanelState, PlayState};
@@ -13,8 +14,9 @@ use rerun::blueprint::{
     SelectionPanel, Spatial2DView, Spatial3DView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg};
-use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, LineGrid3D};
+use rerun::external::re_sdk_types::blueprint::archetypes::{EyeControls3D, LineGrid3D, TimeAxis};
 use rerun::external::re_sdk_types::blueprint::components::Eye3DKind;
+use rerun::external::re_sdk_types::datatypes::TimeRange;
 use rerun::{RecordingStream, RecordingStreamBuilder, StoreKind};
 
 /// Where the 3D eye starts: centred on the box, looking along −z, far enough to see
@@ -41,19 +43,28 @@ impl Eye {
     }
 }
 
-fn series_view(name: &str, origin: &str) -> ContainerLike {
-    TimeSeriesView::new(name).with_origin(origin).into()
+/// Blueprint path of a view.
+fn path_of(view: &ContainerLike) -> String {
+    match view {
+        ContainerLike::View(v) => v.blueprint_path().to_string(),
+        _ => String::new(),
+    }
 }
 
-/// The layout; also returns the blueprint path of the 3D view.
-fn layout() -> (Blueprint, String) {
+/// The blueprint views' paths that get properties beside the layout.
+struct ViewPaths {
+    /// The 3D particle view.
+    particles: String,
+    /// Every time-series view.
+    series: Vec<String>,
+}
+
+/// The layout, and the blueprint paths of its views.
+fn layout() -> (Blueprint, ViewPaths) {
     let particles: ContainerLike = Spatial3DView::new("particles (coloured by initial height)")
         .with_origin(format!("/{WORLD}"))
         .into();
-    let eye_path = match &particles {
-        ContainerLike::View(v) => v.blueprint_path().to_string(),
-        _ => String::new(),
-    };
+    let eye_path = path_of(&particles);
     let top = Horizontal::new([
         particles,
         Spatial2DView::new("velocity profile v/v0")
@@ -64,20 +75,32 @@ fn layout() -> (Blueprint, String) {
             .into(),
     ])
     .with_column_shares([2.0f32, 1.0, 1.0]);
-    let series = Grid::new([
-        series_view("h_TBL/H", &format!("/{H_TBL}")),
-        series_view("ρ_TBL/ρ0", &format!("/{RHO_TBL}")),
-        series_view("p_T [E]", &format!("/{P_T}")),
-        series_view("p_N [E]", &format!("/{P_N}")),
-        series_view("kinetic energy [E·L³]", &format!("/{KINETIC_ENERGY}")),
-        TimeSeriesView::new("wear particles")
-            .with_contents([
-                format!("/{WEAR_COUNT}"),
-                "/series/largest_wear_particle".into(),
-            ])
-            .into(),
-        TextLogView::new("regime").with_origin("/events").into(),
-    ])
+    let plots: Vec<ContainerLike> = [
+        ("h_TBL/H", H_TBL),
+        ("ρ_TBL/ρ0", RHO_TBL),
+        ("p_T [E]", P_T),
+        ("p_N [E]", P_N),
+        ("kinetic energy [E·L³]", KINETIC_ENERGY),
+    ]
+    .into_iter()
+    .map(|(name, origin)| {
+        TimeSeriesView::new(name)
+            .with_origin(format!("/{origin}"))
+            .into()
+    })
+    .chain([TimeSeriesView::new("wear particles")
+        .with_contents([
+            format!("/{WEAR_COUNT}"),
+            "/series/largest_wear_particle".into(),
+        ])
+        .into()])
+    .collect();
+    let series_paths = plots.iter().map(path_of).collect();
+    let series = Grid::new(
+        plots
+            .into_iter()
+            .chain([TextLogView::new("regime").with_origin("/events").into()]),
+    )
     .with_grid_columns(4);
     let root = Vertical::new([top.into(), series.into()]).with_row_shares([3.0f32, 2.0]);
     let blueprint = Blueprint::new(root)
@@ -90,12 +113,16 @@ fn layout() -> (Blueprint, String) {
                 .with_play_state(PlayState::Following)
                 .with_state(PanelState::Collapsed),
         );
-    (blueprint, eye_path)
+    let paths = ViewPaths {
+        particles: eye_path,
+        series: series_paths,
+    };
+    (blueprint, paths)
 }
 
 /// Sends the blueprint (active at once) to `rec`.
 pub fn send(rec: &RecordingStream, eye: Eye) -> anyhow::Result<()> {
-    let (blueprint, view_path) = layout();
+    let (blueprint, paths) = layout();
     // Render the blueprint into a memory stream to get its messages.
     let (memory, storage) = RecordingStreamBuilder::new(APPLICATION_ID).memory()?;
     blueprint.send(
@@ -123,11 +150,18 @@ pub fn send(rec: &RecordingStream, eye: Eye) -> anyhow::Result<()> {
         .blueprint()
         .memory()?;
     eye_stream.set_time_sequence("blueprint", 0);
+    let view_path = &paths.particles;
     eye_stream.log(format!("{view_path}/EyeControls3D"), &eye.archetype())?;
     eye_stream.log(
         format!("{view_path}/LineGrid3D"),
         &LineGrid3D::new().with_visible(false),
     )?;
+    for plot in &paths.series {
+        eye_stream.log(
+            format!("{plot}/TimeAxis"),
+            &TimeAxis::new().with_view_range(TimeRange::EVERYTHING),
+        )?;
+    }
     eye_stream.flush_blocking()?;
     messages.extend(
         eye_storage
@@ -137,4 +171,24 @@ pub fn send(rec: &RecordingStream, eye: Eye) -> anyhow::Result<()> {
     );
     rec.send_blueprint(messages, activation);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_plot_and_the_particle_view_get_their_own_property_path() {
+        let (_, paths) = layout();
+        assert_eq!(
+            paths.series.len(),
+            6,
+            "five series views and the wear particles"
+        );
+        let mut all: Vec<&String> = paths.series.iter().chain([&paths.particles]).collect();
+        assert!(all.iter().all(|p| !p.is_empty()), "{all:?}");
+        all.sort();
+        all.dedup();
+        assert_eq!(all.len(), 7, "distinct view paths");
+    }
 }
