@@ -1,6 +1,7 @@
 //! Frames: read-only snapshots of a running simulation, the only thing outputs, views and
 //! measurements see of it.
 
+use crate::model::PairLaw;
 use crate::scene::{SceneKind, BOTTOM, TOP};
 use crate::sim::Simulation;
 use glam::DVec3;
@@ -84,6 +85,8 @@ pub struct Frame {
     pub time: f64,
     /// Time step [L/√(E/ρ)].
     pub dt: f64,
+    /// The pair law in force (the material's σ_m, γ, η as the particles carry them).
+    pub law: PairLaw,
     /// Box lengths [L] (y: current height for sliding scenes).
     pub lengths: DVec3,
     /// Kinetic energy of the free particles [E·L³].
@@ -142,6 +145,7 @@ impl Frame {
             step: sim.step,
             time: sim.time,
             dt: sim.settings.dt,
+            law: sim.law,
             lengths,
             kinetic_energy: sim.kinetic_energy(),
             averaged_steps,

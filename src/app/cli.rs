@@ -46,6 +46,9 @@ pub enum Command {
     /// Render a finished run's particle dumps (dumps/*.xyz) to an H.264 MP4 (needs
     /// `ffmpeg` on PATH; PNG frames without it).
     Video(VideoArgs),
+    /// Open the panel: run a scene in a window and change its load and material while
+    /// it runs (needs a build with `--features gui`).
+    Gui(GuiArgs),
 }
 
 /// `sweep` arguments.
@@ -182,6 +185,38 @@ pub struct VideoArgs {
     /// Quiet: no progress bar, only warnings and errors.
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+/// `gui` arguments.
+#[derive(Debug, Args, Clone, Default)]
+pub struct GuiArgs {
+    /// Scene and overrides.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Output folder of the first scene (default `runs/<scene>-<time>`; each reset
+    /// starts a new one).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Sliding distance to run [L] (overrides `run.*`); the panel pauses there.
+    #[arg(long, conflicts_with = "steps")]
+    pub distance: Option<f64>,
+    /// Number of steps to run (overrides `run.*`); the panel pauses there.
+    #[arg(long)]
+    pub steps: Option<u64>,
+    /// Open paused.
+    #[arg(long)]
+    pub paused: bool,
+    /// Close the panel when the run length is reached (for scripts and measurements).
+    #[arg(long)]
+    pub exit_at_end: bool,
+    /// Redraw continuously instead of on new data (to measure the redraw rate).
+    #[arg(long)]
+    pub continuous_redraw: bool,
+    /// Also stream to Rerun (`--spawn`, `--connect`, `--save FILE.rrd`, `--stdout`);
+    /// without one of these flags the panel is the only view.
+    #[cfg(feature = "rerun")]
+    #[command(flatten)]
+    pub viewer: super::viewer::ViewerArgs,
 }
 
 /// `analyze` arguments; each option overrides the run's `[measurements]` value.

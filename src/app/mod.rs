@@ -1,6 +1,7 @@
 //! The command-line application: scene loading, `run` (with checkpoints and resume),
-//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `export` and `video`.
-//! This layer owns files, threads, signals and terminal output; the core stays free of them.
+//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `export`, `video` and `gui`
+//! (the panel's simulation side is [`live_session`]). This layer owns files, threads,
+//! signals and terminal output; the core stays free of them.
 
 mod analyze;
 mod bench;
@@ -11,6 +12,8 @@ mod check;
 mod checkpoint_file;
 pub mod cli;
 mod export;
+pub mod gui_command;
+pub mod live_session;
 mod packing_cache;
 mod recorder;
 mod report;
@@ -49,7 +52,12 @@ pub fn main() -> ExitCode {
         | Some(cli::Command::Check(_))
         | Some(cli::Command::Analyze(_))
         | Some(cli::Command::Video(_)) => None,
+        Some(cli::Command::Gui(a)) => a.scene.threads,
     };
+    // The panel's window belongs to the main thread; its simulation runs in the pool.
+    if let Some(cli::Command::Gui(args)) = &cli.command {
+        return exit_code(set_threads(threads).and_then(|_| gui_command::gui(args, &command_line)));
+    }
     let result = set_threads(threads).and_then(|_| {
         // Work inside the pool, so every parallel loop starts on a worker thread
         // instead of waking the pool from outside (measured: 2× faster steps).
@@ -64,8 +72,13 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Report(args)) => report::report(&args),
             Some(cli::Command::Export(args)) => export::export(&args),
             Some(cli::Command::Video(args)) => video::video(&args),
+            Some(cli::Command::Gui(_)) => Ok(()),
         })
     });
+    exit_code(result)
+}
+
+fn exit_code(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -48,9 +48,12 @@ pub enum Record {
     Dump(Box<ParticleDump>),
     /// Write a checkpoint with this simulation state (from `Simulation::encode_state`).
     Checkpoint(Vec<u8>),
+    /// The run's parameters changed (the panel): later checkpoints carry this context.
+    Context(Box<CheckpointContext>),
 }
 
-/// The parts of a checkpoint that do not change during a run.
+/// The parts of a checkpoint that do not change during a run (unless the panel changes
+/// the parameters: [`Record::Context`]).
 #[derive(Debug, Clone)]
 pub struct CheckpointContext {
     /// Effective configuration (TOML).
@@ -223,7 +226,7 @@ impl Recorder {
         config: &SceneConfig,
         dir: &RunDir,
         mut state: State,
-        context: CheckpointContext,
+        mut context: CheckpointContext,
         bar: ProgressBar,
         mut sinks: Vec<FrameSink>,
     ) -> anyhow::Result<Self> {
@@ -290,6 +293,7 @@ impl Recorder {
                             let (n, _, s) = out.checkpoints;
                             out.checkpoints = (n + 1, bytes, s + t0.elapsed().as_secs_f64());
                         }
+                        Record::Context(c) => context = *c,
                     }
                 }
                 let t0 = std::time::Instant::now();

@@ -177,6 +177,15 @@ mod tests {
                 step,
                 time: 0.0,
                 dt: 1.0,
+                law: crate::model::PairLaw::new(
+                    &crate::model::Material::new(
+                        0.1,
+                        3.125e-5,
+                        0.95,
+                        crate::model::LargePairRule::Strength,
+                    )
+                    .unwrap(),
+                ),
                 lengths: DVec3::ONE,
                 kinetic_energy: 0.0,
                 averaged_steps: 1,

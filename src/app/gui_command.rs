@@ -1,0 +1,54 @@
+//! `thirdbody gui`: the scene as `run` would load it, handed to the panel (feature
+//! `gui`); without the feature, how to get it.
+
+use super::cli::GuiArgs;
+
+/// How to build the panel.
+pub const BUILD_HINT: &str = "cargo build --release --features gui";
+
+/// What `thirdbody gui` says in a build without the panel (compiled in every build, so
+/// that the default build's message is checked by the tests of the `gui` build too).
+pub fn missing_feature_message() -> String {
+    format!(
+        "this thirdbody was built without the panel (Cargo feature `gui`); build it with `{BUILD_HINT}` \
+         (at run time it needs an X11 display and OpenGL, e.g. Mesa's software renderer)"
+    )
+}
+
+/// Loads the scene and opens the panel on it.
+#[cfg(feature = "gui")]
+pub fn gui(args: &GuiArgs, command_line: &str) -> anyhow::Result<()> {
+    let mut overrides = args.scene.set.clone();
+    if let Some(d) = args.distance {
+        overrides.push(format!("run = {{ distance = {d:?} }}"));
+    }
+    if let Some(s) = args.steps {
+        overrides.push(format!("run = {{ steps = {s} }}"));
+    }
+    let (config, source) =
+        super::load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    let options = super::live_session::SessionOptions {
+        config,
+        source,
+        out: args.out.clone(),
+        paused: args.paused,
+        exit_at_end: args.exit_at_end,
+        command_line: command_line.to_string(),
+    };
+    crate::gui::run_panel(options, args)
+}
+
+/// Without the panel: say how to build it.
+#[cfg(not(feature = "gui"))]
+pub fn gui(_args: &GuiArgs, _command_line: &str) -> anyhow::Result<()> {
+    anyhow::bail!("{}", missing_feature_message())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_message_of_a_build_without_the_panel_says_how_to_build_it() {
+        let m = super::missing_feature_message();
+        assert!(m.contains("--features gui") && m.contains("`gui`"), "{m}");
+    }
+}

@@ -1,0 +1,286 @@
+//! A scene that runs under control: parameter changes, pause, single steps, applied
+//! between two steps. The caller owns the thread and the channels; this is the state
+//! machine and the simulation, with no files and no window.
+
+use super::{retune, Change, ChangeRecord, Control, Event, LiveParameters, Mode};
+use crate::config::{ConfigError, SceneConfig};
+use crate::frame::{Frame, FrameContent};
+use crate::scene::{run_and_frame_steps, Scene, SceneKind};
+use crate::sim::{BlowUp, Simulation};
+
+/// Name of the panel in validation messages.
+pub const PANEL_SOURCE: &str = "<panel>";
+
+/// What one call of [`LiveRun::advance`] gave.
+#[derive(Debug, Default)]
+pub struct Advance {
+    /// A step was done.
+    pub stepped: bool,
+    /// A frame, when one was due (the frame interval, the end of a single-step batch,
+    /// the run length).
+    pub frame: Option<Frame>,
+    /// Something the panel should know (the run length reached, a batch of steps done).
+    pub event: Option<Event>,
+}
+
+/// A running scene and its current parameters.
+pub struct LiveRun {
+    config: SceneConfig,
+    scene: Scene,
+    content: FrameContent,
+    mode: Mode,
+    end_step: u64,
+    finished: bool,
+    blown: Option<String>,
+    changes: Vec<ChangeRecord>,
+}
+
+impl LiveRun {
+    /// A running scene built from `config` (valid; `scene` built from it), stepping
+    /// unless `paused`. Sliding scenes' frames carry particles and pairs (they are
+    /// measured), as in `run`.
+    pub fn new(config: SceneConfig, scene: Scene, paused: bool) -> Self {
+        let sliding = matches!(scene.kind, SceneKind::Sliding { .. });
+        LiveRun {
+            end_step: scene.run_steps,
+            config,
+            scene,
+            content: FrameContent {
+                particles: sliding,
+                pairs: sliding,
+            },
+            mode: if paused { Mode::Paused } else { Mode::Running },
+            finished: false,
+            blown: None,
+            changes: Vec::new(),
+        }
+    }
+
+    /// The configuration in force (the scene file with every accepted change).
+    pub fn config(&self) -> &SceneConfig {
+        &self.config
+    }
+
+    /// The scene (its simulation, kind and frame interval).
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The simulation.
+    pub fn simulation(&self) -> &Simulation {
+        &self.scene.sim
+    }
+
+    /// The parameters in force.
+    pub fn parameters(&self) -> LiveParameters {
+        LiveParameters::of(&self.config, self.scene.sim.settings.dt, self.scene.frame_steps)
+    }
+
+    /// Stepping or not.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The step at which the run length is reached (the scene then pauses once).
+    pub fn end_step(&self) -> u64 {
+        self.end_step
+    }
+
+    /// The changes accepted since the scene was built, in order.
+    pub fn changes(&self) -> &[ChangeRecord] {
+        &self.changes
+    }
+
+    /// Why the simulation cannot go on, after a blow-up.
+    pub fn blown(&self) -> Option<&str> {
+        self.blown.as_deref()
+    }
+
+    /// The frame of the current state (as at the start of a run).
+    pub fn capture(&mut self) -> Frame {
+        Frame::capture(&mut self.scene.sim, &self.scene.kind, self.content)
+    }
+
+    /// True while steps are to be done.
+    pub fn wants_step(&self) -> bool {
+        self.blown.is_none() && matches!(self.mode, Mode::Running | Mode::Stepping(_))
+    }
+
+    /// Handles a request that concerns the simulation itself: a change of parameter,
+    /// pause, resume, step. Call it between two steps. Reset, checkpoints, export and
+    /// quit belong to the caller (they need files or a new scene); they give None here.
+    pub fn handle(&mut self, control: &Control) -> Option<Event> {
+        let step = self.scene.sim.step;
+        match control {
+            Control::Set(change) => Some(self.set(*change)),
+            Control::Pause => Some(self.set_mode(Mode::Paused)),
+            Control::Resume | Control::Step(_) if self.blown.is_some() => Some(Event::Failed(
+                format!(
+                    "the simulation blew up ({}); reset to go on",
+                    self.blown.as_deref().unwrap_or_default()
+                ),
+            )),
+            Control::Resume => Some(self.set_mode(Mode::Running)),
+            Control::Step(0) => Some(Event::Mode {
+                mode: self.mode,
+                step,
+            }),
+            Control::Step(n) => Some(self.set_mode(Mode::Stepping(*n))),
+            Control::Reset | Control::SaveCheckpoint | Control::ExportScene(_) | Control::Quit => {
+                None
+            }
+        }
+    }
+
+    fn set_mode(&mut self, mode: Mode) -> Event {
+        self.mode = mode;
+        Event::Mode {
+            mode,
+            step: self.scene.sim.step,
+        }
+    }
+
+    /// Validates a change with the scene file's rules and applies it (see
+    /// [`retune`]); a refused change leaves everything as it was.
+    pub fn set(&mut self, change: Change) -> Event {
+        let refuse = |reason: String| Event::Refused { change, reason };
+        if let Err(reason) = change.applies_to(&self.config) {
+            return refuse(reason);
+        }
+        let mut new = self.config.clone();
+        change.apply_to(&mut new);
+        if let Err(e) = new.validate(PANEL_SOURCE) {
+            return refuse(reason_of(&e));
+        }
+        let scene = &mut self.scene;
+        let retuned = match retune(&mut scene.sim, &mut scene.kind, scene.frame_steps, &new) {
+            Ok(r) => r,
+            Err(e) => return refuse(e.to_string()),
+        };
+        let sim = &scene.sim;
+        let distance = sliding_distance(sim, &scene.kind);
+        let record = ChangeRecord {
+            step: sim.step,
+            time: sim.time,
+            distance,
+            key: change.key(),
+            old: super::config_value(&self.config, change.key()),
+            new: super::config_value(&new, change.key()),
+        };
+        scene.frame_steps = retuned.frame_steps.1;
+        scene.large_pair_fraction = retuned.large_pair_fraction;
+        if retuned.dt_changed() || matches!(change, Change::Velocity(_)) {
+            self.end_step = remaining_end_step(&new, sim, &scene.kind, self.end_step);
+        }
+        self.config = new;
+        self.changes.push(record);
+        Event::Applied {
+            change,
+            step: self.scene.sim.step,
+            distance,
+            retuned,
+            parameters: self.parameters(),
+        }
+    }
+
+    /// Does one step if stepping; returns the frame when one is due. A blow-up pauses
+    /// the scene for good (until a reset) and is returned.
+    pub fn advance(&mut self) -> Result<Advance, BlowUp> {
+        let mut out = Advance::default();
+        if !self.wants_step() {
+            return Ok(out);
+        }
+        if let Err(e) = self.scene.sim.step() {
+            self.blown = Some(e.to_string());
+            self.mode = Mode::Paused;
+            return Err(e);
+        }
+        out.stepped = true;
+        // Frames at multiples of the interval from step 0, as `run` puts them (a
+        // resumed run writes them where an uninterrupted one would); extra frames at
+        // the end of single steps and of the run length do not shift them.
+        let step = self.scene.sim.step;
+        let mut due = step.is_multiple_of(self.scene.frame_steps.max(1));
+        if let Mode::Stepping(n) = self.mode {
+            if n <= 1 {
+                due = true;
+                out.event = Some(self.set_mode(Mode::Paused));
+            } else {
+                self.mode = Mode::Stepping(n - 1);
+            }
+        }
+        if step >= self.end_step && !self.finished {
+            self.finished = true;
+            due = true;
+            self.mode = Mode::Paused;
+            out.event = Some(Event::Finished { step });
+        }
+        if due {
+            out.frame = Some(self.capture());
+        }
+        Ok(out)
+    }
+
+    /// Replaces the scene by one built anew from [`LiveRun::config`] (a reset): step 0,
+    /// no change recorded, the mode kept.
+    pub fn restart(&mut self, scene: Scene) {
+        self.end_step = scene.run_steps;
+        self.scene = scene;
+        self.finished = false;
+        self.blown = None;
+        self.changes.clear();
+        if matches!(self.mode, Mode::Stepping(_)) {
+            self.mode = Mode::Paused;
+        }
+    }
+}
+
+/// The sliding distance of a sliding scene [L].
+fn sliding_distance(sim: &Simulation, kind: &SceneKind) -> Option<f64> {
+    match kind {
+        SceneKind::Sliding { .. } => sim.bodies.get(crate::scene::TOP).map(|b| b.displacement.x),
+        _ => None,
+    }
+}
+
+/// The step at which the run length of `config` is reached from the current state,
+/// after a change of dt or velocity: a run given in steps keeps its count; a run given
+/// in time or distance covers what is left at the new dt and velocity.
+fn remaining_end_step(config: &SceneConfig, sim: &Simulation, kind: &SceneKind, old: u64) -> u64 {
+    let dt = sim.settings.dt;
+    let r = &config.run;
+    if r.steps.is_some() {
+        return run_and_frame_steps(config, dt).0;
+    }
+    let left = if let Some(t) = r.time {
+        (t - sim.time) / dt
+    } else if let (Some(d), SceneKind::Sliding { velocity, .. }) = (
+        r.distance.or(config.sliding.as_ref().map(|_| 1.0)),
+        kind,
+    ) {
+        match sliding_distance(sim, kind) {
+            Some(done) if *velocity > 0.0 => (d - done) / (velocity * dt),
+            _ => return old,
+        }
+    } else {
+        return old;
+    };
+    sim.step + left.max(0.0).ceil() as u64
+}
+
+/// A validation error as the panel shows it: the key, the value and the accepted
+/// range, without the file name (it is the panel).
+pub fn reason_of(e: &ConfigError) -> String {
+    match e {
+        ConfigError::Range {
+            key,
+            value,
+            accepted,
+            ..
+        } => format!("`{key}` = {value} is out of range: accepted {accepted}"),
+        ConfigError::Parse { message, .. } | ConfigError::Conflict { message, .. } => {
+            message.clone()
+        }
+        ConfigError::Override { message, .. } => message.clone(),
+    }
+}

@@ -1,0 +1,117 @@
+//! The egui panel (feature `gui`): a window on a running scene. It is one more
+//! consumer of frames (a drop-when-busy sink, like a live viewer) and one producer of
+//! control messages ([`crate::control::Control`]); the simulation runs in
+//! [`crate::app::live_session`], exactly as `run` would run it.
+
+mod app;
+pub mod disc_raster;
+pub mod display_frame;
+pub mod feed;
+pub mod parameter_form;
+mod particle_canvas;
+mod plots;
+pub mod redraw_stats;
+
+use crate::app::cli::GuiArgs;
+use crate::app::live_session::{Session, SessionOptions, SinkFactory, Waker};
+use eframe::egui;
+use feed::PanelFeed;
+use redraw_stats::RedrawStats;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Opens the panel on the scene of `options` and returns when its window is closed
+/// (the session is then ended like a finished run: summary and status written).
+pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> {
+    let context: Arc<OnceLock<egui::Context>> = Arc::new(OnceLock::new());
+    let ctx = context.clone();
+    let wake: Waker = Arc::new(move || {
+        if let Some(c) = ctx.get() {
+            c.request_repaint();
+        }
+    });
+    let feed = PanelFeed::default();
+    let highlight = options.config.output.highlight_wear_particles;
+    let title = format!("thirdbody — {}", options.config.name);
+    let sinks = sink_factory(feed.clone(), wake.clone(), args);
+    let session = Session::start(options, sinks, wake)?;
+    let stats = Arc::new(Mutex::new(RedrawStats::default()));
+    let mut native = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title(title)
+            .with_inner_size([1440.0, 860.0]),
+        ..Default::default()
+    };
+    // Redraw as fast as asked when measuring; otherwise the display's rate caps it.
+    native.glow_options.vsync = !args.continuous_redraw;
+    let (continuous, exit_at_end) = (args.continuous_redraw, args.exit_at_end);
+    let app_stats = stats.clone();
+    let session_ref = &session;
+    let shown = eframe::run_native(
+        "thirdbody",
+        native,
+        Box::new(move |cc| {
+            let _ = context.set(cc.egui_ctx.clone());
+            Ok(Box::new(app::PanelApp::new(
+                session_ref,
+                feed,
+                app_stats,
+                highlight,
+                continuous,
+                exit_at_end,
+            )))
+        }),
+    );
+    let report = session.finish();
+    if let Ok(s) = stats.lock() {
+        eprintln!("{}", s.summary());
+    }
+    shown.map_err(|e| {
+        anyhow::anyhow!(
+            "cannot open the panel's window: {e} (it needs an X11 display, e.g. `xvfb-run`, and OpenGL, e.g. Mesa)"
+        )
+    })?;
+    let report = report?;
+    eprintln!(
+        "simulation: {} steps, {} frames, {:.3e} particle-steps/s while stepping; outputs in {}",
+        report.steps,
+        report.frames,
+        report.particle_steps_per_second,
+        report
+            .run_dirs
+            .iter()
+            .map(|d| d.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    Ok(())
+}
+
+/// The sinks of every scene the session builds: the panel, and Rerun when a viewer
+/// flag was given.
+fn sink_factory(feed: PanelFeed, wake: Waker, args: &GuiArgs) -> SinkFactory {
+    #[cfg(feature = "rerun")]
+    let viewer = args.viewer.clone();
+    #[cfg(not(feature = "rerun"))]
+    let _ = args;
+    Box::new(move |config, dir, first| {
+        let panel = feed.sink(config, wake.clone())?;
+        #[cfg(feature = "rerun")]
+        {
+            let v = &viewer;
+            let asked = v.spawn || v.connect.is_some() || v.save.is_some() || v.stdout;
+            let mut sinks = vec![panel];
+            if asked && !v.headless {
+                let say = |s: String| eprintln!("{s}");
+                let bottom = first.sliding.as_ref().map_or(0.0, |s| s.bottom);
+                let extent = (first.lengths, bottom);
+                sinks.extend(crate::app::viewer::start_sinks(v, config, dir, extent, &say)?);
+            }
+            Ok(sinks)
+        }
+        #[cfg(not(feature = "rerun"))]
+        {
+            let _ = (dir, first);
+            Ok(vec![panel])
+        }
+    })
+}

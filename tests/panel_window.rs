@@ -1,0 +1,78 @@
+//! The panel opens a real window (Xvfb, Mesa's software OpenGL), draws the frames of a
+//! tiny scene to the end of its run length and closes by itself (`--exit-at-end`).
+//! Needs `Xvfb` (apt `xvfb`, installed by `.ci/run`); without it the test says so and
+//! passes, except in CI, where it fails.
+#![cfg(feature = "gui")]
+
+mod common;
+
+use std::process::{Command, Stdio};
+
+/// Starts `Xvfb :n` on a free display number; returns it and its display name.
+fn start_xvfb() -> Option<(std::process::Child, String)> {
+    for n in 90..120 {
+        if std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
+            || std::path::Path::new(&format!("/tmp/.X{n}-lock")).exists()
+        {
+            continue;
+        }
+        let child = Command::new("Xvfb")
+            .args([format!(":{n}").as_str(), "-screen", "0", "1440x900x24", "-nolisten", "tcp"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .ok()?;
+        // Wait for its socket.
+        for _ in 0..100 {
+            if std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
+                return Some((child, format!(":{n}")));
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        let mut child = child;
+        let _ = child.kill();
+        return None;
+    }
+    None
+}
+
+#[test]
+fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
+    let Some((mut xvfb, display)) = start_xvfb() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "Xvfb is needed for the panel's window test (apt-get install xvfb)"
+        );
+        eprintln!("skipped: no Xvfb (apt-get install xvfb)");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let out = common::thirdbody()
+        .args(["gui", "--steps", "300", "--exit-at-end", "--out"])
+        .arg(dir.path().join("panel"))
+        .args(common::TINY)
+        .env("DISPLAY", &display)
+        .env("LIBGL_ALWAYS_SOFTWARE", "1")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    let _ = xvfb.kill();
+    let _ = xvfb.wait();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    // "panel: N redraws …; F frames drawn, R replaced before a redraw"
+    let line = stderr
+        .lines()
+        .find(|l| l.starts_with("panel: "))
+        .unwrap_or_else(|| panic!("no panel line: {stderr}"));
+    let number_before = |word: &str| -> u64 {
+        let head = &line[..line.find(word).unwrap_or_else(|| panic!("{word}: {line}"))];
+        head.split_whitespace().last().unwrap().parse().unwrap()
+    };
+    assert!(number_before(" redraws") >= 1, "{line}");
+    assert!(number_before(" frames drawn") >= 1, "{line}");
+    // The session ran the scene to its end and wrote what `run` writes.
+    let series = std::fs::read_to_string(dir.path().join("panel/series.csv")).unwrap();
+    assert_eq!(series.lines().count(), 1 + 7, "frames at 0, 50, …, 300");
+    assert!(stderr.contains("simulation: 300 steps"), "{stderr}");
+}
