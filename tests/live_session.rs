@@ -95,6 +95,11 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
     let exported = dir.path().join("exported.toml");
     session.send(Control::ExportScene(exported.clone()));
     wait_for(&session, "the export", |e| matches!(e, Event::Exported { .. }));
+    session.send(Control::SaveCheckpoint);
+    let saved = wait_for(&session, "the checkpoint", |e| {
+        matches!(e, Event::CheckpointSaved { .. })
+    });
+    assert!(matches!(saved, Event::CheckpointSaved { step: 30, .. }));
     session.send(Control::Resume);
     // A frame at 25 (the interval) and at 30 (where the steps ended); frames after the
     // change carry the new strength, at the multiples of the interval as in `run`.
@@ -130,6 +135,19 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
     Change::Strength(0.2).apply_to(&mut expected);
     Change::Pressure(0.02).apply_to(&mut expected);
     assert_eq!(loaded, expected);
+    // The checkpoint taken at step 30 resumes with `run` and the parameters in force.
+    let resumed = common::thirdbody()
+        .args(["run", "--headless", "-q", "--steps", "60", "--resume"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
+    let status: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("status.json")).unwrap()).unwrap();
+    assert_eq!((status["resumed_from_step"].as_u64(), status["step"].as_u64()), (Some(30), Some(60)));
+    let config = std::fs::read_to_string(out.join("config.toml")).unwrap();
+    let config = SceneConfig::parse(&config, "config.toml", &[]).unwrap();
+    assert_eq!(config.material.strength, 0.2);
     let run_out = dir.path().join("rerun-of-export");
     let status = common::thirdbody()
         .args(["run", "--headless", "-q", "--steps", "5", "--out"])
