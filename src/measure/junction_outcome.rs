@@ -240,6 +240,15 @@ mod tests {
             step: 0,
             time: 0.0,
             dt: 1e-4,
+            law: crate::model::PairLaw::new(
+                &crate::model::Material::new(
+                    0.1,
+                    3.125e-5,
+                    0.95,
+                    crate::model::LargePairRule::Strength,
+                )
+                .unwrap(),
+            ),
             lengths: DVec3::ONE,
             kinetic_energy: 0.0,
             averaged_steps: 0,
