@@ -26,8 +26,14 @@ use std::time::{Duration, Instant};
 /// waits at most this long (plus one step) before it is applied.
 const BATCH_SECONDS: f64 = 0.05;
 
-/// How often the status is refreshed and the panel woken while stepping [s].
-const STATUS_SECONDS: f64 = 0.25;
+/// How often the status is refreshed and the panel woken while stepping [s]. A redraw
+/// with software OpenGL costs about 50 ms of CPU (measured: 46 ms in llvmpipe, 5 ms in
+/// the panel's code, 1440×900), so waking it 4 times a second took up to a fifth of a
+/// 2-core machine from the simulation; once a second takes about 2.5%.
+const STATUS_SECONDS: f64 = 1.0;
+
+/// How long a paused session waits for a request before refreshing its status [s].
+const PAUSED_POLL_SECONDS: f64 = 0.25;
 
 /// Columns of `controls.csv`.
 const CONTROL_COLUMNS: [&str; 6] = ["step", "time", "distance", "key", "old", "new"];
@@ -477,6 +483,7 @@ impl Driver {
         let mut open = true;
         'session: while open {
             // Requests: all pending ones; wait for one while not stepping.
+            let mut handled = false;
             loop {
                 let next = if self.live.wants_step() {
                     match controls.try_recv() {
@@ -485,7 +492,7 @@ impl Driver {
                         Err(TryRecvError::Disconnected) => break 'session,
                     }
                 } else {
-                    match controls.recv_timeout(Duration::from_secs_f64(STATUS_SECONDS)) {
+                    match controls.recv_timeout(Duration::from_secs_f64(PAUSED_POLL_SECONDS)) {
                         Ok(c) => Some(c),
                         Err(RecvTimeoutError::Timeout) => None,
                         Err(RecvTimeoutError::Disconnected) => break 'session,
@@ -493,6 +500,7 @@ impl Driver {
                 };
                 match next {
                     Some(c) => {
+                        handled = true;
                         if !self.handle(c)? {
                             break 'session;
                         }
@@ -501,7 +509,10 @@ impl Driver {
                 }
             }
             if !self.live.wants_step() {
-                self.publish(0.0);
+                // Paused: the panel is woken only when something changed.
+                if handled {
+                    self.publish(0.0);
+                }
                 since_status = Instant::now();
                 steps_since_status = 0;
                 continue;
