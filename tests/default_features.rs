@@ -18,8 +18,20 @@ const PANEL_CRATES: [&str; 7] = [
 fn packages(features: &[&str]) -> Vec<String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let out = Command::new(cargo)
-        .args(["tree", "--offline", "-e", "normal,build", "--prefix", "none", "-f", "{p}"])
-        .args(["--manifest-path", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")])
+        .args([
+            "tree",
+            "--offline",
+            "-e",
+            "normal,build",
+            "--prefix",
+            "none",
+            "-f",
+            "{p}",
+        ])
+        .args([
+            "--manifest-path",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml"),
+        ])
         .args(features)
         .output()
         .expect("cargo runs");
@@ -37,9 +49,15 @@ fn packages(features: &[&str]) -> Vec<String> {
 #[test]
 fn the_default_feature_set_has_no_gui_crate_and_the_gui_feature_has_them() {
     let default = packages(&[]);
-    assert!(default.iter().any(|p| p == "rerun"), "rerun is a default feature");
+    assert!(
+        default.iter().any(|p| p == "rerun"),
+        "rerun is a default feature"
+    );
     for c in PANEL_CRATES {
-        assert!(!default.iter().any(|p| p == c), "{c} is in the default build");
+        assert!(
+            !default.iter().any(|p| p == c),
+            "{c} is in the default build"
+        );
     }
     let gui = packages(&["--features", "gui"]);
     for c in ["eframe", "egui", "egui_plot"] {

@@ -116,7 +116,11 @@ fn each_change_takes_effect_at_the_step_boundary_and_shows_in_the_next_frame() {
             }
             Change::Velocity(v) => {
                 assert_eq!(top(&frame).velocity, v);
-                assert_eq!(top(&frame).top_velocity_x, v, "the top body moves at the new v");
+                assert_eq!(
+                    top(&frame).top_velocity_x,
+                    v,
+                    "the top body moves at the new v"
+                );
             }
             Change::Strength(s) => {
                 assert_eq!(frame.law.strain_at_strength, s);
@@ -124,7 +128,10 @@ fn each_change_takes_effect_at_the_step_boundary_and_shows_in_the_next_frame() {
                 let m = run.config().material().unwrap();
                 assert!((m.critical_length() - 0.1).abs() < 1e-12);
                 assert!(retuned.law_changed && !retuned.dt_changed());
-                assert!(retuned.notes.iter().any(|n| n.contains("time step unchanged")));
+                assert!(retuned
+                    .notes
+                    .iter()
+                    .any(|n| n.contains("time step unchanged")));
             }
             Change::SurfaceEnergy(g) => {
                 assert!((frame.law.fracture_distance - 4.0 * g / 0.1).abs() < 1e-15);
@@ -183,7 +190,10 @@ fn refused_values_name_the_key_and_range_and_change_nothing() {
             Change::FrameSteps(0),
             "`output.frame_steps` = 0 is out of range: accepted integers ≥ 1",
         ),
-        (Change::SurfaceEnergy(f64::NAN), "`material.surface_energy` = NaN"),
+        (
+            Change::SurfaceEnergy(f64::NAN),
+            "`material.surface_energy` = NaN",
+        ),
         // d* = 50 L gives δ_f = 4γ/σ_m = 0.625 L, beyond half the 0.15 L box.
         (
             Change::CriticalLength(50.0),
@@ -199,12 +209,19 @@ fn refused_values_name_the_key_and_range_and_change_nothing() {
             }
             other => panic!("{change:?} was not refused: {other:?}"),
         }
-        assert_eq!(run.config(), &small().0, "{change:?}: configuration unchanged");
+        assert_eq!(
+            run.config(),
+            &small().0,
+            "{change:?}: configuration unchanged"
+        );
         assert!(run.changes().is_empty());
         advance_to(&mut run, 60);
         let mut reference = live();
         advance_to(&mut reference, 60);
-        assert!(same_state(run.simulation(), reference.simulation()), "{change:?}");
+        assert!(
+            same_state(run.simulation(), reference.simulation()),
+            "{change:?}"
+        );
     }
     // Loads exist only where there is a driven body.
     let bulk = scene_config(
@@ -213,7 +230,9 @@ fn refused_values_name_the_key_and_range_and_change_nothing() {
     let scene = common::build(&bulk);
     let mut run = LiveRun::new(bulk, scene, false);
     match run.handle(&Control::Set(Change::Pressure(0.02))) {
-        Some(Event::Refused { reason, .. }) => assert!(reason.contains("no [sliding] part"), "{reason}"),
+        Some(Event::Refused { reason, .. }) => {
+            assert!(reason.contains("no [sliding] part"), "{reason}")
+        }
         other => panic!("{other:?}"),
     }
 }
@@ -246,7 +265,9 @@ fn the_run_length_pauses_once_and_resume_goes_on() {
     let (config, _) = small();
     let mut c = config.clone();
     c.run.steps = Some(45);
-    let scene = small().1.clone();
+    // The run length is the scene's, derived from its config when it was built.
+    let mut scene = small().1.clone();
+    scene.run_steps = 45;
     let mut run = LiveRun::new(c, scene, false);
     let mut finished = None;
     while run.wants_step() {
@@ -255,7 +276,11 @@ fn the_run_length_pauses_once_and_resume_goes_on() {
             finished = Some((step, a.frame.map(|f| f.step)));
         }
     }
-    assert_eq!(finished, Some((45, Some(45))), "paused with a frame at the end");
+    assert_eq!(
+        finished,
+        Some((45, Some(45))),
+        "paused with a frame at the end"
+    );
     run.handle(&Control::Resume);
     advance_to(&mut run, 60);
     assert_eq!(run.simulation().step, 60);

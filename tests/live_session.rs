@@ -29,9 +29,11 @@ struct Collect(Sender<(u64, f64, bool)>);
 
 impl FrameConsumer for Collect {
     fn consume(&mut self, m: &MeasuredFrame) -> anyhow::Result<()> {
-        let _ = self
-            .0
-            .send((m.frame.step, m.frame.law.strain_at_strength, m.observation.is_some()));
+        let _ = self.0.send((
+            m.frame.step,
+            m.frame.law.strain_at_strength,
+            m.observation.is_some(),
+        ));
         Ok(())
     }
 }
@@ -81,20 +83,41 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
     assert_eq!(first, (0, 0.1, true));
     session.send(Control::Step(30));
     wait_for(&session, "end of the steps", |e| {
-        matches!(e, Event::Mode { mode: Mode::Paused, step: 30 })
+        matches!(
+            e,
+            Event::Mode {
+                mode: Mode::Paused,
+                step: 30
+            }
+        )
     });
     session.send(Control::Set(Change::Strength(0.2)));
     session.send(Control::Set(Change::Strength(7.0)));
     session.send(Control::Set(Change::Pressure(0.02)));
-    let applied = wait_for(&session, "the change", |e| matches!(e, Event::Applied { .. }));
-    assert!(matches!(applied, Event::Applied { step: 30, change: Change::Strength(s), .. } if s == 0.2));
-    let refused = wait_for(&session, "the refusal", |e| matches!(e, Event::Refused { .. }));
-    let Event::Refused { reason, .. } = refused else { unreachable!() };
-    assert!(reason.contains("`material.strength` = 7 is out of range"), "{reason}");
-    wait_for(&session, "the pressure", |e| matches!(e, Event::Applied { .. }));
+    let applied = wait_for(&session, "the change", |e| {
+        matches!(e, Event::Applied { .. })
+    });
+    assert!(
+        matches!(applied, Event::Applied { step: 30, change: Change::Strength(s), .. } if s == 0.2)
+    );
+    let refused = wait_for(&session, "the refusal", |e| {
+        matches!(e, Event::Refused { .. })
+    });
+    let Event::Refused { reason, .. } = refused else {
+        unreachable!()
+    };
+    assert!(
+        reason.contains("`material.strength` = 7 is out of range"),
+        "{reason}"
+    );
+    wait_for(&session, "the pressure", |e| {
+        matches!(e, Event::Applied { .. })
+    });
     let exported = dir.path().join("exported.toml");
     session.send(Control::ExportScene(exported.clone()));
-    wait_for(&session, "the export", |e| matches!(e, Event::Exported { .. }));
+    wait_for(&session, "the export", |e| {
+        matches!(e, Event::Exported { .. })
+    });
     session.send(Control::SaveCheckpoint);
     let saved = wait_for(&session, "the checkpoint", |e| {
         matches!(e, Event::CheckpointSaved { .. })
@@ -108,28 +131,64 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
         .collect();
     assert_eq!(
         after,
-        [(25, 0.1, true), (30, 0.1, true), (50, 0.2, true), (75, 0.2, true)]
+        [
+            (25, 0.1, true),
+            (30, 0.1, true),
+            (50, 0.2, true),
+            (75, 0.2, true)
+        ]
     );
     session.send(Control::Reset);
-    let reset = wait_for(&session, "the reset", |e| matches!(e, Event::ResetDone { .. }));
-    let Event::ResetDone { run_dir, parameters } = reset else { unreachable!() };
+    let reset = wait_for(&session, "the reset", |e| {
+        matches!(e, Event::ResetDone { .. })
+    });
+    let Event::ResetDone {
+        run_dir,
+        parameters,
+    } = reset
+    else {
+        unreachable!()
+    };
     assert_eq!(run_dir, dir.path().join("panel-reset1"));
-    assert_eq!((parameters.strength, parameters.pressure), (0.2, Some(0.02)));
+    assert_eq!(
+        (parameters.strength, parameters.pressure),
+        (0.2, Some(0.02))
+    );
     let report = session.finish().unwrap();
-    assert_eq!(report.run_dirs, [out.clone(), dir.path().join("panel-reset1")]);
+    assert_eq!(
+        report.run_dirs,
+        [out.clone(), dir.path().join("panel-reset1")]
+    );
     // The run folder holds what `run` writes, and the changes.
-    for f in ["config.toml", "run.json", "series.csv", "status.json", "controls.csv"] {
+    for f in [
+        "config.toml",
+        "run.json",
+        "series.csv",
+        "status.json",
+        "controls.csv",
+    ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let controls = std::fs::read_to_string(out.join("controls.csv")).unwrap();
     let rows: Vec<&str> = controls.lines().collect();
     assert_eq!(rows[0], "step,time,distance,key,old,new");
-    assert!(rows[1].starts_with("30,") && rows[1].ends_with(",material.strength,0.1,0.2"), "{}", rows[1]);
-    assert!(rows[2].ends_with(",sliding.pressure,0.01,0.02"), "{}", rows[2]);
+    assert!(
+        rows[1].starts_with("30,") && rows[1].ends_with(",material.strength,0.1,0.2"),
+        "{}",
+        rows[1]
+    );
+    assert!(
+        rows[2].ends_with(",sliding.pressure,0.01,0.02"),
+        "{}",
+        rows[2]
+    );
     assert_eq!(rows.len(), 3, "the refused change is not recorded");
     // The exported scene: what `run` loads from it has the same derived quantities.
     let text = std::fs::read_to_string(&exported).unwrap();
-    assert!(text.contains("material.strength: 0.1 → 0.2 at step 30"), "{text}");
+    assert!(
+        text.contains("material.strength: 0.1 → 0.2 at step 30"),
+        "{text}"
+    );
     let loaded = SceneConfig::parse(&text, "exported.toml", &[]).unwrap();
     let mut expected = tiny();
     Change::Strength(0.2).apply_to(&mut expected);
@@ -141,10 +200,20 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
         .arg(&out)
         .output()
         .unwrap();
-    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
     let status: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("status.json")).unwrap()).unwrap();
-    assert_eq!((status["resumed_from_step"].as_u64(), status["step"].as_u64()), (Some(30), Some(60)));
+    assert_eq!(
+        (
+            status["resumed_from_step"].as_u64(),
+            status["step"].as_u64()
+        ),
+        (Some(30), Some(60))
+    );
     let config = std::fs::read_to_string(out.join("config.toml")).unwrap();
     let config = SceneConfig::parse(&config, "config.toml", &[]).unwrap();
     assert_eq!(config.material.strength, 0.2);
@@ -188,7 +257,10 @@ fn an_exported_scene_round_trips_to_identical_derived_quantities() {
     let text = scene_file_text(live.config(), "a test", live.changes());
     let loaded = SceneConfig::parse(&text, "exported.toml", &[]).unwrap();
     assert_eq!(&loaded, live.config());
-    let (a, b) = (Derived::of(&loaded).unwrap(), Derived::of(live.config()).unwrap());
+    let (a, b) = (
+        Derived::of(&loaded).unwrap(),
+        Derived::of(live.config()).unwrap(),
+    );
     assert_eq!(a, b);
     // Bit for bit: floating values are written in their shortest round-trip form.
     for (x, y) in [

@@ -371,7 +371,9 @@ impl Driver {
     fn publish(&self, steps_per_second: f64) {
         let sim = self.live.simulation();
         let distance = match self.live.scene().kind {
-            SceneKind::Sliding { .. } => sim.bodies.get(crate::scene::TOP).map(|b| b.displacement.x),
+            SceneKind::Sliding { .. } => {
+                sim.bodies.get(crate::scene::TOP).map(|b| b.displacement.x)
+            }
             _ => None,
         };
         if let Ok(mut s) = self.status.lock() {
@@ -454,7 +456,13 @@ impl Driver {
         }
         (self.wake)();
         let config = self.live.config().clone();
-        let scene = build_with_progress(&config, &mut self.cache, &self.events, &self.status, &self.wake)?;
+        let scene = build_with_progress(
+            &config,
+            &mut self.cache,
+            &self.events,
+            &self.status,
+            &self.wake,
+        )?;
         self.live.restart(scene);
         let k = self.report.run_dirs.len();
         let out = self.options.out.as_ref().map(|o| {

@@ -13,10 +13,15 @@ pub fn scene_file_text(config: &SceneConfig, origin: &str, changes: &[ChangeReco
         env!("CARGO_PKG_VERSION")
     );
     if !changes.is_empty() {
-        text.push_str("# Changes made in the panel since the scene was built (key: old → new, at step):\n");
+        text.push_str(
+            "# Changes made in the panel since the scene was built (key: old → new, at step):\n",
+        );
         for c in changes {
             let old = if c.old.is_empty() { "(unset)" } else { &c.old };
-            text.push_str(&format!("#   {}: {old} → {} at step {}\n", c.key, c.new, c.step));
+            text.push_str(&format!(
+                "#   {}: {old} → {} at step {}\n",
+                c.key, c.new, c.step
+            ));
         }
     }
     text.push('\n');

@@ -73,7 +73,11 @@ impl LiveRun {
 
     /// The parameters in force.
     pub fn parameters(&self) -> LiveParameters {
-        LiveParameters::of(&self.config, self.scene.sim.settings.dt, self.scene.frame_steps)
+        LiveParameters::of(
+            &self.config,
+            self.scene.sim.settings.dt,
+            self.scene.frame_steps,
+        )
     }
 
     /// Stepping or not.
@@ -114,12 +118,12 @@ impl LiveRun {
         match control {
             Control::Set(change) => Some(self.set(*change)),
             Control::Pause => Some(self.set_mode(Mode::Paused)),
-            Control::Resume | Control::Step(_) if self.blown.is_some() => Some(Event::Failed(
-                format!(
+            Control::Resume | Control::Step(_) if self.blown.is_some() => {
+                Some(Event::Failed(format!(
                     "the simulation blew up ({}); reset to go on",
                     self.blown.as_deref().unwrap_or_default()
-                ),
-            )),
+                )))
+            }
             Control::Resume => Some(self.set_mode(Mode::Running)),
             Control::Step(0) => Some(Event::Mode {
                 mode: self.mode,
@@ -254,10 +258,9 @@ fn remaining_end_step(config: &SceneConfig, sim: &Simulation, kind: &SceneKind, 
     }
     let left = if let Some(t) = r.time {
         (t - sim.time) / dt
-    } else if let (Some(d), SceneKind::Sliding { velocity, .. }) = (
-        r.distance.or(config.sliding.as_ref().map(|_| 1.0)),
-        kind,
-    ) {
+    } else if let (Some(d), SceneKind::Sliding { velocity, .. }) =
+        (r.distance.or(config.sliding.as_ref().map(|_| 1.0)), kind)
+    {
         match sliding_distance(sim, kind) {
             Some(done) if *velocity > 0.0 => (d - done) / (velocity * dt),
             _ => return old,

@@ -108,7 +108,10 @@ impl<'a> PanelApp<'a> {
                     if let Some(p) = self.parameters {
                         self.form.answer(&change, Some(&reason), &p);
                     }
-                    self.say(Color32::from_rgb(255, 120, 120), format!("refused: {reason}"));
+                    self.say(
+                        Color32::from_rgb(255, 120, 120),
+                        format!("refused: {reason}"),
+                    );
                 }
                 Event::Mode { mode, step } => {
                     self.say(Color32::GRAY, format!("step {step}: {}", mode.as_str()))
@@ -119,7 +122,11 @@ impl<'a> PanelApp<'a> {
                 ),
                 Event::Resetting => self.say(Color32::GRAY, "building the scene anew…".into()),
                 Event::Progress(p) => {
-                    if self.log.back().is_some_and(|(_, l)| l.starts_with("generating packing")) {
+                    if self
+                        .log
+                        .back()
+                        .is_some_and(|(_, l)| l.starts_with("generating packing"))
+                    {
                         self.log.pop_back();
                     }
                     self.say(Color32::GRAY, p);
@@ -215,7 +222,9 @@ impl<'a> PanelApp<'a> {
                         state.refused = None;
                     }
                     let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-                    let set = ui.add_enabled(available, egui::Button::new("set")).clicked();
+                    let set = ui
+                        .add_enabled(available, egui::Button::new("set"))
+                        .clicked();
                     ui.end_row();
                     if enter || set {
                         if let Some(c) = self.form.submit(f) {
@@ -224,7 +233,10 @@ impl<'a> PanelApp<'a> {
                     }
                     if let Some(r) = &self.form.get_mut(f).refused {
                         ui.label("");
-                        ui.colored_label(Color32::from_rgb(255, 120, 120), RichText::new(r).small());
+                        ui.colored_label(
+                            Color32::from_rgb(255, 120, 120),
+                            RichText::new(r).small(),
+                        );
                         ui.end_row();
                     }
                 }
@@ -252,12 +264,19 @@ impl<'a> PanelApp<'a> {
                 self.send(Control::Resume);
             }
             ui.add(egui::TextEdit::singleline(&mut self.step_count).desired_width(48.0));
-            if ui.button("Step").on_hover_text("do this many steps, then pause").clicked() {
+            if ui
+                .button("Step")
+                .on_hover_text("do this many steps, then pause")
+                .clicked()
+            {
                 match self.step_count.trim().parse::<u64>() {
                     Ok(n) if n > 0 => self.send(Control::Step(n)),
                     _ => self.say(
                         Color32::from_rgb(255, 120, 120),
-                        format!("steps: `{}` is not a whole number ≥ 1", self.step_count.trim()),
+                        format!(
+                            "steps: `{}` is not a whole number ≥ 1",
+                            self.step_count.trim()
+                        ),
                     ),
                 }
             }
@@ -300,7 +319,10 @@ impl<'a> PanelApp<'a> {
                 self.send(Control::ExportScene(path));
             }
         });
-        ui.checkbox(&mut self.canvas.highlight_wear, "highlight wear particles (red)");
+        ui.checkbox(
+            &mut self.canvas.highlight_wear,
+            "highlight wear particles (red)",
+        );
         ui.separator();
         ui.heading("Messages");
         for (c, l) in &self.log {

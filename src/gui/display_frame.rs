@@ -119,7 +119,9 @@ impl DisplayBuilder {
         let (lo, hi) = p
             .initial_height
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &h| (a.min(h), b.max(h)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &h| {
+                (a.min(h), b.max(h))
+            });
         let h = s.height;
         let bins = o.map_or(0, |o| o.velocity_profile.len());
         let centre = |k: usize| (k as f64 + 0.5) / bins as f64;
@@ -134,8 +136,17 @@ impl DisplayBuilder {
             .unwrap_or_default();
         let density: [Vec<[f64; 2]>; 3] = match o {
             Some(o) => [
-                o.raw.density.iter().enumerate().map(|(k, &d)| [d, centre(k)]).collect(),
-                o.density_smoothed.iter().enumerate().map(|(k, &d)| [d, centre(k)]).collect(),
+                o.raw
+                    .density
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &d)| [d, centre(k)])
+                    .collect(),
+                o.density_smoothed
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &d)| [d, centre(k)])
+                    .collect(),
                 o.density_fit
                     .iter()
                     .enumerate()

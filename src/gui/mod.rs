@@ -104,7 +104,9 @@ fn sink_factory(feed: PanelFeed, wake: Waker, args: &GuiArgs) -> SinkFactory {
                 let say = |s: String| eprintln!("{s}");
                 let bottom = first.sliding.as_ref().map_or(0.0, |s| s.bottom);
                 let extent = (first.lengths, bottom);
-                sinks.extend(crate::app::viewer::start_sinks(v, config, dir, extent, &say)?);
+                sinks.extend(crate::app::viewer::start_sinks(
+                    v, config, dir, extent, &say,
+                )?);
             }
             Ok(sinks)
         }

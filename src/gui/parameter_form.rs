@@ -56,9 +56,15 @@ impl Field {
         match self {
             Field::Pressure => "normal pressure on the top body (sliding.pressure)",
             Field::Velocity => "sliding velocity of the top body (sliding.velocity)",
-            Field::Strength => "tensile strength (material.strength); keeps γ or d*, whichever is given",
-            Field::SurfaceEnergy => "surface energy (material.surface_energy); d* = 32 γE/σ_m² follows",
-            Field::CriticalLength => "critical length (material.critical_length); γ = d* σ_m²/32E follows",
+            Field::Strength => {
+                "tensile strength (material.strength); keeps γ or d*, whichever is given"
+            }
+            Field::SurfaceEnergy => {
+                "surface energy (material.surface_energy); d* = 32 γE/σ_m² follows"
+            }
+            Field::CriticalLength => {
+                "critical length (material.critical_length); γ = d* σ_m²/32E follows"
+            }
             Field::Restitution => "restitution coefficient of a pair (material.restitution)",
             Field::DtFactor => "dt = C_dt √(m_min/k_max) (integration.dt_factor)",
             Field::FrameSteps => "steps between frames (output.frame_steps)",
@@ -112,9 +118,7 @@ impl Field {
                 .map(Change::FrameSteps)
                 .map_err(|_| format!("`{t}` is not a whole number of steps"));
         }
-        let v: f64 = t
-            .parse()
-            .map_err(|_| format!("`{t}` is not a number"))?;
+        let v: f64 = t.parse().map_err(|_| format!("`{t}` is not a number"))?;
         Ok(match self {
             Field::Pressure => Change::Pressure(v),
             Field::Velocity => Change::Velocity(v),
@@ -227,7 +231,10 @@ mod tests {
         let mut e = config.clone();
         crate::control::Change::Strength(1.5).apply_to(&mut e);
         let reason = crate::control::reason_of(&e.validate(PANEL_SOURCE).unwrap_err());
-        assert_eq!(reason, "`material.strength` = 1.5 is out of range: accepted (0, 1) E");
+        assert_eq!(
+            reason,
+            "`material.strength` = 1.5 is out of range: accepted (0, 1) E"
+        );
         let p = parameters();
         let mut form = ParameterForm::default();
         form.refresh(&p, true);
@@ -244,7 +251,13 @@ mod tests {
         let p = parameters();
         assert!(Field::SurfaceEnergy.is_derived(&p));
         assert!(!Field::CriticalLength.is_derived(&p));
-        assert_eq!(Field::CriticalLength.current(&p).as_deref(), Some("0.100000"));
-        assert_eq!(Field::SurfaceEnergy.current(&p).as_deref(), Some("3.125000e-5"));
+        assert_eq!(
+            Field::CriticalLength.current(&p).as_deref(),
+            Some("0.100000")
+        );
+        assert_eq!(
+            Field::SurfaceEnergy.current(&p).as_deref(),
+            Some("3.125000e-5")
+        );
     }
 }

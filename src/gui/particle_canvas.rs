@@ -2,9 +2,10 @@
 //! height), the TBL bounds as lines across the box, a colour bar; drag to pan, scroll
 //! to zoom, double-click to fit.
 
-use super::disc_raster::{draw_discs, Raster, ViewTransform};
+use super::disc_raster::{draw_discs, ViewTransform};
 use super::display_frame::DisplayFrame;
 use crate::output::colormap::HeightColors;
+use crate::output::raster::Canvas;
 use eframe::egui::{
     self, pos2, vec2, Align2, Color32, ColorImage, FontId, Rect, Sense, Stroke, TextureHandle,
     TextureOptions, Ui,
@@ -60,7 +61,11 @@ impl ParticleCanvas {
         let rect = Rect::from_min_max(full.min, pos2(full.max.x - COLOR_BAR_WIDTH, full.max.y));
         let response = ui.allocate_rect(full, Sense::click_and_drag());
         let painter = ui.painter_at(full);
-        painter.rect_filled(rect, 0.0, Color32::from_rgb(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2]));
+        painter.rect_filled(
+            rect,
+            0.0,
+            Color32::from_rgb(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2]),
+        );
         let Some(f) = frame else {
             painter.text(
                 rect.center(),
@@ -124,15 +129,19 @@ impl ParticleCanvas {
         };
         if self.drawn != Some(wanted) || self.texture.is_none() {
             let t0 = std::time::Instant::now();
-            let mut raster = Raster::new(size[0], size[1], BACKGROUND);
+            let mut canvas = Canvas::new(size[0] as u32, size[1] as u32);
+            canvas.fill(BACKGROUND);
             let colors: &[_] = if highlight { &f.highlighted } else { &[] };
-            draw_discs(&mut raster, &f.discs, colors, f.length_x, &view);
-            let image = ColorImage::from_rgba_unmultiplied(size, &raster.rgba);
+            draw_discs(&mut canvas, &f.discs, colors, f.length_x, &view, BACKGROUND);
+            let image = ColorImage::from_rgb(size, canvas.rgb());
             match &mut self.texture {
                 Some(t) => t.set(image, TextureOptions::NEAREST),
                 None => {
-                    self.texture =
-                        Some(ui.ctx().load_texture("particles", image, TextureOptions::NEAREST))
+                    self.texture = Some(ui.ctx().load_texture(
+                        "particles",
+                        image,
+                        TextureOptions::NEAREST,
+                    ))
                 }
             }
             self.drawn = Some(wanted);
@@ -149,7 +158,10 @@ impl ParticleCanvas {
         // World → screen points.
         let to_screen = |x: f64, y: f64| {
             let [px, py] = view.to_pixel(x, y);
-            pos2(rect.min.x + (px / ppp) as f32, rect.min.y + (py / ppp) as f32)
+            pos2(
+                rect.min.x + (px / ppp) as f32,
+                rect.min.y + (py / ppp) as f32,
+            )
         };
         let left = to_screen(0.0, 0.0).x.max(rect.min.x);
         let right = to_screen(f.length_x, 0.0).x.min(rect.max.x);
@@ -204,11 +216,29 @@ impl ParticleCanvas {
             painter.rect_filled(r, 0.0, Color32::from_rgb(c[0], c[1], c[2]));
         }
         let text = |pos, align, s: String| {
-            painter.text(pos, align, s, FontId::proportional(11.0), Color32::from_gray(220))
+            painter.text(
+                pos,
+                align,
+                s,
+                FontId::proportional(11.0),
+                Color32::from_gray(220),
+            )
         };
-        text(pos2(bar.min.x, full.min.y + 4.0), Align2::LEFT_TOP, "y₀ [L]".into());
-        text(pos2(bar.max.x + 3.0, bar.min.y), Align2::LEFT_TOP, format!("{hi:.3}"));
-        text(pos2(bar.max.x + 3.0, bar.max.y), Align2::LEFT_BOTTOM, format!("{lo:.3}"));
+        text(
+            pos2(bar.min.x, full.min.y + 4.0),
+            Align2::LEFT_TOP,
+            "y₀ [L]".into(),
+        );
+        text(
+            pos2(bar.max.x + 3.0, bar.min.y),
+            Align2::LEFT_TOP,
+            format!("{hi:.3}"),
+        );
+        text(
+            pos2(bar.max.x + 3.0, bar.max.y),
+            Align2::LEFT_BOTTOM,
+            format!("{lo:.3}"),
+        );
     }
 }
 

@@ -133,7 +133,13 @@ pub fn series(ui: &mut Ui, history: &[SeriesPoint], changes: &[f64], height: f32
             ],
             &d,
         );
-        series_plot(ui, "rho_tbl", "ρ_TBL/ρ0", &[("ρ_TBL/ρ0", GREEN, |s| s.rho_tbl)], &d);
+        series_plot(
+            ui,
+            "rho_tbl",
+            "ρ_TBL/ρ0",
+            &[("ρ_TBL/ρ0", GREEN, |s| s.rho_tbl)],
+            &d,
+        );
     });
     ui.horizontal(|ui| {
         series_plot(

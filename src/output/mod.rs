@@ -10,6 +10,7 @@ mod lammps_data;
 mod particle_view;
 mod plot;
 mod profiles;
+pub mod raster;
 #[cfg(feature = "rerun")]
 pub mod rerun;
 mod run_dir;

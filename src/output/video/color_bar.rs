@@ -1,11 +1,11 @@
 //! The colour bar: the initial-height colormap (the viewer's, bands included) as a
 //! vertical strip beside the particles, bottom to top, with its range labelled in L.
 
-use super::canvas::Canvas;
 use super::layout::Layout;
 use super::style::Theme;
 use super::text::{Align, TextPainter};
 use crate::output::colormap::HeightColors;
+use crate::output::raster::Canvas;
 
 /// Draws the bar in `layout.color_bar` (nothing when the layout has none).
 pub fn draw(

@@ -3,9 +3,7 @@
 //! bar, an overlay and an optional velocity-profile panel, encoded to H.264 MP4 by the
 //! external `ffmpeg` (or written as PNG frames).
 
-mod canvas;
 mod color_bar;
-mod disc;
 mod ffmpeg;
 mod layout;
 mod overlay;
@@ -18,7 +16,7 @@ mod text;
 mod thread_clock;
 mod writer;
 
-pub use canvas::Canvas;
+pub use crate::output::raster::Canvas;
 pub use ffmpeg::{find_ffmpeg, INSTALL_HINT as FFMPEG_INSTALL_HINT};
 pub use layout::{Layout, PixelRect, Region};
 pub use picture::Picture;

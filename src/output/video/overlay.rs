@@ -1,11 +1,11 @@
 //! The overlay text at the top left of the particles: sliding distance and regime, on a
 //! translucent box so that it reads over any colour.
 
-use super::canvas::Canvas;
 use super::layout::Layout;
 use super::picture::Picture;
 use super::style::Theme;
 use super::text::{Align, TextPainter};
+use crate::output::raster::Canvas;
 
 /// The lines of the overlay of `picture`.
 pub fn lines(picture: &Picture) -> Vec<String> {

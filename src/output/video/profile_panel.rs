@@ -2,12 +2,12 @@
 //! rows aligned with the particles (a height in the panel is the same height in the
 //! view), with the TBL bounds as horizontal lines.
 
-use super::canvas::Canvas;
 use super::layout::{Layout, PixelRect};
 use super::picture::Picture;
 use super::renderer::horizontal_line;
 use super::style::Theme;
 use super::text::{Align, TextPainter};
+use crate::output::raster::Canvas;
 
 /// The v/v0 range of the panel's x axis [-].
 const V_RANGE: [f64; 2] = [-0.1, 1.1];

@@ -4,14 +4,14 @@
 //! overlay text, on an RGB canvas (`canvas.rs`); the discs have their own kernel
 //! (`disc.rs`), 3.5e4 of them per frame of the paper's system.
 
-use super::canvas::Canvas;
-use super::disc::fill_disc;
 use super::layout::{Layout, Region};
 use super::picture::Picture;
 use super::style::{Theme, VideoStyle};
 use super::text::TextPainter;
 use super::{color_bar, overlay, profile_panel};
 use crate::output::colormap::{HeightColors, Rgb};
+use crate::output::raster::fill_disc;
+use crate::output::raster::Canvas;
 use crate::output::{ParticleView, ViewSettings, WEAR_COLOR, WEAR_RADIUS_SCALE};
 
 /// Margin around the initial height in the default region, relative to it [-].

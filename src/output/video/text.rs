@@ -1,8 +1,8 @@
 //! Text on video frames: glyphs of the embedded DejaVu Sans (assets/, Bitstream Vera
 //! licence) rasterised with antialiasing by `ab_glyph` and blended onto the pixmap.
 
-use super::canvas::Canvas;
 use crate::output::colormap::Rgb;
+use crate::output::raster::Canvas;
 use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 
 /// The embedded font.

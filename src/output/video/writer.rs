@@ -2,8 +2,8 @@
 //! for with a folder path, or the fallback when no usable ffmpeg is found: the run goes
 //! on, the frames are kept, and the message says how to encode them later).
 
-use super::canvas::Canvas;
 use super::ffmpeg::{find_ffmpeg, FfmpegEncoder, INSTALL_HINT};
+use crate::output::raster::Canvas;
 use std::path::{Path, PathBuf};
 
 /// What the user asked for.
