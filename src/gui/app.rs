@@ -13,6 +13,9 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
+/// Width of a parameter field, enough for `3.125000e-5` [points].
+const FIELD_WIDTH: f32 = 118.0;
+
 /// Messages kept in the panel's log.
 const LOG_LINES: usize = 14;
 
@@ -214,10 +217,18 @@ impl<'a> PanelApp<'a> {
                     };
                     ui.label(label).on_hover_text(f.help());
                     let state = self.form.get_mut(f);
-                    let edit = ui.add_enabled(
-                        available,
-                        egui::TextEdit::singleline(&mut state.text).desired_width(118.0),
-                    );
+                    // Sized, not `desired_width`: a grid cell offers only the width its
+                    // column had in the previous frame, so the field would stay as narrow
+                    // as on the first frame (and cut γ's exponent off).
+                    let height = ui.spacing().interact_size.y;
+                    let edit = ui
+                        .add_enabled_ui(available, |ui| {
+                            ui.add_sized(
+                                [FIELD_WIDTH, height],
+                                egui::TextEdit::singleline(&mut state.text),
+                            )
+                        })
+                        .inner;
                     if edit.changed() {
                         state.refused = None;
                     }
