@@ -103,10 +103,8 @@ fn sink_factory(feed: PanelFeed, wake: Waker, args: &GuiArgs) -> SinkFactory {
             if asked && !v.headless {
                 let say = |s: String| eprintln!("{s}");
                 let bottom = first.sliding.as_ref().map_or(0.0, |s| s.bottom);
-                let extent = (first.lengths, bottom);
-                sinks.extend(crate::app::viewer::start_sinks(
-                    v, config, dir, extent, &say,
-                )?);
+                let cell = (first.lengths, glam::DVec3::new(0.0, bottom, 0.0));
+                sinks.extend(crate::app::viewer::start_sinks(v, config, dir, cell, &say)?);
             }
             Ok(sinks)
         }
