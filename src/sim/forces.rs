@@ -18,17 +18,22 @@ const BLOCK: usize = 256;
 /// operation by operation, without fused multiply-adds). `table` holds the constants of
 /// every list entry; `fracture_distance` is the law's δ_f [L].
 ///
+/// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
+/// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the
+/// slabs in index order: the same bits for any number of threads); without it, 0, and
+/// the kernel is unchanged (the flag is a compile-time constant).
+///
 /// Each slab is done in blocks of whole rows: gather the pairs' geometry into scratch
 /// arrays, compute every pair's force scale in one loop the compiler vectorises (no
 /// dependency between pairs, so the square roots and divisions pipeline), then scatter
 /// the forces in list order.
-pub fn compute_forces<T: Real>(
+pub fn compute_forces<T: Real, const POWER: bool>(
     particles: &mut Particles,
     neighbours: &NeighbourList,
     table: &PairTable<T>,
     fracture_distance: f64,
     domain: &Domain,
-) {
+) -> f64 {
     let pos = &particles.position;
     let vel = &particles.velocity;
     assert_eq!(table.len(), neighbours.list.len(), "pair table out of date");
@@ -41,8 +46,9 @@ pub fn compute_forces<T: Real>(
     let shifts = domain.image_shifts();
     let offsets = &neighbours.offsets;
     let list = &neighbours.list;
-    let run_slab = |range: &std::ops::Range<usize>| {
+    let run_slab = |range: &std::ops::Range<usize>| -> f64 {
         let mut scratch = Scratch::<T>::default();
+        let mut power = 0.0;
         let mut i0 = range.start;
         while i0 < range.end {
             let e0 = offsets[i0] as usize;
@@ -70,6 +76,9 @@ pub fn compute_forces<T: Real>(
             }
             // 2. Arithmetic, vectorised.
             force_scales(&mut scratch, table, e0..e1, T::from_f64(fracture_distance));
+            if POWER {
+                power += damping_power(&scratch, table, e0..e1);
+            }
             // 3. Scatter in list order.
             let mut k = 0;
             for i in i0..i1 {
@@ -92,20 +101,37 @@ pub fn compute_forces<T: Real>(
             }
             i0 = i1;
         }
+        power
     };
     if slabs.len() < 2 {
-        for s in slabs {
-            run_slab(s);
-        }
+        slabs.iter().map(run_slab).sum()
     } else {
+        let mut power = 0.0;
         for parity in 0..2 {
-            slabs
+            let per_slab: Vec<f64> = slabs
                 .par_iter()
                 .skip(parity)
                 .step_by(2)
-                .for_each(|s| run_slab(s));
+                .map(run_slab)
+                .collect();
+            power += per_slab.iter().sum::<f64>();
+        }
+        power
+    }
+}
+
+/// Σ c v_N² over the block's pairs within range (gap ≤ δ_cut), from the gathered
+/// geometry: c·vdot²/|d|² [E·L²·√(E/ρ)], summed in list order in f64.
+fn damping_power<T: Real>(s: &Scratch<T>, t: &PairTable<T>, e: std::ops::Range<usize>) -> f64 {
+    let mut sum = 0.0;
+    for (k, entry) in e.enumerate() {
+        let (dist2, vdot) = (s.dist2[k], s.vdot[k]);
+        let gap = dist2.max(T::MIN_POSITIVE).sqrt() - t.contact[entry];
+        if gap <= t.cutoff[entry] {
+            sum += (t.damping[entry] * vdot * vdot / dist2.max(T::MIN_POSITIVE)).to_f64();
         }
     }
+    sum
 }
 
 /// The force array shared by the slab workers; each index is written by one worker at a

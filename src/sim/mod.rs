@@ -4,6 +4,7 @@
 mod blowup;
 mod bodies;
 mod domain;
+mod energy;
 mod forces;
 mod neighbours;
 mod pair_table;
@@ -16,6 +17,7 @@ mod snapshot;
 pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};
 pub use domain::Domain;
+pub use energy::{EnergyBalance, EnergyLedger};
 pub use forces::{pair_potential_energy, virial_stress};
 pub use neighbours::{NeighbourList, NeighbourStats};
 pub use pair_table::{PairEntry, PairTable};

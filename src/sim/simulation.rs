@@ -3,8 +3,8 @@
 
 use super::forces::compute_forces;
 use super::{
-    chunked_sum, BlowUp, BodyKind, Domain, NeighbourList, PairTable, Particles, Precision,
-    RigidBody, CHUNK, FREE,
+    chunked_sum, BlowUp, BodyKind, Domain, EnergyLedger, NeighbourList, PairTable, Particles,
+    Precision, RigidBody, CHUNK, FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -78,6 +78,8 @@ pub struct Simulation {
     lengths_at_build: DVec3,
     /// Stage timings.
     pub timers: StepTimers,
+    /// The energy ledger, when opened ([`Simulation::open_energy_ledger`]).
+    pub(super) energy: Option<EnergyLedger>,
 }
 
 impl Simulation {
@@ -147,6 +149,7 @@ impl Simulation {
             effective_skin: settings.skin,
             lengths_at_build: domain.lengths,
             timers: StepTimers::default(),
+            energy: None,
         }
     }
 
@@ -271,11 +274,22 @@ impl Simulation {
             self.law.fracture_distance,
             &self.domain,
         );
-        match self.settings.precision {
-            Precision::Double => compute_forces(p, nl, &self.pair_table, df, domain),
-            Precision::Mixed => compute_forces(p, nl, &self.pair_table_mixed, df, domain),
-        }
+        let ledger = self.energy.is_some();
+        let (double, mixed) = (&self.pair_table, &self.pair_table_mixed);
+        let mut dissipation = match (self.settings.precision, ledger) {
+            (Precision::Double, false) => compute_forces::<_, false>(p, nl, double, df, domain),
+            (Precision::Double, true) => compute_forces::<_, true>(p, nl, double, df, domain),
+            (Precision::Mixed, false) => compute_forces::<_, false>(p, nl, mixed, df, domain),
+            (Precision::Mixed, true) => compute_forces::<_, true>(p, nl, mixed, df, domain),
+        };
         let rate = self.settings.global_damping;
+        if rate > 0.0 && ledger {
+            let p = &self.particles;
+            dissipation += chunked_sum(0..p.len(), 0.0, |i| match p.body[i] == FREE {
+                true => p.mass[i] * rate * p.velocity[i].length_squared(),
+                false => 0.0,
+            });
+        }
         if rate > 0.0 {
             let p = &mut self.particles;
             let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
@@ -297,6 +311,12 @@ impl Simulation {
             });
             for (k, b) in self.bodies.iter_mut().enumerate() {
                 b.force = sums.0[k];
+            }
+        }
+        if self.energy.is_some() {
+            let drive = self.drive_power();
+            if let Some(l) = self.energy.as_mut() {
+                l.record_evaluation(drive, dissipation);
             }
         }
         self.timers.forces += t0.elapsed();
@@ -413,6 +433,9 @@ impl Simulation {
                     }
                 }
             });
+        }
+        if let Some(l) = self.energy.as_mut() {
+            l.close_step(dt);
         }
         self.body_force_samples += 1;
         self.step += 1;
