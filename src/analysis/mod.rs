@@ -20,6 +20,8 @@
 //!   particles and body connectivity.
 //! * [`regime`]: shear-band / mixed / large-particles label per frame and a
 //!   tracker of changes and time per regime.
+//! * [`block_average`]: mean of a correlated series with its standard error from
+//!   block means (the noise of a steady-state average).
 //! * [`moving_average`]: exact trailing moving average and steady-state
 //!   mean of scalar series (h_TBL/H over time).
 //! * `linalg`, `levenberg_marquardt`, `gaussian_model` (private): small
@@ -38,6 +40,7 @@
 //!   number.
 
 pub mod binning;
+pub mod block_average;
 pub mod clusters;
 pub mod density_profile;
 pub mod gaussian_fit;
@@ -53,6 +56,7 @@ mod test_rng;
 pub mod velocity_profile;
 
 pub use binning::Bins;
+pub use block_average::{block_mean, BlockMean};
 pub use clusters::{find_clusters, BodyTag, Cluster, ClusterReport};
 pub use density_profile::{
     accumulate_solid_volume, density_profile, solid_fraction_profile, solid_volume_profile,

@@ -5,7 +5,8 @@
 //! profile, the clusters of interacting particles, the stresses); [`Analyzer`] turns a
 //! sequence of raw measurements into observations (time-averaged velocity profile, TBL
 //! bounds and thickness with their moving average, the Gaussian fit giving ρ_TBL, the
-//! regime label). `thirdbody analyze` replays the raw measurements written by a run
+//! regime label). [`SteadyState`] gives steady-state means with their block-average
+//! noise, and [`RelativeError`] compares two runs' (`thirdbody tradeoff`). `thirdbody analyze` replays the raw measurements written by a run
 //! through an analyzer with other settings; [`Summary`] gives the steady-state means.
 //!
 //! The calibration scenes (SPEC §7) are measured here too: the material tests'
@@ -17,6 +18,7 @@ mod affine;
 mod analyzer;
 mod junction_outcome;
 mod raw;
+mod steady_state;
 mod stress_strain;
 mod summary;
 
@@ -27,6 +29,7 @@ pub use junction_outcome::{
     JunctionResult, CONFIRMING_CHECKS,
 };
 pub use raw::RawMeasurement;
+pub use steady_state::{RelativeError, SteadyState, STEADY_STATE_BLOCKS};
 pub use stress_strain::{
     fit_line, isotropic_fit, shear_of, shear_properties, tension_properties, CurveError, LinearFit,
     ShearProperties, TensionProperties, DEFAULT_FIT_STRAIN, DEFAULT_SHEAR_FIT_STRAIN,
