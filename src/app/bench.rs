@@ -1,6 +1,7 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::cli::BenchArgs;
+use super::cpu_time::process_cpu_seconds;
 use super::{load_scene, set_threads, PackingCache};
 use crate::scene::build_scene;
 use crate::sim::StepTimers;
@@ -18,6 +19,9 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let mut cache = PackingCache::default_location();
     let mut scene = build_scene(&config, &mut cache, &mut |_| {})?;
     let sim = &mut scene.sim;
+    if args.energy_balance {
+        sim.open_energy_ledger();
+    }
     sim.run(50)?;
     sim.timers = StepTimers::default();
     let builds0 = sim.neighbours.builds;
@@ -31,8 +35,13 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let t = sim.timers;
     let per = |d: std::time::Duration| d.as_secs_f64() / args.steps as f64 * 1e3;
     println!(
-        "scene: {name} ({}), {n} particles, {threads} threads",
-        config.name
+        "scene: {name} ({}), {n} particles, {threads} threads{}",
+        config.name,
+        if args.energy_balance {
+            ", energy ledger open"
+        } else {
+            ""
+        }
     );
     println!(
         "steps: {}, wall {:.3} s, {:.1} steps/s, list builds {} ({:.1} entries/particle)",
@@ -63,21 +72,4 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     );
     println!("particle-steps/s: {rate:.4e}");
     Ok(())
-}
-
-/// CPU time used by the whole process so far [s] (user + system, all threads).
-#[cfg(unix)]
-fn process_cpu_seconds() -> Option<f64> {
-    let mut t = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes the timespec it is given.
-    let ok = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) } == 0;
-    ok.then(|| t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
-}
-
-#[cfg(not(unix))]
-fn process_cpu_seconds() -> Option<f64> {
-    None
 }

@@ -43,6 +43,10 @@ pub enum Command {
     /// Write the particles of a scene (as built, step 0) or of a run's checkpoint as a
     /// LAMMPS data file (atom_style sphere) or an extended XYZ file.
     Export(ExportArgs),
+    /// Measure the speed-for-accuracy trade: run a reference (fine dt, f64) and the
+    /// variants (dt factor, precision, skin, coarser d0) of sliding scenes; write
+    /// tradeoff.csv, tradeoff.md and a chart of error against speed-up per scene.
+    Tradeoff(TradeoffArgs),
     /// Render a finished run's particle dumps (dumps/*.xyz) to an H.264 MP4 (needs
     /// `ffmpeg` on PATH; PNG frames without it).
     Video(VideoArgs),
@@ -80,6 +84,40 @@ pub struct SweepArgs {
     #[arg(long, default_value = "24:00:00")]
     pub slurm_time: String,
     /// Quiet: no progress line.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// `tradeoff` arguments.
+#[derive(Debug, Args, Clone)]
+pub struct TradeoffArgs {
+    /// Sliding scene files (default: the embedded default scene).
+    pub scenes: Vec<PathBuf>,
+    /// Override a field of every scene and variant, before the variants' own overrides
+    /// (repeatable), e.g. `--set sliding.length=0.15`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Random seed (overrides the scenes' `seed`).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Sliding distance of every run [L] (overrides `run.*`).
+    #[arg(long, conflicts_with = "steps")]
+    pub distance: Option<f64>,
+    /// Steps of every run (overrides `run.*`; variants then slide different distances:
+    /// for quick checks only).
+    #[arg(long)]
+    pub steps: Option<u64>,
+    /// Run only these variants (comma separated; the reference and the default are
+    /// always run), e.g. `--variants dt0.2,mixed`.
+    #[arg(long, value_delimiter = ',')]
+    pub variants: Vec<String>,
+    /// Output folder (default `runs/tradeoff-<time>`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores; use 1 for comparable CPU times).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Quiet: no progress lines.
     #[arg(short, long)]
     pub quiet: bool,
 }
@@ -289,4 +327,7 @@ pub struct BenchArgs {
     /// Steps to time (after 50 warm-up steps).
     #[arg(long, default_value_t = 1000)]
     pub steps: u64,
+    /// Keep the energy ledger open (as `tradeoff` does), to measure what it costs.
+    #[arg(long)]
+    pub energy_balance: bool,
 }

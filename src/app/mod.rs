@@ -1,5 +1,6 @@
 //! The command-line application: scene loading, `run` (with checkpoints and resume),
-//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `export` and `video`.
+//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `tradeoff`, `export` and
+//! `video`.
 //! This layer owns files, threads, signals and terminal output; the core stays free of them.
 
 mod analyze;
@@ -10,6 +11,7 @@ mod calibrate_report;
 mod check;
 mod checkpoint_file;
 pub mod cli;
+mod cpu_time;
 mod export;
 mod packing_cache;
 mod recorder;
@@ -19,6 +21,11 @@ mod run;
 mod run_tables;
 pub mod schedule;
 mod sweep;
+mod tradeoff;
+mod tradeoff_plot;
+mod tradeoff_table;
+mod tradeoff_trial;
+mod tradeoff_variants;
 mod video;
 #[cfg(feature = "rerun")]
 pub mod viewer;
@@ -45,6 +52,7 @@ pub fn main() -> ExitCode {
         },
         Some(cli::Command::Export(a)) => a.scene.threads,
         Some(cli::Command::Sweep(a)) => a.threads,
+        Some(cli::Command::Tradeoff(a)) => a.threads,
         Some(cli::Command::Report(_))
         | Some(cli::Command::Check(_))
         | Some(cli::Command::Analyze(_))
@@ -62,6 +70,7 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Calibrate(args)) => calibrate::calibrate(&args, &command_line),
             Some(cli::Command::Sweep(args)) => sweep::sweep(&args, &command_line),
             Some(cli::Command::Report(args)) => report::report(&args),
+            Some(cli::Command::Tradeoff(args)) => tradeoff::tradeoff(&args, &command_line),
             Some(cli::Command::Export(args)) => export::export(&args),
             Some(cli::Command::Video(args)) => video::video(&args),
         })

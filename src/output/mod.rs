@@ -7,6 +7,7 @@ pub mod colormap;
 mod figures;
 mod frame_sink;
 mod lammps_data;
+mod log_chart;
 mod particle_view;
 mod plot;
 mod profiles;
@@ -21,6 +22,7 @@ mod xyz_read;
 pub use figures::{write_figure, Figure, Mark, Marker, Series};
 pub use frame_sink::{Delivery, FrameConsumer, FrameSink, MeasuredFrame, SinkReport};
 pub use lammps_data::write_lammps_data;
+pub use log_chart::{draw_log_chart, LogChart, LogSeries};
 pub use particle_view::{
     stride, GroupKind, ParticleGroup, ParticleView, ViewSettings, RIGID_LAYER_SHADE, WEAR_COLOR,
     WEAR_RADIUS_SCALE,

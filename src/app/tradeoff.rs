@@ -1,0 +1,112 @@
+//! `thirdbody tradeoff`: the speed-for-accuracy trade of issue 9, measured. For each
+//! sliding scene, run the reference (C_dt 0.025, f64) and the variants from the same
+//! packing and seed over the same sliding distance; write `tradeoff.csv`,
+//! `tradeoff.md` and one chart per scene (`tradeoff-<scene>.png`).
+
+use super::cli::TradeoffArgs;
+use super::tradeoff_plot::write_tradeoff_chart;
+use super::tradeoff_table::{csv, markdown, SceneResult};
+use super::tradeoff_trial::run_trial;
+use super::tradeoff_variants::{select, standard_variants};
+use super::{load_scene, set_threads, PackingCache};
+use crate::output::RunDir;
+
+/// Runs every variant of every scene and writes the tables and charts.
+pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
+    let threads = set_threads(args.threads)?;
+    let mut common = args.set.clone();
+    if let Some(d) = args.distance {
+        common.push(format!("run = {{ distance = {d:?} }}"));
+    }
+    if let Some(s) = args.steps {
+        common.push(format!("run = {{ steps = {s} }}"));
+    }
+    let say = |s: String| {
+        if !args.quiet {
+            eprintln!("{s}");
+        }
+    };
+    let scenes: Vec<Option<&std::path::Path>> = if args.scenes.is_empty() {
+        vec![None]
+    } else {
+        args.scenes.iter().map(|p| Some(p.as_path())).collect()
+    };
+    let mut cache = PackingCache::default_location();
+    let mut results = Vec::new();
+    for path in scenes {
+        let (base, source) = load_scene(path, &common, args.seed)?;
+        let variants = select(standard_variants(&base), &args.variants)?;
+        let (mut runs, mut skipped) = (Vec::new(), Vec::new());
+        for v in variants {
+            let overrides = [common.clone(), v.overrides.clone()].concat();
+            // A variant this scene cannot take (e.g. particles too coarse for its
+            // height) is reported and left out; the others still run.
+            let config = match load_scene(path, &overrides, args.seed) {
+                Ok((c, _)) => c,
+                Err(e) => {
+                    eprintln!("warning: variant `{}` left out: {e:#}", v.name);
+                    skipped.push((v.name.clone(), format!("{e:#}")));
+                    continue;
+                }
+            };
+            say(format!(
+                "{}: {} ({})",
+                base.name,
+                v.name,
+                v.overrides.join(" ")
+            ));
+            let trial = run_trial(&config, &source, &mut cache)?;
+            say(format!(
+                "  {} particles, {} steps, {:.1} s CPU, {:.1} s wall{}",
+                trial.particles,
+                trial.steps,
+                trial.cpu_seconds.unwrap_or(f64::NAN),
+                trial.wall_seconds,
+                trial
+                    .failure
+                    .as_ref()
+                    .map_or(String::new(), |f| format!(": {f}"))
+            ));
+            runs.push((v, trial));
+        }
+        let described = format!(
+            "{source} {}",
+            common
+                .iter()
+                .map(|o| format!("--set '{o}'"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+        let mut result = SceneResult::new(base.name.clone(), described.trim().to_string(), runs)?;
+        result.skipped = skipped;
+        results.push(result);
+    }
+    let dir = RunDir::create(args.out.as_deref(), "tradeoff")?;
+    dir.write("tradeoff.csv", &csv(&results))?;
+    let mut md = format!(
+        "# Speed for accuracy, measured\n\n`{command_line}` (thirdbody {}, {threads} thread(s)). \
+         CPU time is the process's CPU clock over the steps only (frame measurements \
+         excluded, the same for every variant); wall time is shown too but is noisy on a \
+         shared machine.\n\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    let mut names: Vec<String> = Vec::new();
+    for s in &results {
+        let mut stem = format!("tradeoff-{}", s.name);
+        if names.contains(&stem) {
+            stem = format!("{stem}-{}", names.len());
+        }
+        names.push(stem.clone());
+        let png = format!("{stem}.png");
+        write_tradeoff_chart(&dir.file(&png), s)?;
+        md += &markdown(s);
+        md += &format!("\n![{}: error against speed-up]({png})\n\n", s.name);
+    }
+    dir.write("tradeoff.md", &md)?;
+    say(format!(
+        "tradeoff: {} scene(s) → {}",
+        results.len(),
+        dir.path.display()
+    ));
+    Ok(())
+}
