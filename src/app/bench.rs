@@ -1,8 +1,8 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::cli::BenchArgs;
-use super::cpu_time::process_cpu_seconds;
 use super::{load_scene, set_threads, PackingCache};
+use crate::output::process_cpu_seconds;
 use crate::scene::build_scene;
 use crate::sim::StepTimers;
 use std::time::Instant;

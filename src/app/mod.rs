@@ -11,7 +11,6 @@ mod calibrate_report;
 mod check;
 mod checkpoint_file;
 pub mod cli;
-mod cpu_time;
 mod export;
 mod packing_cache;
 mod recorder;

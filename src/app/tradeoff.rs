@@ -32,6 +32,7 @@ pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
         args.scenes.iter().map(|p| Some(p.as_path())).collect()
     };
     let mut cache = PackingCache::default_location();
+    let dir = RunDir::create(args.out.as_deref(), "tradeoff")?;
     let mut results = Vec::new();
     for path in scenes {
         let (base, source) = load_scene(path, &common, args.seed)?;
@@ -69,20 +70,30 @@ pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
             ));
             runs.push((v, trial));
         }
-        let described = format!(
-            "{source} {}",
-            common
-                .iter()
-                .map(|o| format!("--set '{o}'"))
-                .collect::<Vec<_>>()
-                .join(" ")
-        );
+        let sets: Vec<String> = common.iter().map(|o| format!("--set '{o}'")).collect();
+        let described = format!("{source} {}", sets.join(" "));
         let mut result = SceneResult::new(base.name.clone(), described.trim().to_string(), runs)?;
         result.skipped = skipped;
         results.push(result);
+        // Written after every scene, so a long comparison keeps what it has measured.
+        write_outputs(&dir, &results, command_line, threads)?;
     }
-    let dir = RunDir::create(args.out.as_deref(), "tradeoff")?;
-    dir.write("tradeoff.csv", &csv(&results))?;
+    say(format!(
+        "tradeoff: {} scene(s) → {}",
+        results.len(),
+        dir.path.display()
+    ));
+    Ok(())
+}
+
+/// Writes `tradeoff.csv`, `tradeoff.md` and the charts of `results` into `dir`.
+fn write_outputs(
+    dir: &RunDir,
+    results: &[SceneResult],
+    command_line: &str,
+    threads: usize,
+) -> anyhow::Result<()> {
+    dir.write("tradeoff.csv", &csv(results))?;
     let mut md = format!(
         "# Speed for accuracy, measured\n\n`{command_line}` (thirdbody {}, {threads} thread(s)). \
          CPU time is the process's CPU clock over the steps only (frame measurements \
@@ -91,7 +102,7 @@ pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
         env!("CARGO_PKG_VERSION")
     );
     let mut names: Vec<String> = Vec::new();
-    for s in &results {
+    for s in results {
         let mut stem = format!("tradeoff-{}", s.name);
         if names.contains(&stem) {
             stem = format!("{stem}-{}", names.len());
@@ -103,10 +114,5 @@ pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
         md += &format!("\n![{}: error against speed-up]({png})\n\n", s.name);
     }
     dir.write("tradeoff.md", &md)?;
-    say(format!(
-        "tradeoff: {} scene(s) → {}",
-        results.len(),
-        dir.path.display()
-    ));
     Ok(())
 }

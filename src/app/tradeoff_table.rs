@@ -136,7 +136,7 @@ impl SceneResult {
 }
 
 /// The CSV columns of `tradeoff.csv`.
-pub const CSV_COLUMNS: [&str; 30] = [
+pub const CSV_COLUMNS: [&str; 32] = [
     "scene",
     "variant",
     "overrides",
@@ -146,6 +146,8 @@ pub const CSV_COLUMNS: [&str; 30] = [
     "particles",
     "steps",
     "dt",
+    "skin_used",
+    "list_builds",
     "particle_steps",
     "cpu_seconds",
     "wall_seconds",
@@ -194,6 +196,8 @@ pub fn csv(results: &[SceneResult]) -> String {
                 r.trial.particles.to_string(),
                 r.trial.steps.to_string(),
                 num(Some(r.trial.dt)),
+                num(Some(r.trial.skin)),
+                r.trial.list_builds.to_string(),
                 num(Some(r.trial.particle_steps())),
                 num(r.trial.cpu_seconds),
                 num(Some(r.trial.wall_seconds)),
@@ -285,10 +289,13 @@ pub fn markdown(s: &SceneResult) -> String {
         (a measured difference), plain when within the noise. Speed-ups are against the \
         default (CPU time of the steps, 1 thread; particle-steps). `fast?`: every error \
         within 5% at two standard errors, energy residual ≤ 5% and CPU speed-up ≥ 3 \
-        (`noise`: the noise does not decide).\n\n";
-    out += "| variant | regime | N | particle-steps | CPU s | wall s | speed-up (CPU) | \
-        speed-up (p-steps) | p_T % | ρ_TBL/ρ0 % | h_TBL/H % | energy residual % | fast? |\n";
-    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        (`noise`: the noise does not decide). `skin used`: the Verlet skin after the \
+        thin-box cap (a listed pair keeps its periodic image, so B/2 ≥ 2 r_max + δ_cut + \
+        skin).\n\n";
+    out += "| variant | regime | N | skin used (d0) | steps per list build | particle-steps | \
+        CPU s | wall s | speed-up (CPU) | speed-up (p-steps) | p_T % | ρ_TBL/ρ0 % | h_TBL/H % | \
+        energy residual % | fast? |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for r in &s.rows {
         let regime = match (r.steady.regime, &r.trial.failure) {
             (_, Some(_)) => "blew up".to_string(),
@@ -296,9 +303,11 @@ pub fn markdown(s: &SceneResult) -> String {
             (None, None) => "–".into(),
         };
         out += &format!(
-            "| {} | {regime} | {} | {:.2e} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |\n",
+            "| {} | {regime} | {} | {:.3} | {:.1} | {:.2e} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |\n",
             r.variant.name,
             r.trial.particles,
+            r.trial.skin,
+            r.trial.steps as f64 / r.trial.list_builds.max(1) as f64,
             r.trial.particle_steps(),
             r.trial.cpu_seconds.map_or("–".into(), seconds),
             seconds(r.trial.wall_seconds),
@@ -364,6 +373,8 @@ mod tests {
             particles: 100,
             steps: 1000,
             dt: 1e-3,
+            skin: 0.125,
+            list_builds: 100,
             cpu_seconds: Some(cpu),
             wall_seconds: cpu,
             points,

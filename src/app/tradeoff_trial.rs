@@ -2,11 +2,11 @@
 //! it to the end with a frame every `frame_steps`, measure every frame as `run` does,
 //! and time the stepping alone (CPU and wall).
 
-use super::cpu_time::process_cpu_seconds;
 use super::PackingCache;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, FrameContent};
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint};
+use crate::output::process_cpu_seconds;
 use crate::scene::{build_scene, SceneKind};
 use crate::sim::EnergyBalance;
 use std::time::Instant;
@@ -20,6 +20,11 @@ pub struct Trial {
     pub steps: u64,
     /// Time step [L/√(E/ρ)].
     pub dt: f64,
+    /// The Verlet skin in use, relative to d0 [-]: the configured one, or less in a box
+    /// too thin for it (B = 3 d0 leaves little room).
+    pub skin: f64,
+    /// Neighbour-list builds.
+    pub list_builds: u64,
     /// CPU time of the steps, all threads [s] (None without a CPU clock).
     pub cpu_seconds: Option<f64>,
     /// Wall time of the steps [s].
@@ -91,6 +96,8 @@ pub fn run_trial(
         particles: sim.len(),
         steps: sim.step,
         dt: sim.settings.dt,
+        skin: sim.effective_skin() / config.particles.diameter,
+        list_builds: sim.neighbours.builds,
         cpu_seconds: cpu,
         wall_seconds: wall,
         points,

@@ -4,6 +4,7 @@
 //! colours, frame sinks, Rerun, video).
 
 pub mod colormap;
+mod cpu_clock;
 mod figures;
 mod frame_sink;
 mod lammps_data;
@@ -19,6 +20,7 @@ pub mod video;
 mod xyz_dump;
 mod xyz_read;
 
+pub use cpu_clock::{process_cpu_seconds, thread_cpu_seconds};
 pub use figures::{write_figure, Figure, Mark, Marker, Series};
 pub use frame_sink::{Delivery, FrameConsumer, FrameSink, MeasuredFrame, SinkReport};
 pub use lammps_data::write_lammps_data;

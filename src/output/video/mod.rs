@@ -15,9 +15,9 @@ mod renderer;
 mod sink;
 mod style;
 mod text;
-mod thread_clock;
 mod writer;
 
+pub use crate::output::thread_cpu_seconds;
 pub use canvas::Canvas;
 pub use ffmpeg::{find_ffmpeg, INSTALL_HINT as FFMPEG_INSTALL_HINT};
 pub use layout::{Layout, PixelRect, Region};
@@ -25,5 +25,5 @@ pub use picture::Picture;
 pub use renderer::FrameRenderer;
 pub use sink::{VideoConsumer, VideoStats};
 pub use style::{Theme, VideoStyle};
-pub use thread_clock::thread_cpu_seconds;
+
 pub use writer::{fallback_dir, png_frame_name, VideoSummary, VideoTarget, VideoWriter};

@@ -4,8 +4,8 @@
 use super::picture::Picture;
 use super::renderer::FrameRenderer;
 use super::style::VideoStyle;
-use super::thread_clock::thread_cpu_seconds;
 use super::writer::{VideoSummary, VideoTarget, VideoWriter};
+use crate::output::thread_cpu_seconds;
 use crate::output::{FrameConsumer, MeasuredFrame};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
