@@ -1,7 +1,7 @@
 //! The command-line application: scene loading, `run` (with checkpoints and resume),
-//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `export`, `video` and `gui`
-//! (the panel's simulation side is [`live_session`]). This layer owns files, threads,
-//! signals and terminal output; the core stays free of them.
+//! `check`, `bench`, `analyze`, `calibrate`, `sweep`, `report`, `tradeoff`, `export`,
+//! `video` and `gui` (the panel's simulation side is [`live_session`]). This layer owns
+//! files, threads, signals and terminal output; the core stays free of them.
 
 mod analyze;
 mod bench;
@@ -22,6 +22,11 @@ mod run;
 mod run_tables;
 pub mod schedule;
 mod sweep;
+mod tradeoff;
+mod tradeoff_plot;
+mod tradeoff_table;
+mod tradeoff_trial;
+mod tradeoff_variants;
 mod video;
 #[cfg(feature = "rerun")]
 pub mod viewer;
@@ -48,6 +53,7 @@ pub fn main() -> ExitCode {
         },
         Some(cli::Command::Export(a)) => a.scene.threads,
         Some(cli::Command::Sweep(a)) => a.threads,
+        Some(cli::Command::Tradeoff(a)) => a.threads,
         Some(cli::Command::Report(_))
         | Some(cli::Command::Check(_))
         | Some(cli::Command::Analyze(_))
@@ -70,6 +76,7 @@ pub fn main() -> ExitCode {
             Some(cli::Command::Calibrate(args)) => calibrate::calibrate(&args, &command_line),
             Some(cli::Command::Sweep(args)) => sweep::sweep(&args, &command_line),
             Some(cli::Command::Report(args)) => report::report(&args),
+            Some(cli::Command::Tradeoff(args)) => tradeoff::tradeoff(&args, &command_line),
             Some(cli::Command::Export(args)) => export::export(&args),
             Some(cli::Command::Video(args)) => video::video(&args),
             Some(cli::Command::Gui(_)) => Ok(()),

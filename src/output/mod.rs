@@ -4,9 +4,11 @@
 //! colours, frame sinks, Rerun, video).
 
 pub mod colormap;
+mod cpu_clock;
 mod figures;
 mod frame_sink;
 mod lammps_data;
+mod log_chart;
 mod particle_view;
 mod plot;
 mod profiles;
@@ -19,9 +21,11 @@ pub mod video;
 mod xyz_dump;
 mod xyz_read;
 
+pub use cpu_clock::{process_cpu_seconds, thread_cpu_seconds};
 pub use figures::{write_figure, Figure, Mark, Marker, Series};
 pub use frame_sink::{Delivery, FrameConsumer, FrameSink, MeasuredFrame, SinkReport};
 pub use lammps_data::write_lammps_data;
+pub use log_chart::{draw_log_chart, LogChart, LogSeries};
 pub use particle_view::{
     stride, GroupKind, ParticleGroup, ParticleView, ViewSettings, RIGID_LAYER_SHADE, WEAR_COLOR,
     WEAR_RADIUS_SCALE,
