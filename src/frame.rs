@@ -231,10 +231,13 @@ fn snapshot_particles(sim: &Simulation) -> FrameParticles {
 fn interacting_pairs(sim: &Simulation) -> Vec<(u32, u32)> {
     let p = &sim.particles;
     let mut pairs = Vec::new();
+    let shifts = sim.domain.image_shifts();
     for i in 0..p.len() {
-        for j in sim.neighbours.partners(i) {
+        for (j, d) in sim
+            .neighbours
+            .partner_displacements(i, &p.position, &shifts)
+        {
             let (a, b) = (p.id[i].min(p.id[j]), p.id[i].max(p.id[j]));
-            let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
             let gap = d.length() - p.radius[i] - p.radius[j];
             if gap <= sim.law.constants(p.radius[i], p.radius[j]).cutoff {
                 pairs.push((a, b));
@@ -242,5 +245,7 @@ fn interacting_pairs(sim: &Simulation) -> Vec<(u32, u32)> {
         }
     }
     pairs.sort_unstable();
+    // One entry per listed image: a pair is counted once.
+    pairs.dedup();
     pairs
 }

@@ -29,9 +29,12 @@ pub struct AffineModuli {
 pub fn affine_moduli(sim: &Simulation) -> AffineModuli {
     let p = &sim.particles;
     let (mut sum, mut xxxx, mut xxyy, mut pairs) = (0.0, 0.0, 0.0, 0usize);
+    let shifts = sim.domain.image_shifts();
     for i in 0..p.len() {
-        for j in sim.neighbours.partners(i) {
-            let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
+        for (j, d) in sim
+            .neighbours
+            .partner_displacements(i, &p.position, &shifts)
+        {
             let l = d.length();
             let gap = l - p.radius[i] - p.radius[j];
             let c = sim.law.constants(p.radius[i], p.radius[j]);

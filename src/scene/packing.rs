@@ -43,7 +43,9 @@ use rand_chacha::ChaCha8Rng;
 
 /// Version of the generation algorithm; part of the cache key. 7: the Verlet skin shrinks
 /// in boxes too thin for it, and a periodic axis is held at the minimum-image limit.
-pub const PACKING_ALGORITHM_VERSION: u32 = 7;
+/// 8: the list holds every periodic image within reach and keeps the full skin in thin
+/// boxes (other rebuild steps and list order, so other round-off).
+pub const PACKING_ALGORITHM_VERSION: u32 = 8;
 
 /// Everything that determines a packing.
 #[derive(Debug, Clone, PartialEq)]
@@ -311,8 +313,9 @@ pub fn generate_packing(
                 s[a] = (rate * dt * control_every as f64).exp();
             }
         }
-        // The minimum image needs every periodic length above twice the pair reach: an
-        // axis that would shrink below it is held there (its stress then stays above
+        // At most one image of a pair may interact (the minimum image the stress and
+        // the configuration checks assume): every periodic length stays above twice the
+        // pair reach 2 r_max + δ_cut. An axis that would shrink below it is held there (its stress then stays above
         // the tolerance, and the report says the packing did not converge).
         let (_, r_max) = sim.particles.radius_range();
         let limit = 2.0 * (2.0 * r_max + sim.max_cutoff());
@@ -364,9 +367,12 @@ pub fn generate_packing(
 fn coordination(sim: &Simulation) -> (f64, f64) {
     let p = &sim.particles;
     let (mut interacting, mut overlapping) = (0usize, 0usize);
+    let shifts = sim.domain.image_shifts();
     for i in 0..p.len() {
-        for j in sim.neighbours.partners(i) {
-            let d = sim.domain.minimum_image(p.position[j] - p.position[i]);
+        for (j, d) in sim
+            .neighbours
+            .partner_displacements(i, &p.position, &shifts)
+        {
             let gap = d.length() - p.radius[i] - p.radius[j];
             if gap <= sim.law.constants(p.radius[i], p.radius[j]).cutoff {
                 interacting += 1;

@@ -248,7 +248,7 @@ pub fn pair_force_scale<T: Real>(c: &PairEntry<T>, dist2: T, vdot: T, fracture_d
     }
 }
 
-/// Total pair potential energy Σ_pairs U(δ) [E·L³].
+/// Total pair potential energy Σ_pairs U(δ) [E·L³] (each listed image of a pair).
 pub fn pair_potential_energy(
     particles: &Particles,
     neighbours: &NeighbourList,
@@ -256,10 +256,10 @@ pub fn pair_potential_energy(
     domain: &Domain,
 ) -> f64 {
     let p = particles;
+    let shifts = domain.image_shifts();
     chunked_sum(0..p.len(), 0.0, |i| {
         let mut u = 0.0;
-        for j in neighbours.partners(i) {
-            let d = domain.minimum_image(p.position[j] - p.position[i]);
+        for (j, d) in neighbours.partner_displacements(i, &p.position, &shifts) {
             let gap = d.length() - p.radius[i] - p.radius[j];
             u += law.constants(p.radius[i], p.radius[j]).potential(gap);
         }
@@ -279,10 +279,10 @@ pub fn virial_stress(
     volume: f64,
 ) -> DMat3 {
     let p = particles;
+    let shifts = domain.image_shifts();
     let sum = chunked_sum(0..p.len(), DMat3::ZERO, |i| {
         let mut s = DMat3::ZERO;
-        for j in neighbours.partners(i) {
-            let d = domain.minimum_image(p.position[j] - p.position[i]);
+        for (j, d) in neighbours.partner_displacements(i, &p.position, &shifts) {
             let dist = d.length();
             let gap = dist - p.radius[i] - p.radius[j];
             let f_n = law.constants(p.radius[i], p.radius[j]).force(gap);

@@ -11,6 +11,15 @@
 //! which each particle's force is summed does not depend on the number of threads. Pairs
 //! within the same rigid body are left out (their forces cancel), and so are pairs of
 //! two immovable particles.
+//!
+//! Every periodic image of a pair within reach is an entry of its own (each entry carries
+//! its image code), so a pair that approaches through another image between two builds
+//! is already listed, however thin the box: on a periodic axis shorter than twice the
+//! list cutoff 2 r_max + reach both images of the pair nearest along that axis are
+//! tested. The caller keeps the list cutoff below every periodic length, so no third
+//! image (and no particle's own image) is ever within reach. All images of a pair sit in
+//! the owner's row and name the same partner, so the slab argument above is unchanged
+//! (a thin axis x has a single slab: slabs are at least one cutoff wide, four of them).
 
 use super::{Domain, Particles, FREE};
 use glam::DVec3;
@@ -165,6 +174,72 @@ impl Grid {
     }
 }
 
+/// Appends `entry` to `js` and keeps it when `keep` (branch-free: the slot is written
+/// either way).
+///
+/// # Safety
+/// `js` must have spare capacity for one more element.
+#[inline(always)]
+unsafe fn push_if(js: &mut Vec<u32>, entry: u32, keep: bool) {
+    let len = js.len();
+    js.as_mut_ptr().add(len).write(entry);
+    js.set_len(len + keep as usize);
+}
+
+/// The periodic axes on which the second-nearest image of a pair can be within the list
+/// cutoff (L < 2·cutoff), and the image codes of the other images to test.
+#[derive(Debug, Clone, Copy)]
+struct SecondImages {
+    /// The thin axes.
+    axes: [usize; 3],
+    /// Subsets of the thin axes, 2^(number of thin axes); subset 0 is the minimum image.
+    masks: u32,
+}
+
+impl SecondImages {
+    /// The thin axes of `domain` for a list cutoff (centre to centre) `cutoff` [L].
+    fn new(domain: &Domain, cutoff: f64) -> Self {
+        let mut axes = [0; 3];
+        let mut n = 0;
+        for a in 0..3 {
+            if domain.periodic[a] && domain.lengths[a] < 2.0 * cutoff {
+                axes[n] = a;
+                n += 1;
+            }
+        }
+        SecondImages {
+            axes,
+            masks: 1 << n,
+        }
+    }
+
+    /// Images tested per candidate pair.
+    fn per_pair(&self) -> usize {
+        self.masks as usize
+    }
+
+    /// The code of the image that differs from the minimum image `d` (code `code`) on
+    /// the thin axes of subset `mask` by one box length, towards the other side: the
+    /// second-nearest image along each of those axes. Between wrapped positions the
+    /// minimum image has digit 0 only for d < 0 and digit 2 only for d > 0 (the shift is
+    /// exact there), so the new digit stays in {0, 1, 2}.
+    #[inline(always)]
+    fn other(&self, mut code: u32, d: DVec3, mask: u32) -> u32 {
+        const POW3: [u32; 3] = [9, 3, 1];
+        for (k, &a) in self.axes.iter().enumerate() {
+            if mask & (1 << k) != 0 {
+                // d ≥ 0: the image one length below (digit − 1), else one above.
+                if d[a] >= 0.0 {
+                    code -= POW3[a];
+                } else {
+                    code += POW3[a];
+                }
+            }
+        }
+        code
+    }
+}
+
 impl NeighbourList {
     /// Lays out the grid for `positions` (wrapped) and returns the stable cell order:
     /// new index k holds old particle `order[k]`. The caller permutes the particles,
@@ -229,6 +304,8 @@ impl NeighbourList {
         }
         let slabs = grid.slabs;
         let (ny, nz) = (grid.dims[1], grid.dims[2]);
+        let shifts = domain.image_shifts();
+        let images = SecondImages::new(domain, 2.0 * particles.radius_range().1 + reach);
         // One task per x-column of cells; rows come out in particle order.
         let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..grid.dims[0])
             .into_par_iter()
@@ -287,24 +364,30 @@ impl NeighbourList {
                                 if s >= e {
                                     continue;
                                 }
-                                // Branch-free append: write every candidate, keep those
-                                // within reach and not in the same body.
-                                js.reserve(e - s);
+                                // Branch-free append: write every candidate image,
+                                // keep those within reach and not in the same body.
+                                js.reserve((e - s) * images.per_pair());
                                 for j in s..e {
-                                    let (d, code) = domain.minimum_image_code(pos[j] - xi);
-                                    let cut = ri + rad[j];
+                                    let raw = pos[j] - xi;
+                                    let (d, code) = domain.minimum_image_code(raw);
+                                    let cut2 = (ri + rad[j]) * (ri + rad[j]);
                                     // Same rigid body, or two immovable particles: no
                                     // force worth computing.
-                                    let keep = (d.length_squared() < cut * cut)
-                                        & (bi == FREE || body[j] != bi)
-                                        & (qi + dinv[j] > 0.0);
-                                    let len = js.len();
-                                    // SAFETY: capacity reserved above for every candidate.
+                                    let pair = (bi == FREE || body[j] != bi) & (qi + dinv[j] > 0.0);
+                                    let keep = (d.length_squared() < cut2) & pair;
+                                    // SAFETY: capacity reserved above for every image.
                                     unsafe {
-                                        js.as_mut_ptr()
-                                            .add(len)
-                                            .write(j as u32 | code << IMAGE_SHIFT);
-                                        js.set_len(len + keep as usize);
+                                        push_if(&mut js, j as u32 | code << IMAGE_SHIFT, keep)
+                                    };
+                                    for mask in 1..images.masks {
+                                        let code = images.other(code, d, mask);
+                                        let keep = ((raw + shifts[code as usize]).length_squared()
+                                            < cut2)
+                                            & pair;
+                                        // SAFETY: as above.
+                                        unsafe {
+                                            push_if(&mut js, j as u32 | code << IMAGE_SHIFT, keep)
+                                        };
                                     }
                                 }
                             }
@@ -330,6 +413,23 @@ impl NeighbourList {
         self.built_positions.clear();
         self.built_positions.extend_from_slice(pos);
         self.builds += 1;
+    }
+
+    /// Partners of particle i with the displacement x_j − x_i of each entry, through the
+    /// entry's periodic image [L] (`shifts`: [`Domain::image_shifts`] of the current box).
+    /// A pair may appear once per image within reach.
+    #[inline]
+    pub fn partner_displacements<'a>(
+        &'a self,
+        i: usize,
+        position: &'a [DVec3],
+        shifts: &'a [DVec3; 27],
+    ) -> impl Iterator<Item = (usize, DVec3)> + 'a {
+        let xi = position[i];
+        self.entries(i).iter().map(move |&e| {
+            let j = partner(e);
+            (j, position[j] - xi + shifts[image(e)])
+        })
     }
 
     /// Raw entries of particle i's row (partner index and image code, see `list`).

@@ -72,7 +72,8 @@ pub struct Simulation {
     pub(super) body_force_samples: u64,
     max_cutoff: f64,
     max_radius: f64,
-    /// The skin in use [L]: `settings.skin`, or less in a box too thin for it.
+    /// The skin in use [L]: `settings.skin`, or less when it would exceed a periodic
+    /// length (see [`Simulation::list_reach`]).
     effective_skin: f64,
     /// Box lengths at the last neighbour list build [L] (see [`Simulation::scale_box`]).
     lengths_at_build: DVec3,
@@ -219,18 +220,16 @@ impl Simulation {
     }
 
     /// Sets the skin in use for the current box and returns the list reach δ_cut,max +
-    /// skin [L]. A listed pair keeps the periodic image it had at the build, so no pair
-    /// may come within reach through a second image before the next build: on every
-    /// periodic axis, L/2 ≥ 2 r_max + δ_cut + skin. A box too thin for the configured
-    /// skin gets a smaller one (more frequent builds, same forces).
+    /// skin [L]. Every periodic image of a pair within reach is listed (see
+    /// [`NeighbourList`]), so a thin box keeps the configured skin; the list only needs
+    /// its cutoff 2 r_max + δ_cut + skin not to exceed any periodic length, so that the
+    /// two nearest images along each axis are all that can be within reach (image codes
+    /// shift by at most one length). A skin beyond that, L − (2 r_max + δ_cut), which is
+    /// at least 2 r_max + δ_cut in a box the configuration accepts, is reduced to it.
     pub(super) fn list_reach(&mut self) -> f64 {
-        let domain = self.domain;
         let interaction = 2.0 * self.max_radius + self.max_cutoff;
-        let half_min = (0..3)
-            .filter(|&a| domain.periodic[a])
-            .map(|a| 0.5 * domain.lengths[a])
-            .fold(f64::INFINITY, f64::min);
-        self.effective_skin = self.settings.skin.min((half_min - interaction).max(0.0));
+        let room = self.domain.min_periodic_length() - interaction;
+        self.effective_skin = self.settings.skin.min(room.max(0.0));
         self.max_cutoff + self.effective_skin
     }
 
