@@ -114,6 +114,10 @@ pub struct TradeoffArgs {
     /// Output folder (default `runs/tradeoff-<time>`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Redraw the charts of the comparison in this folder from its tradeoff.csv, and
+    /// run nothing.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["scenes", "out"])]
+    pub replot: Option<PathBuf>,
     /// Worker threads (default: all cores; use 1 for comparable CPU times).
     #[arg(long)]
     pub threads: Option<usize>,

@@ -4,7 +4,9 @@
 //! `tradeoff.md` and one chart per scene (`tradeoff-<scene>.png`).
 
 use super::cli::TradeoffArgs;
-use super::tradeoff_plot::write_tradeoff_chart;
+use super::tradeoff_plot::{
+    chart_files, chart_points_from_csv, write_scene_chart, write_tradeoff_chart,
+};
 use super::tradeoff_table::{csv, markdown, SceneResult};
 use super::tradeoff_trial::run_trial;
 use super::tradeoff_variants::{select, standard_variants};
@@ -13,6 +15,9 @@ use crate::output::RunDir;
 
 /// Runs every variant of every scene and writes the tables and charts.
 pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
+    if let Some(dir) = &args.replot {
+        return replot(dir);
+    }
     let threads = set_threads(args.threads)?;
     let mut common = args.set.clone();
     if let Some(d) = args.distance {
@@ -101,18 +106,27 @@ fn write_outputs(
          shared machine.\n\n",
         env!("CARGO_PKG_VERSION")
     );
-    let mut names: Vec<String> = Vec::new();
-    for s in results {
-        let mut stem = format!("tradeoff-{}", s.name);
-        if names.contains(&stem) {
-            stem = format!("{stem}-{}", names.len());
-        }
-        names.push(stem.clone());
-        let png = format!("{stem}.png");
-        write_tradeoff_chart(&dir.file(&png), s)?;
+    let names: Vec<String> = results.iter().map(|s| s.name.clone()).collect();
+    for (s, png) in results.iter().zip(chart_files(&names)) {
+        write_scene_chart(&dir.file(&png), s)?;
         md += &markdown(s);
         md += &format!("\n![{}: error against speed-up]({png})\n\n", s.name);
     }
     dir.write("tradeoff.md", &md)?;
+    Ok(())
+}
+
+/// Redraws the charts of a finished comparison from its `tradeoff.csv`.
+fn replot(dir: &std::path::Path) -> anyhow::Result<()> {
+    let path = dir.join("tradeoff.csv");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
+    let scenes =
+        chart_points_from_csv(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let names: Vec<String> = scenes.iter().map(|(n, _)| n.clone()).collect();
+    for ((name, points), png) in scenes.iter().zip(chart_files(&names)) {
+        write_tradeoff_chart(&dir.join(&png), name, points)?;
+        eprintln!("{}", dir.join(&png).display());
+    }
     Ok(())
 }

@@ -29,10 +29,12 @@ pub struct Row {
     pub steady: SteadyState,
     /// Relative errors of p_T, ρ_TBL/ρ0, h_TBL/H against the reference.
     pub errors: [Option<RelativeError>; 3],
-    /// CPU time of the default / this variant's (None without a CPU clock).
+    /// CPU time of the default / this variant's (None without a CPU clock, or for a
+    /// run that stopped early).
     pub speedup_cpu: Option<f64>,
-    /// Particle-steps of the default / this variant's.
-    pub speedup_steps: f64,
+    /// Particle-steps of the default / this variant's (None for a run that stopped
+    /// early).
+    pub speedup_steps: Option<f64>,
 }
 
 impl Row {
@@ -112,10 +114,13 @@ impl SceneResult {
                     RelativeError::of(s.h_tbl_over_h.as_ref(), reference.h_tbl_over_h.as_ref()),
                 ],
                 speedup_cpu: match (default.cpu_seconds, trial.cpu_seconds) {
-                    (Some(a), Some(b)) if b > 0.0 => Some(a / b),
+                    (Some(a), Some(b)) if b > 0.0 && trial.failure.is_none() => Some(a / b),
                     _ => None,
                 },
-                speedup_steps: default.particle_steps() / trial.particle_steps().max(1.0),
+                speedup_steps: trial
+                    .failure
+                    .is_none()
+                    .then(|| default.particle_steps() / trial.particle_steps().max(1.0)),
             })
             .collect();
         Ok(SceneResult {
@@ -202,7 +207,7 @@ pub fn csv(results: &[SceneResult]) -> String {
                 num(r.trial.cpu_seconds),
                 num(Some(r.trial.wall_seconds)),
                 num(r.speedup_cpu),
-                num(Some(r.speedup_steps)),
+                num(r.speedup_steps),
                 st.frames.to_string(),
             ];
             for m in [&st.p_t, &st.rho_tbl, &st.h_tbl_over_h] {
@@ -298,12 +303,15 @@ pub fn markdown(s: &SceneResult) -> String {
     out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for r in &s.rows {
         let regime = match (r.steady.regime, &r.trial.failure) {
-            (_, Some(_)) => "blew up".to_string(),
+            (_, Some(_)) => format!(
+                "blew up at {:.2} L",
+                r.trial.points.last().map_or(0.0, |p| p.distance)
+            ),
             (Some(g), None) => format!("{} ({:.0}%)", g.as_str(), 100.0 * r.steady.regime_share),
             (None, None) => "–".into(),
         };
         out += &format!(
-            "| {} | {regime} | {} | {:.3} | {:.1} | {:.2e} | {} | {} | {} | {:.2} | {} | {} | {} | {} | {} |\n",
+            "| {} | {regime} | {} | {:.3} | {:.1} | {:.2e} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             r.variant.name,
             r.trial.particles,
             r.trial.skin,
@@ -312,7 +320,7 @@ pub fn markdown(s: &SceneResult) -> String {
             r.trial.cpu_seconds.map_or("–".into(), seconds),
             seconds(r.trial.wall_seconds),
             r.speedup_cpu.map_or("–".into(), |v| format!("{v:.2}")),
-            r.speedup_steps,
+            r.speedup_steps.map_or("–".into(), |v| format!("{v:.2}")),
             percent(r.errors[0]),
             percent(r.errors[1]),
             percent(r.errors[2]),
@@ -444,6 +452,7 @@ mod tests {
         let good = &s.rows[2];
         assert!((good.errors[0].unwrap().value - 0.02).abs() < 1e-12);
         assert_eq!(good.speedup_cpu, Some(4.0));
+        assert_eq!(good.speedup_steps, Some(1.0));
         assert!((good.energy_residual().unwrap() - 0.01).abs() < 1e-15);
         // Every CSV line has every column, and the numbers are finite.
         let text = csv(std::slice::from_ref(&s));

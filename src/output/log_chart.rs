@@ -98,7 +98,7 @@ pub fn draw_log_chart(path: &Path, chart: &LogChart, size: (u32, u32)) -> anyhow
             plot.draw_series(bars.map(|(&(x, y), &d)| {
                 let (x, y) = clamp((x, y));
                 let (lo, hi) = ((y - d).clamp(y0, y1), (y + d).clamp(y0, y1));
-                ErrorBar::new_vertical(x, lo, y, hi, c.stroke_width(1), 6)
+                ErrorBar::new_vertical(x, lo, y, hi, c.mix(0.6).stroke_width(1), 6)
             }))
             .map_err(|e| err(&e))?;
         }
