@@ -106,28 +106,22 @@ pub fn draw_log_chart(path: &Path, chart: &LogChart, size: (u32, u32)) -> anyhow
         let fill = ShapeStyle::from(&c).filled();
         let line = c.stroke_width(2);
         let label = s.label.as_str();
+        // One concrete element type per marker (plotters' series are typed).
+        macro_rules! marked {
+            ($shape:ident, $size:expr, $style:expr) => {{
+                let style = $style;
+                plot.draw_series(points.iter().map(|&p| $shape::new(p, $size, style)))
+                    .map_err(|e| err(&e))?
+                    .label(label)
+                    .legend(move |(x, y)| $shape::new((x + 10, y), $size, style));
+            }};
+        }
         match s.marker {
-            Marker::Circle => plot
-                .draw_series(points.iter().map(|&p| Circle::new(p, 5, fill)))
-                .map_err(|e| err(&e))?
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 5, fill)),
-            Marker::Triangle => plot
-                .draw_series(points.iter().map(|&p| TriangleMarker::new(p, 7, fill)))
-                .map_err(|e| err(&e))?
-                .label(label)
-                .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 7, fill)),
-            Marker::Cross => plot
-                .draw_series(points.iter().map(|&p| Cross::new(p, 6, line)))
-                .map_err(|e| err(&e))?
-                .label(label)
-                .legend(move |(x, y)| Cross::new((x + 10, y), 6, line)),
-            Marker::Square => plot
-                .draw_series(points.iter().map(|&p| Circle::new(p, 6, line)))
-                .map_err(|e| err(&e))?
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 6, line)),
-        };
+            Marker::Circle => marked!(Circle, 5, fill),
+            Marker::Triangle => marked!(TriangleMarker, 7, fill),
+            Marker::Cross => marked!(Cross, 6, line),
+            Marker::Square => marked!(Circle, 6, line),
+        }
         if let Some(texts) = &s.point_labels {
             let font = (FAMILY, 13).into_font().color(&RGBColor(60, 60, 60));
             let labelled = s.points.iter().zip(texts).filter(|(p, _)| keep(p));

@@ -9,9 +9,9 @@
 //!
 //! holds exactly for the continuous equations: W_in = ∫ −F_x v_x dt (the drive keeping
 //! the top body at v_x; F_x is the particles' force on it) − p_N A Δy (the normal load),
-//! D = ∫ Σ_pairs c v_N² dt (+ Σ m·rate·v² of a global damping). The *residual* ΔE − W_in
-//! + D is therefore the integration error (time step, precision), which is what the
-//! speed-for-accuracy knobs trade; a fixed body does no work.
+//! D = ∫ Σ_pairs c v_N² dt (+ Σ m·rate·v² of a global damping). The *residual*
+//! ΔE − W_in + D is therefore the integration error (time step, precision), which is
+//! what the speed-for-accuracy knobs trade; a fixed body does no work.
 //!
 //! Discretisation: the drive work by the trapezoid rule over the forces of successive
 //! evaluations (the impulse the drive supplies in a velocity-Verlet step), the load work
