@@ -56,3 +56,23 @@ fn identical_with_one_and_two_threads(precision: &str) {
     assert!(b1 > 1, "the run must rebuild its list at least once");
     assert_eq!((h1, b1), (h2, b2));
 }
+
+#[test]
+fn energy_balance_is_identical_with_one_and_two_threads() {
+    // The dissipated power is summed per slab in list order, slabs in index order.
+    let scene = build(&scene_config(SMALL_SLIDING));
+    let run = |threads| {
+        let mut sim = scene.sim.clone();
+        with_threads(threads, move || {
+            sim.open_energy_ledger();
+            sim.run(400).unwrap();
+            let b = sim.energy_balance().unwrap();
+            assert!(
+                sim.neighbours.slabs.len() >= 2,
+                "the parallel path must be taken"
+            );
+            [b.drive_work, b.load_work, b.dissipated, b.energy_change].map(f64::to_bits)
+        })
+    };
+    assert_eq!(run(1), run(2));
+}
