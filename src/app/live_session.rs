@@ -8,6 +8,7 @@
 
 use super::checkpoint_file::CHECKPOINT_FILE;
 use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
+use super::run_metadata::run_metadata;
 use super::{in_pool, PackingCache};
 use crate::config::SceneConfig;
 use crate::control::{scene_file_text, Control, Event, LiveParameters, LiveRun, Mode};
@@ -268,21 +269,14 @@ impl Driver {
             .with_context(|| format!("cannot create the run folder for `{}`", config.name))?;
         dir.write("config.toml", &config.to_toml())?;
         let scene = self.live.scene();
-        let meta = serde_json::json!({
-            "program": "thirdbody",
-            "version": env!("CARGO_PKG_VERSION"),
-            "command_line": self.options.command_line,
-            "scene_source": self.options.source,
-            "panel": true,
-            "seed": config.seed,
-            "threads": rayon::current_num_threads(),
-            "started": timestamp(),
-            "particles": scene.sim.len(),
-            "dt": scene.sim.settings.dt,
-            "run_steps": scene.run_steps,
-            "frame_steps": scene.frame_steps,
-            "large_pair_fraction": scene.large_pair_fraction,
-        });
+        let mut meta = run_metadata(
+            &self.options.command_line,
+            &self.options.source,
+            &config,
+            scene,
+            rayon::current_num_threads(),
+        );
+        meta.insert("panel".into(), true.into());
         dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
         // A folder reused for a new scene: an old checkpoint must not be resumed by mistake.
         let _ = std::fs::remove_file(dir.file(CHECKPOINT_FILE));

@@ -19,6 +19,7 @@ mod recorder;
 mod report;
 mod resume;
 mod run;
+mod run_metadata;
 mod run_tables;
 pub mod schedule;
 mod sweep;

@@ -5,6 +5,7 @@ use super::check::human_duration;
 use super::cli::RunArgs;
 use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
 use super::resume::prepare_resume;
+use super::run_metadata::run_metadata;
 use super::schedule::Every;
 use super::{load_scene, set_threads, PackingCache};
 use crate::config::SceneConfig;
@@ -171,26 +172,26 @@ fn prepare_new(args: &RunArgs, command_line: &str, threads: usize) -> anyhow::Re
     }
     let dir = RunDir::create(args.out.as_deref(), &config.name)?;
     dir.write("config.toml", &config.to_toml())?;
-    let meta = serde_json::json!({
-        "program": "thirdbody",
-        "version": env!("CARGO_PKG_VERSION"),
-        "command_line": command_line,
-        "scene_source": source,
-        "seed": config.seed,
-        "threads": threads,
-        "started": timestamp(),
-        "particles": scene.sim.len(),
-        "dt": scene.sim.settings.dt,
-        "run_steps": scene.run_steps,
-        "frame_steps": scene.frame_steps,
-        "large_pair_fraction": scene.large_pair_fraction,
-        "setup_seconds": t_build.elapsed().as_secs_f64(),
-        "packings": scene.packings.iter().map(|r| serde_json::json!({
-            "steps": r.steps, "fraction": r.fraction, "coordination": r.coordination,
-            "contact_coordination": r.contact_coordination, "mean_stress": r.mean_stress,
-            "stress": r.stress, "converged": r.converged,
-        })).collect::<Vec<_>>(),
-    });
+    let mut meta = run_metadata(command_line, &source, &config, &scene, threads);
+    meta.insert(
+        "setup_seconds".into(),
+        t_build.elapsed().as_secs_f64().into(),
+    );
+    meta.insert(
+        "packings".into(),
+        scene
+            .packings
+            .iter()
+            .map(|r| {
+                serde_json::json!({
+                    "steps": r.steps, "fraction": r.fraction, "coordination": r.coordination,
+                    "contact_coordination": r.contact_coordination, "mean_stress": r.mean_stress,
+                    "stress": r.stress, "converged": r.converged,
+                })
+            })
+            .collect::<Vec<_>>()
+            .into(),
+    );
     dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
     // A folder reused for a new run: an old checkpoint must not be resumed by mistake.
     let _ = std::fs::remove_file(dir.file(super::checkpoint_file::CHECKPOINT_FILE));
