@@ -8,6 +8,10 @@ mod common;
 
 use std::process::{Command, Stdio};
 
+/// Held by each test while its Xvfb runs: two tests starting at once would pick the same
+/// free display number, and the first to finish would kill the other's server.
+static ONE_DISPLAY_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Starts `Xvfb :n` on a free display number; returns it and its display name.
 fn start_xvfb() -> Option<(std::process::Child, String)> {
     for n in 90..120 {
@@ -45,6 +49,9 @@ fn start_xvfb() -> Option<(std::process::Child, String)> {
 
 #[test]
 fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
+    let _display = ONE_DISPLAY_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
     let Some((mut xvfb, display)) = start_xvfb() else {
         assert!(
             std::env::var_os("CI").is_none(),
@@ -82,4 +89,54 @@ fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
     let series = std::fs::read_to_string(dir.path().join("panel/series.csv")).unwrap();
     assert_eq!(series.lines().count(), 1 + 7, "frames at 0, 50, …, 300");
     assert!(stderr.contains("simulation: 300 steps"), "{stderr}");
+}
+
+/// Ctrl-C (SIGINT) on a paused panel: it saves a checkpoint, closes, and exits cleanly
+/// with its outputs written (a paused panel is otherwise redrawn only on input).
+#[cfg(unix)]
+#[test]
+fn sigint_closes_a_paused_panel_with_a_checkpoint() {
+    let _display = ONE_DISPLAY_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
+    let Some((mut xvfb, display)) = start_xvfb() else {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "Xvfb is needed for the panel's window test (apt-get install xvfb)"
+        );
+        eprintln!("skipped: no Xvfb (apt-get install xvfb)");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let run_dir = dir.path().join("panel");
+    let child = common::thirdbody()
+        .args(["gui", "--paused", "--out"])
+        .arg(&run_dir)
+        .args(common::TINY)
+        .env("DISPLAY", &display)
+        .env("LIBGL_ALWAYS_SOFTWARE", "1")
+        .env_remove("WAYLAND_DISPLAY")
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait for the first frame (the scene is built and its folder written).
+    let t0 = std::time::Instant::now();
+    while !run_dir.join("series.csv").exists() {
+        assert!(t0.elapsed().as_secs() < 180, "the panel wrote no frame");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    // SAFETY: kill(2) on the id of the child started above.
+    unsafe {
+        libc::kill(child.id() as libc::pid_t, libc::SIGINT);
+    }
+    let out = child.wait_with_output().unwrap();
+    let _ = xvfb.kill();
+    let _ = xvfb.wait();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("panel: "), "{stderr}");
+    for f in ["checkpoint.bin", "status.json", "series.csv"] {
+        assert!(run_dir.join(f).exists(), "{f} missing: {stderr}");
+    }
 }

@@ -19,6 +19,7 @@ mod recorder;
 mod report;
 mod resume;
 mod run;
+pub(crate) use run::interrupt_flag;
 mod run_metadata;
 mod run_tables;
 pub mod schedule;

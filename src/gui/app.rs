@@ -10,6 +10,7 @@ use crate::control::{Control, Event, LiveParameters, Mode};
 use eframe::egui::{self, Color32, RichText, Ui};
 use std::collections::VecDeque;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
@@ -34,6 +35,8 @@ pub struct PanelApp<'a> {
     parameters: Option<LiveParameters>,
     continuous: bool,
     exit_at_end: bool,
+    /// Set by SIGINT/SIGTERM: save a checkpoint and close.
+    interrupted: Arc<AtomicBool>,
     scenes_seen: u64,
 }
 
@@ -46,6 +49,7 @@ impl<'a> PanelApp<'a> {
         highlight_wear: bool,
         continuous: bool,
         exit_at_end: bool,
+        interrupted: Arc<AtomicBool>,
     ) -> Self {
         PanelApp {
             session,
@@ -60,6 +64,7 @@ impl<'a> PanelApp<'a> {
             parameters: None,
             continuous,
             exit_at_end,
+            interrupted,
             scenes_seen: 0,
         }
     }
@@ -391,6 +396,11 @@ impl eframe::App for PanelApp<'_> {
             st.redraw(t0.elapsed(), if latest.is_some() { sequence } else { 0 });
         }
         if status.ended && self.exit_at_end {
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        // (`run_panel` wakes the window when the flag is set.)
+        if self.interrupted.swap(false, Ordering::SeqCst) {
+            self.session.send(Control::SaveCheckpoint);
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
         }
         if self.continuous {

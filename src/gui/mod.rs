@@ -17,6 +17,7 @@ use crate::app::live_session::{Session, SessionOptions, SinkFactory, Waker};
 use eframe::egui;
 use feed::PanelFeed;
 use redraw_stats::RedrawStats;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 
 /// Opens the panel on the scene of `options` and returns when its window is closed
@@ -33,7 +34,13 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
     let highlight = options.config.output.highlight_wear_particles;
     let title = format!("thirdbody — {}", options.config.name);
     let sinks = sink_factory(feed.clone(), wake.clone(), args);
+    let wake_for_interrupt = wake.clone();
     let session = Session::start(options, sinks, wake)?;
+    // SIGINT/SIGTERM: the panel asks for a checkpoint and closes, as a closed window
+    // does, so the outputs are complete and the run resumes with `run --resume`.
+    let interrupted = crate::app::interrupt_flag();
+    let window_open = Arc::new(AtomicBool::new(true));
+    wake_on_interrupt(interrupted.clone(), window_open.clone(), wake_for_interrupt);
     let stats = Arc::new(Mutex::new(RedrawStats::default()));
     let mut native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -58,9 +65,11 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
                 highlight,
                 continuous,
                 exit_at_end,
+                interrupted,
             )))
         }),
     );
+    window_open.store(false, Ordering::SeqCst);
     let report = session.finish();
     if let Ok(s) = stats.lock() {
         eprintln!("{}", s.summary());
@@ -84,6 +93,19 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
             .join(", ")
     );
     Ok(())
+}
+
+/// Wakes the window when `interrupted` is set (a paused panel is otherwise redrawn only
+/// on input), polling every 50 ms while `open`.
+fn wake_on_interrupt(interrupted: Arc<AtomicBool>, open: Arc<AtomicBool>, wake: Waker) {
+    std::thread::spawn(move || {
+        while open.load(Ordering::SeqCst) {
+            if interrupted.load(Ordering::SeqCst) {
+                wake();
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+    });
 }
 
 /// The sinks of every scene the session builds: the panel, and Rerun when a viewer

@@ -44,8 +44,10 @@ use rand_chacha::ChaCha8Rng;
 /// Version of the generation algorithm; part of the cache key. 7: the Verlet skin shrinks
 /// in boxes too thin for it, and a periodic axis is held at the minimum-image limit.
 /// 8: the list holds every periodic image within reach and keeps the full skin in thin
-/// boxes (other rebuild steps and list order, so other round-off).
-pub const PACKING_ALGORITHM_VERSION: u32 = 8;
+/// boxes (other rebuild steps and list order, so other round-off). 9: each periodic
+/// image from the cell offset, not a minimum image per candidate (other list order, so
+/// other round-off).
+pub const PACKING_ALGORITHM_VERSION: u32 = 9;
 
 /// Everything that determines a packing.
 #[derive(Debug, Clone, PartialEq)]

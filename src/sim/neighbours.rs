@@ -14,12 +14,15 @@
 //!
 //! Every periodic image of a pair within reach is an entry of its own (each entry carries
 //! its image code), so a pair that approaches through another image between two builds
-//! is already listed, however thin the box: on a periodic axis shorter than twice the
-//! list cutoff 2 r_max + reach both images of the pair nearest along that axis are
-//! tested. The caller keeps the list cutoff below every periodic length, so no third
-//! image (and no particle's own image) is ever within reach. All images of a pair sit in
-//! the owner's row and name the same partner, so the slab argument above is unchanged
-//! (a thin axis x has a single slab: slabs are at least one cutoff wide, four of them).
+//! is already listed, however thin the box. Positions are wrapped at builds, so the
+//! image of a particle found in a neighbouring cell is fixed by the cell offset: each
+//! cell of the 3×3×3 stencil comes with the box lengths to add (on a periodic axis of
+//! fewer than three cells the same cell comes back for another offset, i.e. as another
+//! image), and no minimum image is computed per candidate. The caller keeps the list
+//! cutoff below every periodic length, so no third image (and no particle's own image)
+//! is ever within reach. All images of a pair sit in the owner's row and name the same
+//! partner, so the slab argument above is unchanged (a thin axis x has a single slab:
+//! slabs are at least one cutoff wide, four of them).
 
 use super::{Domain, Particles, FREE};
 use glam::DVec3;
@@ -150,25 +153,30 @@ impl Grid {
         (c[0] * self.dims[1] + c[1]) * self.dims[2] + c[2]
     }
 
-    /// Neighbouring cell coordinates along axis `a` (itself included), wrapped on
-    /// periodic axes and without duplicates.
+    /// The cells next to cell `c` along axis `a` (itself included), each with the
+    /// number of box lengths k ∈ {−1, 0, 1} to add to a position found there to get the
+    /// image next to `c`: one entry per offset −1, 0, +1 that exists (on a periodic axis
+    /// of fewer than three cells a cell comes back with another k, i.e. another image).
     #[inline]
-    fn axis_neighbours(&self, a: usize, c: usize, periodic: bool, out: &mut [usize; 3]) -> usize {
-        let n = self.dims[a];
+    fn axis_offsets(
+        &self,
+        a: usize,
+        c: usize,
+        periodic: bool,
+        out: &mut [(usize, i64); 3],
+    ) -> usize {
+        let n = self.dims[a] as i64;
         let mut k = 0;
         for d in [-1i64, 0, 1] {
             let v = c as i64 + d;
-            let v = if periodic {
-                v.rem_euclid(n as i64) as usize
-            } else if v < 0 || v >= n as i64 {
+            if periodic {
+                out[k] = (v.rem_euclid(n) as usize, v.div_euclid(n));
+            } else if v < 0 || v >= n {
                 continue;
             } else {
-                v as usize
-            };
-            if !out[..k].contains(&v) {
-                out[k] = v;
-                k += 1;
+                out[k] = (v as usize, 0);
             }
+            k += 1;
         }
         k
     }
@@ -184,60 +192,6 @@ unsafe fn push_if(js: &mut Vec<u32>, entry: u32, keep: bool) {
     let len = js.len();
     js.as_mut_ptr().add(len).write(entry);
     js.set_len(len + keep as usize);
-}
-
-/// The periodic axes on which the second-nearest image of a pair can be within the list
-/// cutoff (L < 2·cutoff), and the image codes of the other images to test.
-#[derive(Debug, Clone, Copy)]
-struct SecondImages {
-    /// The thin axes.
-    axes: [usize; 3],
-    /// Subsets of the thin axes, 2^(number of thin axes); subset 0 is the minimum image.
-    masks: u32,
-}
-
-impl SecondImages {
-    /// The thin axes of `domain` for a list cutoff (centre to centre) `cutoff` [L].
-    fn new(domain: &Domain, cutoff: f64) -> Self {
-        let mut axes = [0; 3];
-        let mut n = 0;
-        for a in 0..3 {
-            if domain.periodic[a] && domain.lengths[a] < 2.0 * cutoff {
-                axes[n] = a;
-                n += 1;
-            }
-        }
-        SecondImages {
-            axes,
-            masks: 1 << n,
-        }
-    }
-
-    /// Images tested per candidate pair.
-    fn per_pair(&self) -> usize {
-        self.masks as usize
-    }
-
-    /// The code of the image that differs from the minimum image `d` (code `code`) on
-    /// the thin axes of subset `mask` by one box length, towards the other side: the
-    /// second-nearest image along each of those axes. Between wrapped positions the
-    /// minimum image has digit 0 only for d < 0 and digit 2 only for d > 0 (the shift is
-    /// exact there), so the new digit stays in {0, 1, 2}.
-    #[inline(always)]
-    fn other(&self, mut code: u32, d: DVec3, mask: u32) -> u32 {
-        const POW3: [u32; 3] = [9, 3, 1];
-        for (k, &a) in self.axes.iter().enumerate() {
-            if mask & (1 << k) != 0 {
-                // d ≥ 0: the image one length below (digit − 1), else one above.
-                if d[a] >= 0.0 {
-                    code -= POW3[a];
-                } else {
-                    code += POW3[a];
-                }
-            }
-        }
-        code
-    }
 }
 
 impl NeighbourList {
@@ -305,7 +259,6 @@ impl NeighbourList {
         let slabs = grid.slabs;
         let (ny, nz) = (grid.dims[1], grid.dims[2]);
         let shifts = domain.image_shifts();
-        let images = SecondImages::new(domain, 2.0 * particles.radius_range().1 + reach);
         // One task per x-column of cells; rows come out in particle order.
         let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..grid.dims[0])
             .into_par_iter()
@@ -314,24 +267,25 @@ impl NeighbourList {
                 let hi = grid.start[(cx + 1) * column_cells] as usize;
                 let mut counts = Vec::with_capacity(hi - lo);
                 let mut js: Vec<u32> = Vec::with_capacity((hi - lo) * 8);
-                let mut ax = [[0usize; 3]; 3];
+                let mut ax = [[(0usize, 0i64); 3]; 3];
                 let mut an = [0usize; 3];
-                an[0] = grid.axis_neighbours(0, cx, domain.periodic[0], &mut ax[0]);
+                an[0] = grid.axis_offsets(0, cx, domain.periodic[0], &mut ax[0]);
                 let own_slab = grid.slab_of_column[cx] as usize;
                 // (cell start, cell end, all: true when every member is a partner,
-                // false when only higher indices are).
-                let mut stencil: Vec<(usize, usize, bool)> = Vec::with_capacity(27);
+                // false when only higher indices are, image code of the cell's members
+                // next to this cell).
+                let mut stencil: Vec<(usize, usize, bool, u32)> = Vec::with_capacity(27);
                 for cy in 0..ny {
-                    an[1] = grid.axis_neighbours(1, cy, domain.periodic[1], &mut ax[1]);
+                    an[1] = grid.axis_offsets(1, cy, domain.periodic[1], &mut ax[1]);
                     for cz in 0..nz {
-                        an[2] = grid.axis_neighbours(2, cz, domain.periodic[2], &mut ax[2]);
+                        an[2] = grid.axis_offsets(2, cz, domain.periodic[2], &mut ax[2]);
                         let cell = grid.index([cx, cy, cz]);
                         let (cs, ce) = (grid.start[cell] as usize, grid.start[cell + 1] as usize);
                         if cs == ce {
                             continue;
                         }
                         stencil.clear();
-                        for &nx in &ax[0][..an[0]] {
+                        for &(nx, kx) in &ax[0][..an[0]] {
                             let slab = grid.slab_of_column[nx] as usize;
                             // Same slab: higher indices; the next slab: all; the
                             // previous slab owns the pair.
@@ -342,13 +296,14 @@ impl NeighbourList {
                             } else {
                                 continue;
                             };
-                            for &ny_ in &ax[1][..an[1]] {
-                                for &nz_ in &ax[2][..an[2]] {
+                            for &(ny_, ky) in &ax[1][..an[1]] {
+                                for &(nz_, kz) in &ax[2][..an[2]] {
                                     let c = grid.index([nx, ny_, nz_]);
                                     let (s, e) =
                                         (grid.start[c] as usize, grid.start[c + 1] as usize);
+                                    let code = (9 * (kx + 1) + 3 * (ky + 1) + (kz + 1)) as u32;
                                     if s < e {
-                                        stencil.push((s, e, all));
+                                        stencil.push((s, e, all, code));
                                     }
                                 }
                             }
@@ -359,36 +314,26 @@ impl NeighbourList {
                             let ri = rad[i] + reach;
                             let bi = body[i];
                             let qi = dinv[i];
-                            for &(s, e, all) in &stencil {
+                            for &(s, e, all, code) in &stencil {
                                 let s = if all { s } else { s.max(i + 1) };
                                 if s >= e {
                                     continue;
                                 }
-                                // Branch-free append: write every candidate image,
-                                // keep those within reach and not in the same body.
-                                js.reserve((e - s) * images.per_pair());
+                                let origin = xi - shifts[code as usize];
+                                // Branch-free append: write every candidate, keep those
+                                // within reach and not in the same body.
+                                js.reserve(e - s);
                                 for j in s..e {
-                                    let raw = pos[j] - xi;
-                                    let (d, code) = domain.minimum_image_code(raw);
+                                    let d = pos[j] - origin;
                                     let cut2 = (ri + rad[j]) * (ri + rad[j]);
                                     // Same rigid body, or two immovable particles: no
                                     // force worth computing.
                                     let pair = (bi == FREE || body[j] != bi) & (qi + dinv[j] > 0.0);
                                     let keep = (d.length_squared() < cut2) & pair;
-                                    // SAFETY: capacity reserved above for every image.
+                                    // SAFETY: capacity reserved above for every candidate.
                                     unsafe {
                                         push_if(&mut js, j as u32 | code << IMAGE_SHIFT, keep)
                                     };
-                                    for mask in 1..images.masks {
-                                        let code = images.other(code, d, mask);
-                                        let keep = ((raw + shifts[code as usize]).length_squared()
-                                            < cut2)
-                                            & pair;
-                                        // SAFETY: as above.
-                                        unsafe {
-                                            push_if(&mut js, j as u32 | code << IMAGE_SHIFT, keep)
-                                        };
-                                    }
                                 }
                             }
                             counts.push((js.len() - before) as u32);
