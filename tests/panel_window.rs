@@ -47,31 +47,66 @@ fn start_xvfb() -> Option<(std::process::Child, String)> {
     None
 }
 
+/// A private X display for one test: holds the test's turn and stops its Xvfb when
+/// dropped.
+struct Display {
+    xvfb: std::process::Child,
+    name: String,
+    _turn: std::sync::MutexGuard<'static, ()>,
+}
+
+impl Display {
+    /// Waits for this test's turn and starts Xvfb; without Xvfb, says the test is
+    /// skipped and returns None (in CI it fails instead).
+    fn start() -> Option<Display> {
+        let turn = ONE_DISPLAY_AT_A_TIME
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        let Some((xvfb, name)) = start_xvfb() else {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "Xvfb is needed for the panel's window test (apt-get install xvfb)"
+            );
+            eprintln!("skipped: no Xvfb (apt-get install xvfb)");
+            return None;
+        };
+        Some(Display {
+            xvfb,
+            name,
+            _turn: turn,
+        })
+    }
+
+    /// `thirdbody` with its window on this display, software OpenGL, no Wayland.
+    fn panel(&self) -> Command {
+        let mut c = common::thirdbody();
+        c.env("DISPLAY", &self.name)
+            .env("LIBGL_ALWAYS_SOFTWARE", "1")
+            .env_remove("WAYLAND_DISPLAY");
+        c
+    }
+}
+
+impl Drop for Display {
+    fn drop(&mut self) {
+        let _ = self.xvfb.kill();
+        let _ = self.xvfb.wait();
+    }
+}
+
 #[test]
 fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
-    let _display = ONE_DISPLAY_AT_A_TIME
-        .lock()
-        .unwrap_or_else(|e| e.into_inner());
-    let Some((mut xvfb, display)) = start_xvfb() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "Xvfb is needed for the panel's window test (apt-get install xvfb)"
-        );
-        eprintln!("skipped: no Xvfb (apt-get install xvfb)");
+    let Some(display) = Display::start() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    let out = common::thirdbody()
+    let out = display
+        .panel()
         .args(["gui", "--steps", "300", "--exit-at-end", "--out"])
         .arg(dir.path().join("panel"))
         .args(common::TINY)
-        .env("DISPLAY", &display)
-        .env("LIBGL_ALWAYS_SOFTWARE", "1")
-        .env_remove("WAYLAND_DISPLAY")
         .output()
         .unwrap();
-    let _ = xvfb.kill();
-    let _ = xvfb.wait();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     // "panel: N redraws …; F frames drawn, R replaced before a redraw"
@@ -96,26 +131,16 @@ fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
 #[cfg(unix)]
 #[test]
 fn sigint_closes_a_paused_panel_with_a_checkpoint() {
-    let _display = ONE_DISPLAY_AT_A_TIME
-        .lock()
-        .unwrap_or_else(|e| e.into_inner());
-    let Some((mut xvfb, display)) = start_xvfb() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "Xvfb is needed for the panel's window test (apt-get install xvfb)"
-        );
-        eprintln!("skipped: no Xvfb (apt-get install xvfb)");
+    let Some(display) = Display::start() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
     let run_dir = dir.path().join("panel");
-    let child = common::thirdbody()
+    let child = display
+        .panel()
         .args(["gui", "--paused", "--out"])
         .arg(&run_dir)
         .args(common::TINY)
-        .env("DISPLAY", &display)
-        .env("LIBGL_ALWAYS_SOFTWARE", "1")
-        .env_remove("WAYLAND_DISPLAY")
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
@@ -131,8 +156,6 @@ fn sigint_closes_a_paused_panel_with_a_checkpoint() {
         libc::kill(child.id() as libc::pid_t, libc::SIGINT);
     }
     let out = child.wait_with_output().unwrap();
-    let _ = xvfb.kill();
-    let _ = xvfb.wait();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(stderr.contains("panel: "), "{stderr}");

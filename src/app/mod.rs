@@ -19,7 +19,6 @@ mod recorder;
 mod report;
 mod resume;
 mod run;
-pub(crate) use run::interrupt_flag;
 mod run_metadata;
 mod run_tables;
 pub mod schedule;
@@ -34,6 +33,7 @@ mod video;
 pub mod viewer;
 
 pub use packing_cache::PackingCache;
+pub(crate) use run::interrupt_flag;
 pub use run::{run, RunOutcome};
 
 use crate::config::SceneConfig;
