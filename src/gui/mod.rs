@@ -20,6 +20,10 @@ use redraw_stats::RedrawStats;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 
+/// Delay of the repaint a new frame or a status refresh asks for: short enough to be
+/// immediate to the eye, non-zero so that egui paints once per wake, not twice.
+const WAKE_DELAY: std::time::Duration = std::time::Duration::from_millis(5);
+
 /// Opens the panel on the scene of `options` and returns when its window is closed
 /// (the session is then ended like a finished run: summary and status written).
 pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> {
@@ -27,7 +31,10 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
     let ctx = context.clone();
     let wake: Waker = Arc::new(move || {
         if let Some(c) = ctx.get() {
-            c.request_repaint();
+            // A zero-delay request makes egui paint twice (to let layouts settle);
+            // a delayed one paints once, which halves the panel's cost while the
+            // simulation runs (each redraw is ~60 ms of CPU with software OpenGL).
+            c.request_repaint_after(WAKE_DELAY);
         }
     });
     let feed = PanelFeed::default();
@@ -50,6 +57,9 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
     };
     // Redraw as fast as asked when measuring; otherwise the display's rate caps it.
     native.glow_options.vsync = !args.continuous_redraw;
+    // No dithering: the panel has no gradients to smooth, and the per-pixel noise is
+    // one more cost of every redraw with software OpenGL.
+    native.dithering = false;
     let (continuous, exit_at_end) = (args.continuous_redraw, args.exit_at_end);
     let app_stats = stats.clone();
     let session_ref = &session;

@@ -37,6 +37,13 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     let pos = &particles.position;
     let vel = &particles.velocity;
     assert_eq!(table.len(), neighbours.list.len(), "pair table out of date");
+    // The list's partner indices are below the particle count of its build (only
+    // `NeighbourList::build` writes it): the kernel reads through them unchecked.
+    assert_eq!(
+        neighbours.offsets.len(),
+        pos.len() + 1,
+        "neighbour list built for another particle count"
+    );
     particles
         .force
         .par_iter_mut()
@@ -60,18 +67,33 @@ pub fn compute_forces<T: Real, const POWER: bool>(
             scratch.resize(e1 - e0);
             // 1. Gather: displacement (with the image fixed at the build), |d|², and
             //    the relative velocity along d.
-            let mut k = 0;
+            let n = e1 - e0;
+            let (dx, dy, dz) = (
+                &mut scratch.dx[..n],
+                &mut scratch.dy[..n],
+                &mut scratch.dz[..n],
+            );
+            let (dist2, vdot) = (&mut scratch.dist2[..n], &mut scratch.vdot[..n]);
             for i in i0..i1 {
                 let (xi, vi) = (pos[i], vel[i]);
-                for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
-                    let j = partner(e);
-                    let d = pos[j] - xi + shifts[image(e)];
-                    scratch.dx[k] = T::from_f64(d.x);
-                    scratch.dy[k] = T::from_f64(d.y);
-                    scratch.dz[k] = T::from_f64(d.z);
-                    scratch.dist2[k] = T::from_f64(d.length_squared());
-                    scratch.vdot[k] = T::from_f64((vel[j] - vi).dot(d));
-                    k += 1;
+                let (lo, hi) = (offsets[i] as usize, offsets[i + 1] as usize);
+                for (k, &e) in (lo - e0..).zip(&list[lo..hi]) {
+                    let (j, code) = (partner(e), image(e));
+                    debug_assert!(j < pos.len() && code < shifts.len() && k < n);
+                    // SAFETY: the list was built for these particles (checked above):
+                    // partners are below their count, image codes below 27, and k runs
+                    // over the block's n entries.
+                    let (d, v) = unsafe {
+                        let d = *pos.get_unchecked(j) - xi + *shifts.get_unchecked(code);
+                        (d, *vel.get_unchecked(j) - vi)
+                    };
+                    unsafe {
+                        *dx.get_unchecked_mut(k) = T::from_f64(d.x);
+                        *dy.get_unchecked_mut(k) = T::from_f64(d.y);
+                        *dz.get_unchecked_mut(k) = T::from_f64(d.z);
+                        *dist2.get_unchecked_mut(k) = T::from_f64(d.length_squared());
+                        *vdot.get_unchecked_mut(k) = T::from_f64(v.dot(d));
+                    }
                 }
             }
             // 2. Arithmetic, vectorised.
@@ -80,21 +102,35 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                 power += damping_power(&scratch, table, e0..e1);
             }
             // 3. Scatter in list order.
-            let mut k = 0;
+            let (dx, dy, dz, scale) = (
+                &scratch.dx[..n],
+                &scratch.dy[..n],
+                &scratch.dz[..n],
+                &scratch.scale[..n],
+            );
             for i in i0..i1 {
                 let mut fi = DVec3::ZERO;
-                for &e in &list[offsets[i] as usize..offsets[i + 1] as usize] {
-                    let s = scratch.scale[k];
-                    let f = DVec3::new(
-                        (s * scratch.dx[k]).to_f64(),
-                        (s * scratch.dy[k]).to_f64(),
-                        (s * scratch.dz[k]).to_f64(),
-                    );
+                let (lo, hi) = (offsets[i] as usize, offsets[i + 1] as usize);
+                for (k, &e) in (lo - e0..).zip(&list[lo..hi]) {
+                    debug_assert!(k < n);
+                    // SAFETY: k runs over the block's n entries.
+                    let (s, f) = unsafe {
+                        let s = *scale.get_unchecked(k);
+                        (
+                            s,
+                            (
+                                *dx.get_unchecked(k),
+                                *dy.get_unchecked(k),
+                                *dz.get_unchecked(k),
+                            ),
+                        )
+                    };
+                    let f = DVec3::new((s * f.0).to_f64(), (s * f.1).to_f64(), (s * f.2).to_f64());
                     fi += f;
                     // SAFETY: j lies in this slab or the next one; slabs processed
-                    // concurrently are two apart, so no other thread touches j.
+                    // concurrently are two apart, so no other thread touches j (and j is
+                    // below the particle count, see above).
                     unsafe { out.sub(partner(e), f) };
-                    k += 1;
                 }
                 // SAFETY: i lies in this slab.
                 unsafe { out.add(i, fi) };
@@ -144,12 +180,12 @@ unsafe impl Sync for SharedForces {}
 impl SharedForces {
     #[inline(always)]
     unsafe fn add(&self, i: usize, f: DVec3) {
-        assert!(i < self.1);
+        debug_assert!(i < self.1);
         *self.0.add(i) += f;
     }
     #[inline(always)]
     unsafe fn sub(&self, i: usize, f: DVec3) {
-        assert!(i < self.1);
+        debug_assert!(i < self.1);
         *self.0.add(i) -= f;
     }
 }

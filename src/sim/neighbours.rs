@@ -47,12 +47,16 @@ pub fn image(entry: u32) -> usize {
 /// The neighbour list, the cell grid and the slabs it was built with.
 #[derive(Debug, Clone, Default)]
 pub struct NeighbourList {
-    /// Row offsets into `list`, one per particle plus one.
-    pub offsets: Vec<u32>,
+    /// Row offsets into `list`, one per particle plus one. Only [`NeighbourList::build`]
+    /// writes them (the force kernel relies on it: see [`NeighbourList::list`]).
+    pub(super) offsets: Vec<u32>,
     /// Entries (half list: pairs once, in the owner's row): the partner's index in the
     /// low 27 bits, the periodic image code of the pair in the high 5 bits (positions
     /// are wrapped only at builds, so a pair's image is fixed until the next one).
-    pub list: Vec<u32>,
+    /// Only [`NeighbourList::build`] writes it, so every partner index is below the
+    /// particle count of the build and every image code below 27: the force kernel
+    /// reads positions through them without bounds checks.
+    pub(super) list: Vec<u32>,
     /// Positions at the last build, to measure displacements against [L].
     pub built_positions: Vec<DVec3>,
     /// Number of builds so far.
