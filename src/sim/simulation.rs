@@ -35,6 +35,10 @@ pub struct SimulationSettings {
 pub struct StepTimers {
     /// Neighbour list builds (incl. wrapping and sorting).
     pub neighbours: Duration,
+    /// Of which: wrapping, sorting by cell and permuting the particles.
+    pub neighbour_sort: Duration,
+    /// Of which: filling the pair table.
+    pub pair_table: Duration,
     /// Pair forces.
     pub forces: Duration,
     /// Integration, bodies and checks.
@@ -218,6 +222,7 @@ impl Simulation {
         if order.iter().enumerate().any(|(k, &o)| o != k) {
             self.particles.permute(&order);
         }
+        self.timers.neighbour_sort += t0.elapsed();
         self.build_list(reach);
         self.timers.neighbours += t0.elapsed();
     }
@@ -249,6 +254,7 @@ impl Simulation {
     pub(super) fn build_list(&mut self, reach: f64) {
         let domain = self.domain;
         self.neighbours.build(&self.particles, &domain, reach);
+        let t0 = Instant::now();
         match self.settings.precision {
             Precision::Double => {
                 self.pair_table_mixed = PairTable::default();
@@ -262,6 +268,7 @@ impl Simulation {
             }
         }
         self.lengths_at_build = domain.lengths;
+        self.timers.pair_table += t0.elapsed();
     }
 
     /// Evaluates pair forces and the bodies' total forces at the current state.
