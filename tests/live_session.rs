@@ -169,6 +169,17 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
     ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
+    // Like `run`'s, the status gives the stepping rate (pauses left out).
+    let status: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("status.json")).unwrap()).unwrap();
+    let steps = status["steps"].as_u64().unwrap();
+    let stepping = status["stepping_seconds"].as_f64().unwrap();
+    let rate = status["particle_steps_per_second"].as_f64().unwrap();
+    assert!(steps > 0 && stepping > 0.0 && rate > 0.0, "{status}");
+    assert!(
+        stepping <= status["wall_seconds"].as_f64().unwrap(),
+        "{status}"
+    );
     let controls = std::fs::read_to_string(out.join("controls.csv")).unwrap();
     let rows: Vec<&str> = controls.lines().collect();
     assert_eq!(rows[0], "step,time,distance,key,old,new");

@@ -213,6 +213,8 @@ struct Segment {
     recorded_changes: usize,
     started: Instant,
     first_step: u64,
+    /// The session's stepping seconds when the segment started [s].
+    stepping_at_start: f64,
 }
 
 /// The session thread's state.
@@ -294,6 +296,7 @@ impl Driver {
             recorded_changes: 0,
             started: Instant::now(),
             first_step: self.live.simulation().step,
+            stepping_at_start: self.report.stepping_seconds,
         });
         Ok(())
     }
@@ -310,14 +313,20 @@ impl Driver {
         }
         self.report.frames += recording.frames;
         let sim = self.live.simulation();
+        // Time spent stepping (pauses left out), as `run` reports it.
+        let stepping = self.report.stepping_seconds - seg.stepping_at_start;
+        let steps = sim.step - seg.first_step;
+        let rate = sim.len() as f64 * steps as f64 / stepping.max(1e-9);
         let outcome = serde_json::json!({
             "status": status,
-            "steps": sim.step - seg.first_step,
+            "steps": steps,
             "step": sim.step,
             "frames": recording.frames,
             "changes": self.live.changes().len(),
             "time": sim.time,
             "wall_seconds": seg.started.elapsed().as_secs_f64(),
+            "stepping_seconds": stepping,
+            "particle_steps_per_second": rate,
             "measurement_seconds": recording.measure_seconds,
             "write_seconds": recording.write_seconds,
             "views": recording.sinks,
