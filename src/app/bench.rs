@@ -52,6 +52,10 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         sim.neighbours.stats().per_particle
     );
     println!(
+        "list entries within their pair's interaction range at the end: {:.1}%",
+        100.0 * sim.interacting_fraction()
+    );
+    println!(
         "per step: neighbours {:.3} ms (sort {:.3}, list {:.3}, pair table {:.3}), forces {:.3} ms, integration {:.3} ms",
         per(t.neighbours),
         per(t.neighbour_sort),
