@@ -55,6 +55,7 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     let list = &neighbours.list;
     let run_slab = |range: &std::ops::Range<usize>| -> f64 {
         let mut scratch = Scratch::<T>::default();
+        scratch.reserve(BLOCK);
         let mut power = 0.0;
         let mut i0 = range.start;
         while i0 < range.end {
@@ -64,7 +65,7 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                 i1 += 1;
             }
             let e1 = offsets[i1] as usize;
-            scratch.resize(e1 - e0);
+            scratch.reserve(e1 - e0);
             // 1. Gather: displacement (with the image fixed at the build), |d|², and
             //    the relative velocity along d.
             let n = e1 - e0;
@@ -202,7 +203,12 @@ struct Scratch<T> {
 }
 
 impl<T: Real> Scratch<T> {
-    fn resize(&mut self, n: usize) {
+    /// Makes room for `n` pairs. Grows only: a block uses the first n elements (each
+    /// written before it is read), so shrinking and refilling would only cost time.
+    fn reserve(&mut self, n: usize) {
+        if self.dx.len() >= n {
+            return;
+        }
         for v in [
             &mut self.dx,
             &mut self.dy,
