@@ -115,18 +115,15 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                 for (k, &e) in (lo - e0..).zip(&list[lo..hi]) {
                     debug_assert!(k < n);
                     // SAFETY: k runs over the block's n entries.
-                    let (s, f) = unsafe {
-                        let s = *scale.get_unchecked(k);
+                    let (s, x, y, z) = unsafe {
                         (
-                            s,
-                            (
-                                *dx.get_unchecked(k),
-                                *dy.get_unchecked(k),
-                                *dz.get_unchecked(k),
-                            ),
+                            *scale.get_unchecked(k),
+                            *dx.get_unchecked(k),
+                            *dy.get_unchecked(k),
+                            *dz.get_unchecked(k),
                         )
                     };
-                    let f = DVec3::new((s * f.0).to_f64(), (s * f.1).to_f64(), (s * f.2).to_f64());
+                    let f = DVec3::new((s * x).to_f64(), (s * y).to_f64(), (s * z).to_f64());
                     fi += f;
                     // SAFETY: j lies in this slab or the next one; slabs processed
                     // concurrently are two apart, so no other thread touches j (and j is
@@ -333,6 +330,29 @@ pub fn pair_potential_energy(
         }
         u
     })
+}
+
+/// Fraction of the list's entries whose pair is within its interaction range now
+/// (gap ≤ δ_cut) [-]; the rest are in the skin and cost the force kernel without
+/// contributing.
+pub fn interacting_fraction(
+    particles: &Particles,
+    neighbours: &NeighbourList,
+    law: &PairLaw,
+    domain: &Domain,
+) -> f64 {
+    let p = particles;
+    let shifts = domain.image_shifts();
+    let count = chunked_sum(0..p.len(), 0usize, |i| {
+        neighbours
+            .partner_displacements(i, &p.position, &shifts)
+            .filter(|&(j, d)| {
+                let gap = d.length() - p.radius[i] - p.radius[j];
+                gap <= law.constants(p.radius[i], p.radius[j]).cutoff
+            })
+            .count()
+    });
+    count as f64 / neighbours.stats().pairs.max(1) as f64
 }
 
 /// Contact (virial) stress of the elastic pair forces over `volume`, tension positive [E]:

@@ -18,7 +18,7 @@ pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};
 pub use domain::Domain;
 pub use energy::{EnergyBalance, EnergyLedger};
-pub use forces::{pair_potential_energy, virial_stress};
+pub use forces::{interacting_fraction, pair_potential_energy, virial_stress};
 pub use neighbours::{NeighbourList, NeighbourStats};
 pub use pair_table::{PairEntry, PairTable};
 pub use particles::{Particles, FREE};

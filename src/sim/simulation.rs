@@ -505,21 +505,10 @@ impl Simulation {
         super::pair_potential_energy(&self.particles, &self.neighbours, &self.law, &self.domain)
     }
 
-    /// Fraction of the neighbour list's entries whose pair is within its interaction
-    /// range now (gap ≤ δ_cut) [-]; the rest are in the skin and cost the force kernel
-    /// without contributing.
+    /// Fraction of the list's entries within their pair's interaction range now [-]
+    /// (see [`super::interacting_fraction`]).
     pub fn interacting_fraction(&self) -> f64 {
-        let (p, shifts) = (&self.particles, self.domain.image_shifts());
-        let count = chunked_sum(0..p.len(), 0usize, |i| {
-            self.neighbours
-                .partner_displacements(i, &p.position, &shifts)
-                .filter(|&(j, d)| {
-                    let gap = d.length() - p.radius[i] - p.radius[j];
-                    gap <= self.law.constants(p.radius[i], p.radius[j]).cutoff
-                })
-                .count()
-        });
-        count as f64 / self.neighbours.stats().pairs.max(1) as f64
+        super::interacting_fraction(&self.particles, &self.neighbours, &self.law, &self.domain)
     }
 
     /// Bytes of particle state and neighbour data.
