@@ -31,7 +31,7 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let wall = t0.elapsed().as_secs_f64();
     let cpu = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
     let n = sim.len();
-    let rate = n as f64 * args.steps as f64 / wall;
+    let rate = super::particle_steps_per_second(n, args.steps, wall);
     let t = sim.timers;
     let per = |d: std::time::Duration| d.as_secs_f64() / args.steps as f64 * 1e3;
     println!(

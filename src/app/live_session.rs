@@ -316,7 +316,7 @@ impl Driver {
         // Time spent stepping (pauses left out), as `run` reports it.
         let stepping = self.report.stepping_seconds - seg.stepping_at_start;
         let steps = sim.step - seg.first_step;
-        let rate = sim.len() as f64 * steps as f64 / stepping.max(1e-9);
+        let rate = super::particle_steps_per_second(sim.len(), steps, stepping);
         let outcome = serde_json::json!({
             "status": status,
             "steps": steps,
@@ -547,9 +547,11 @@ impl Driver {
             }
         }
         self.end_segment("ended in the panel")?;
-        let n = self.live.simulation().len() as f64;
-        self.report.particle_steps_per_second =
-            n * self.report.steps as f64 / self.report.stepping_seconds.max(1e-9);
+        self.report.particle_steps_per_second = super::particle_steps_per_second(
+            self.live.simulation().len(),
+            self.report.steps,
+            self.report.stepping_seconds,
+        );
         self.publish(0.0);
         Ok(self.report.clone())
     }

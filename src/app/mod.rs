@@ -87,6 +87,12 @@ pub fn main() -> ExitCode {
     exit_code(result)
 }
 
+/// Throughput of `steps` steps of `particles` particles in `seconds` [1/s] (0 s counts
+/// as 1 ns, so an empty run gives 0, not NaN).
+pub(crate) fn particle_steps_per_second(particles: usize, steps: u64, seconds: f64) -> f64 {
+    particles as f64 * steps as f64 / seconds.max(1e-9)
+}
+
 fn exit_code(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,

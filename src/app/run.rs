@@ -368,7 +368,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         .and_then(|s| s.lock().ok().map(|s| s.clone()))
         .map(|s| super::video::video_report(&s));
     let steps = sim.step - start_step;
-    let rate = sim.len() as f64 * steps as f64 / wall.max(1e-9);
+    let rate = super::particle_steps_per_second(sim.len(), steps, wall);
     let t = sim.timers;
     let (ck_count, ck_bytes, ck_seconds) = recording.checkpoints;
     let outcome = serde_json::json!({
