@@ -27,6 +27,7 @@ fn spec(seed: u64) -> PackingSpec {
         skin: 0.003,
         seed,
         stream: 1,
+        relax_with_cohesion: true,
     }
 }
 
@@ -102,4 +103,25 @@ fn the_default_protocol_relaxes_from_the_target_density() {
         a.fraction > b.fraction && a.coordination > b.coordination,
         "{a:?} {b:?}"
     );
+}
+
+/// The protocol variant without the cohesive stage (`packing.relax_with_cohesion =
+/// false`) delivers the jammed, cohesion-free packing: under the full law it starts in
+/// tension. Each pair within δ_f pulls with up to A_eff σ_m ≈ 3e-6 E·L², some thirty
+/// times the contact forces of the jamming pressure P_A = 1e-3 E (≈ P_A d0²), so the
+/// mean stress is tensile and well above P_A.
+#[test]
+fn the_stage_a_variant_starts_in_tension() {
+    let variant = PackingSpec {
+        relax_with_cohesion: false,
+        ..spec(21)
+    };
+    assert_ne!(variant.key(), spec(21).key());
+    let r = generate_packing(&variant, &mut |_| {}).unwrap().report;
+    println!(
+        "stage A only: mean stress {:.3e} E, φ = {:.4}, z = {:.2}",
+        r.mean_stress, r.fraction, r.coordination
+    );
+    assert!(r.converged, "{r:?}");
+    assert!(r.mean_stress > 1e-3, "{r:?}");
 }

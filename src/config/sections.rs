@@ -117,6 +117,13 @@ pub struct PackingConfig {
     /// C_dt of the relaxation [-], independent of `integration.dt_factor` so that runs
     /// at different time steps start from the same packing. Default 0.1.
     pub dt_factor: f64,
+    /// Relax to zero stress under the full cohesive law (stage B, SPEC §4). Default
+    /// true. `false` stops after the cohesion-free jamming stage (overlaps removed, a
+    /// small pressure of max(10·tolerance, 1e-3 E)): cohesion then switches on when the
+    /// run starts, so a box whose lengths are held (x and z of the sliding scene) starts
+    /// in tension. A protocol variant for experiments (docs/calibration.md), not the
+    /// SPEC's packing.
+    pub relax_with_cohesion: bool,
 }
 
 impl Default for PackingConfig {
@@ -127,6 +134,7 @@ impl Default for PackingConfig {
             stress_tolerance: 1e-5,
             max_steps: 200_000,
             dt_factor: 0.1,
+            relax_with_cohesion: true,
         }
     }
 }

@@ -130,6 +130,7 @@ pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneErro
         material,
         fraction: config.packing.fraction,
         insertion_fraction: config.packing.insertion_fraction,
+        relax_with_cohesion: config.packing.relax_with_cohesion,
         stress_tolerance: config.packing.stress_tolerance,
         max_steps: config.packing.max_steps,
         dt_factor: config.packing.dt_factor,

@@ -78,6 +78,9 @@ pub struct PackingSpec {
     pub seed: u64,
     /// Random stream (independent packings from one seed, e.g. the two halves).
     pub stream: u64,
+    /// Run stage B (zero stress under the full cohesive law); false delivers the jammed
+    /// cohesion-free packing of stage A.
+    pub relax_with_cohesion: bool,
 }
 
 /// What the relaxation reached.
@@ -160,6 +163,10 @@ impl PackingSpec {
             self.seed,
             self.stream
         ));
+        // Only the variant extends the key, so the default's cached packings stay valid.
+        if !self.relax_with_cohesion {
+            text.push_str(":stage-a-only");
+        }
         format!("{:016x}", fnv1a(text.as_bytes()))
     }
 }
@@ -282,6 +289,12 @@ pub fn generate_packing(
         let quiet = |p: f64| ke < 0.5 * p * p * volume;
         let diagonal = [sigma.x_axis.x, sigma.y_axis.y, sigma.z_axis.z];
         if stage == 'A' && pressure >= 0.8 * p_jam && quiet(p_jam) {
+            if !spec.relax_with_cohesion {
+                // Report the stress the run will start from, under the full law.
+                sim.set_law(law_full);
+                converged = true;
+                break;
+            }
             stage = 'B';
             stage_steps = 0;
             sim.set_law(law_full);
