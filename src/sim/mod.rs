@@ -3,6 +3,7 @@
 
 mod blowup;
 mod bodies;
+mod candidates;
 mod domain;
 mod energy;
 mod forces;

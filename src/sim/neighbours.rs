@@ -24,7 +24,8 @@
 //! partner, so the slab argument above is unchanged (a thin axis x has a single slab:
 //! slabs are at least one cutoff wide, four of them).
 
-use super::{Domain, Particles, FREE};
+use super::candidates::{CandidateData, StencilCell};
+use super::{Domain, Particles};
 use glam::DVec3;
 use rayon::prelude::*;
 use std::ops::Range;
@@ -65,6 +66,8 @@ pub struct NeighbourList {
     /// four; then the work is done by one thread).
     pub slabs: Vec<Range<usize>>,
     grid: Grid,
+    /// The build's copy of what the candidate test reads.
+    candidates: CandidateData,
 }
 
 /// Size figures of the current list.
@@ -186,18 +189,6 @@ impl Grid {
     }
 }
 
-/// Appends `entry` to `js` and keeps it when `keep` (branch-free: the slot is written
-/// either way).
-///
-/// # Safety
-/// `js` must have spare capacity for one more element.
-#[inline(always)]
-unsafe fn push_if(js: &mut Vec<u32>, entry: u32, keep: bool) {
-    let len = js.len();
-    js.as_mut_ptr().add(len).write(entry);
-    js.set_len(len + keep as usize);
-}
-
 impl NeighbourList {
     /// Lays out the grid for `positions` (wrapped) and returns the stable cell order:
     /// new index k holds old particle `order[k]`. The caller permutes the particles,
@@ -237,9 +228,9 @@ impl NeighbourList {
     /// [`NeighbourList::sort_order`], positions wrapped.
     pub fn build(&mut self, particles: &Particles, domain: &Domain, reach: f64) {
         let pos = &particles.position;
-        let rad = &particles.radius;
-        let body = &particles.body;
-        let dinv = &particles.damping_inv_mass;
+        self.candidates.fill(particles);
+        let candidates = &self.candidates;
+        let vector = CandidateData::vector_available();
         let n = pos.len();
         assert!(n < (1 << IMAGE_SHIFT), "at most 2^27 particles");
         let grid = &self.grid;
@@ -275,10 +266,8 @@ impl NeighbourList {
                 let mut an = [0usize; 3];
                 an[0] = grid.axis_offsets(0, cx, domain.periodic[0], &mut ax[0]);
                 let own_slab = grid.slab_of_column[cx] as usize;
-                // (cell start, cell end, all: true when every member is a partner,
-                // false when only higher indices are, image code of the cell's members
-                // next to this cell).
-                let mut stencil: Vec<(usize, usize, bool, u32)> = Vec::with_capacity(27);
+                // The cells next to the current one (see `StencilCell`).
+                let mut stencil: Vec<StencilCell> = Vec::with_capacity(27);
                 for cy in 0..ny {
                     an[1] = grid.axis_offsets(1, cy, domain.periodic[1], &mut ax[1]);
                     for cz in 0..nz {
@@ -307,41 +296,25 @@ impl NeighbourList {
                                         (grid.start[c] as usize, grid.start[c + 1] as usize);
                                     let code = (9 * (kx + 1) + 3 * (ky + 1) + (kz + 1)) as u32;
                                     if s < e {
-                                        stencil.push((s, e, all, code));
+                                        stencil.push(StencilCell {
+                                            start: s,
+                                            end: e,
+                                            all,
+                                            code,
+                                        });
                                     }
                                 }
                             }
                         }
-                        for i in cs..ce {
-                            let before = js.len();
-                            let xi = pos[i];
-                            let ri = rad[i] + reach;
-                            let bi = body[i];
-                            let qi = dinv[i];
-                            for &(s, e, all, code) in &stencil {
-                                let s = if all { s } else { s.max(i + 1) };
-                                if s >= e {
-                                    continue;
-                                }
-                                let origin = xi - shifts[code as usize];
-                                // Branch-free append: write every candidate, keep those
-                                // within reach and not in the same body.
-                                js.reserve(e - s);
-                                for j in s..e {
-                                    let d = pos[j] - origin;
-                                    let cut2 = (ri + rad[j]) * (ri + rad[j]);
-                                    // Same rigid body, or two immovable particles: no
-                                    // force worth computing.
-                                    let pair = (bi == FREE || body[j] != bi) & (qi + dinv[j] > 0.0);
-                                    let keep = (d.length_squared() < cut2) & pair;
-                                    // SAFETY: capacity reserved above for every candidate.
-                                    unsafe {
-                                        push_if(&mut js, j as u32 | code << IMAGE_SHIFT, keep)
-                                    };
-                                }
-                            }
-                            counts.push((js.len() - before) as u32);
-                        }
+                        candidates.scan_cell(
+                            cs..ce,
+                            &stencil,
+                            &shifts,
+                            reach,
+                            vector,
+                            &mut js,
+                            &mut counts,
+                        );
                     }
                 }
                 (counts, js)
@@ -408,6 +381,7 @@ impl NeighbourList {
     pub fn memory_bytes(&self) -> usize {
         4 * (self.offsets.capacity() + self.list.capacity() + self.grid.start.capacity())
             + 24 * self.built_positions.capacity()
+            + self.candidates.memory_bytes()
     }
 }
 
