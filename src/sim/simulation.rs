@@ -307,14 +307,24 @@ impl Simulation {
         }
         if !self.bodies.is_empty() {
             let p = &self.particles;
-            let sums = chunked_sum(0..p.len(), BodySums::default(), |i| {
-                let mut s = BodySums::default();
-                let k = p.body[i];
-                if k != FREE {
-                    s.0[k as usize] = p.force[i];
-                }
-                s
-            });
+            // Per fixed chunk, each rigid particle's force added to its body's sum, the
+            // chunks then added in order: the bits of `chunked_sum` over one-body terms
+            // (the skipped terms are +0, which leaves a sum unchanged).
+            let partial: Vec<BodySums> = p
+                .force
+                .par_chunks(CHUNK)
+                .zip(p.body.par_chunks(CHUNK))
+                .map(|(f, b)| {
+                    let mut acc = BodySums::default();
+                    for (f, &k) in f.iter().zip(b) {
+                        if k != FREE {
+                            acc.0[k as usize] += *f;
+                        }
+                    }
+                    acc
+                })
+                .collect();
+            let sums = partial.into_iter().fold(BodySums::default(), |a, b| a + b);
             for (k, b) in self.bodies.iter_mut().enumerate() {
                 b.force = sums.0[k];
             }
