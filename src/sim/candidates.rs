@@ -87,6 +87,7 @@ impl CandidateData {
     /// `all` unset offers only the candidates above i. Candidates are kept when strictly
     /// closer than r_i + `reach` + r_j and able to interact (not both in the same rigid
     /// body, not both immovable). `shifts`: the box's image shifts [L].
+    #[allow(clippy::too_many_arguments)] // the build loop's state, passed as it is
     pub fn scan_cell(
         &self,
         members: Range<usize>,
