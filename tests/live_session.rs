@@ -290,3 +290,51 @@ fn an_exported_scene_round_trips_to_identical_derived_quantities() {
         live.simulation().law
     );
 }
+
+/// A session ended by an interrupt (what the panel does on SIGINT/SIGTERM) says so in
+/// its scene's `status.json`, as `run` does; one ended otherwise says it ended in the
+/// panel.
+#[test]
+fn an_interrupted_session_says_so_in_its_status() {
+    std::env::set_var(
+        "THIRDBODY_CACHE",
+        std::env::temp_dir().join("thirdbody-test-cache"),
+    );
+    let dir = tempfile::tempdir().unwrap();
+    for interrupt in [true, false] {
+        let out = dir.path().join(format!("panel-{interrupt}"));
+        let sinks: SinkFactory = Box::new(|_, _, _| Ok(Vec::new()));
+        let options = SessionOptions {
+            config: tiny(),
+            source: "<test>".into(),
+            out: Some(out.clone()),
+            paused: true,
+            exit_at_end: false,
+            command_line: "test".into(),
+        };
+        let session = Session::start(options, sinks, Arc::new(|| {})).unwrap();
+        session.send(Control::Step(10));
+        wait_for(&session, "end of the steps", |e| {
+            matches!(
+                e,
+                Event::Mode {
+                    mode: Mode::Paused,
+                    step: 10
+                }
+            )
+        });
+        if interrupt {
+            session.note_interrupt();
+        }
+        session.finish().unwrap();
+        let status: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("status.json")).unwrap())
+                .unwrap();
+        let want = if interrupt {
+            "interrupted"
+        } else {
+            "ended in the panel"
+        };
+        assert_eq!(status["status"], want, "{status}");
+    }
+}

@@ -127,7 +127,8 @@ fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
 }
 
 /// Ctrl-C (SIGINT) on a paused panel: it saves a checkpoint, closes, and exits cleanly
-/// with its outputs written (a paused panel is otherwise redrawn only on input).
+/// with its outputs written and its status "interrupted" (a paused panel is otherwise
+/// redrawn only on input).
 #[cfg(unix)]
 #[test]
 fn sigint_closes_a_paused_panel_with_a_checkpoint() {
@@ -162,4 +163,9 @@ fn sigint_closes_a_paused_panel_with_a_checkpoint() {
     for f in ["checkpoint.bin", "status.json", "series.csv"] {
         assert!(run_dir.join(f).exists(), "{f} missing: {stderr}");
     }
+    // The status names the end as `run`'s does.
+    let status: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("status.json")).unwrap())
+            .unwrap();
+    assert_eq!(status["status"], "interrupted", "{status}");
 }

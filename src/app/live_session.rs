@@ -18,6 +18,7 @@ use crate::scene::{build_scene, PackingProgress, SceneKind};
 use anyhow::Context;
 use indicatif::ProgressBar;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
@@ -129,6 +130,8 @@ pub struct Session {
     controls: Sender<Control>,
     events: Receiver<Event>,
     status: Arc<Mutex<Status>>,
+    /// Set by [`Session::note_interrupt`]: the session ends as an interruption.
+    interrupted: Arc<AtomicBool>,
     handle: Option<JoinHandle<anyhow::Result<SessionReport>>>,
 }
 
@@ -139,11 +142,13 @@ impl Session {
         let (event_tx, events) = channel();
         let status = Arc::new(Mutex::new(Status::default()));
         let shared = status.clone();
+        let interrupted = Arc::new(AtomicBool::new(false));
+        let interrupt_seen = interrupted.clone();
         let handle = std::thread::Builder::new()
             .name("simulation".into())
             .spawn(move || {
                 let result = Driver::new(options, sinks, event_tx, shared.clone(), wake.clone())
-                    .and_then(|mut d| d.run(control_rx));
+                    .and_then(|mut d| d.run(control_rx, &interrupt_seen));
                 if let Ok(mut s) = shared.lock() {
                     s.ended = true;
                     s.activity = match &result {
@@ -158,8 +163,16 @@ impl Session {
             controls,
             events,
             status,
+            interrupted,
             handle: Some(handle),
         })
+    }
+
+    /// Marks the end of the session as an interruption (SIGINT/SIGTERM): the last
+    /// scene's `status.json` then says "interrupted", as `run`'s does, instead of
+    /// "ended in the panel". Call it before [`Session::finish`].
+    pub fn note_interrupt(&self) {
+        self.interrupted.store(true, Ordering::SeqCst);
     }
 
     /// Sends a request (handled at the next step boundary). False once the session
@@ -487,8 +500,14 @@ impl Driver {
         Ok(())
     }
 
-    /// The session loop: requests at step boundaries, batches of steps in the pool.
-    fn run(&mut self, controls: Receiver<Control>) -> anyhow::Result<SessionReport> {
+    /// The session loop: requests at step boundaries, batches of steps in the pool,
+    /// until the session ends; `interrupted` (set by [`Session::note_interrupt`]) names
+    /// the end in the last scene's status.
+    fn run(
+        &mut self,
+        controls: Receiver<Control>,
+        interrupted: &AtomicBool,
+    ) -> anyhow::Result<SessionReport> {
         let mut since_status = Instant::now();
         let mut steps_since_status = 0u64;
         let mut open = true;
@@ -546,7 +565,12 @@ impl Driver {
                 steps_since_status = 0;
             }
         }
-        self.end_segment("ended in the panel")?;
+        let status = if interrupted.load(Ordering::SeqCst) {
+            "interrupted"
+        } else {
+            "ended in the panel"
+        };
+        self.end_segment(status)?;
         self.report.particle_steps_per_second = super::particle_steps_per_second(
             self.live.simulation().len(),
             self.report.steps,

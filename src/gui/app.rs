@@ -400,6 +400,7 @@ impl eframe::App for PanelApp<'_> {
         }
         // (`run_panel` wakes the window when the flag is set.)
         if self.interrupted.swap(false, Ordering::SeqCst) {
+            self.session.note_interrupt();
             self.session.send(Control::SaveCheckpoint);
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
         }
