@@ -91,6 +91,11 @@ impl Drop for Display {
     fn drop(&mut self) {
         let _ = self.xvfb.kill();
         let _ = self.xvfb.wait();
+        // A killed server leaves its socket and lock behind, and `start_xvfb` skips a
+        // display that has them: remove them, or repeated runs run out of displays.
+        let n = self.name.trim_start_matches(':');
+        let _ = std::fs::remove_file(format!("/tmp/.X11-unix/X{n}"));
+        let _ = std::fs::remove_file(format!("/tmp/.X{n}-lock"));
     }
 }
 
