@@ -52,7 +52,7 @@ pub mod regime;
 pub mod savitzky_golay;
 pub mod tbl_bounds;
 #[cfg(test)]
-mod test_rng;
+pub(crate) mod test_rng;
 pub mod velocity_profile;
 
 pub use binning::Bins;

@@ -81,89 +81,68 @@ impl CandidateData {
         false
     }
 
-    /// Tests the candidates of every particle i in `members` (one cell) against the
-    /// cells of `stencil`, appending each particle's kept entries (partner index | image
-    /// code, in index order) to `out` and their number to `counts`. A stencil cell with
-    /// `all` unset offers only the candidates above i. Candidates are kept when strictly
-    /// closer than r_i + `reach` + r_j and able to interact (not both in the same rigid
-    /// body, not both immovable). `shifts`: the box's image shifts [L].
-    #[allow(clippy::too_many_arguments)] // the build loop's state, passed as it is
+    /// Tests the candidates of every member i of `cell` against its stencil, appending
+    /// each particle's kept entries (partner index | image code, in index order) to
+    /// `out` and their number to `counts`. A stencil cell with `all` unset offers only
+    /// the candidates above i. Candidates are kept when strictly closer than
+    /// r_i + reach + r_j and able to interact (not both in the same rigid body, not both
+    /// immovable).
     pub fn scan_cell(
         &self,
-        members: Range<usize>,
-        stencil: &[StencilCell],
-        shifts: &[DVec3; 27],
-        reach: f64,
+        cell: &CellScan,
         vector: bool,
         out: &mut Vec<u32>,
         counts: &mut Vec<u32>,
     ) {
         let n = self.x.len();
         assert!(
-            members.end <= n && stencil.iter().all(|c| c.start <= c.end && c.end <= n),
+            cell.members.end <= n && cell.stencil.iter().all(|c| c.start <= c.end && c.end <= n),
             "candidate ranges out of bounds"
         );
-        assert!(stencil.iter().all(|c| (c.code as usize) < shifts.len()));
+        assert!(cell
+            .stencil
+            .iter()
+            .all(|c| (c.code as usize) < cell.shifts.len()));
         #[cfg(target_arch = "x86_64")]
         if vector {
             // SAFETY: `vector` is only set when `vector_available` said so; every range
             // is within the arrays and every image code within `shifts` (asserted).
-            return unsafe { self.scan_cell_avx512(members, stencil, shifts, reach, out, counts) };
+            return unsafe { self.scan_cell_avx512(cell, out, counts) };
         }
         let _ = vector;
-        self.scan_cell_with(members, stencil, shifts, reach, out, counts, scan_scalar);
+        self.scan_cell_with(cell, out, counts, scan_scalar);
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512vl,popcnt")]
-    unsafe fn scan_cell_avx512(
-        &self,
-        members: Range<usize>,
-        stencil: &[StencilCell],
-        shifts: &[DVec3; 27],
-        reach: f64,
-        out: &mut Vec<u32>,
-        counts: &mut Vec<u32>,
-    ) {
-        self.scan_cell_with(
-            members,
-            stencil,
-            shifts,
-            reach,
-            out,
-            counts,
-            |d, q, r, t, o| {
-                // SAFETY: this function runs only with AVX-512 F/VL (see `scan_cell`), and
-                // `scan_cell_with` passes in-bounds ranges with room reserved in `o`.
-                unsafe { scan_avx512(d, q, r, t, o) }
-            },
-        );
+    unsafe fn scan_cell_avx512(&self, cell: &CellScan, out: &mut Vec<u32>, counts: &mut Vec<u32>) {
+        self.scan_cell_with(cell, out, counts, |d, q, r, t, o| {
+            // SAFETY: this function runs only with AVX-512 F/VL (see `scan_cell`), and
+            // `scan_cell_with` passes in-bounds ranges with room reserved in `o`.
+            unsafe { scan_avx512(d, q, r, t, o) }
+        });
     }
 
     /// The cell loop, with `scan` testing one particle against one cell's range.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
     fn scan_cell_with(
         &self,
-        members: Range<usize>,
-        stencil: &[StencilCell],
-        shifts: &[DVec3; 27],
-        reach: f64,
+        cell: &CellScan,
         out: &mut Vec<u32>,
         counts: &mut Vec<u32>,
         scan: impl Fn(&Self, &Query, Range<usize>, u32, &mut Vec<u32>),
     ) {
-        for i in members {
+        for i in cell.members.clone() {
             let before = out.len();
             let xi = DVec3::new(self.x[i], self.y[i], self.z[i]);
-            let reach_radius = self.radius[i] + reach;
-            for c in stencil {
+            let reach_radius = self.radius[i] + cell.reach;
+            for c in cell.stencil {
                 let s = if c.all { c.start } else { c.start.max(i + 1) };
                 if s >= c.end {
                     continue;
                 }
                 let q = Query {
-                    origin: xi - shifts[c.code as usize],
+                    origin: xi - cell.shifts[c.code as usize],
                     reach_radius,
                     body: self.body[i],
                     inv_mass: self.inv_mass[i],
@@ -174,6 +153,15 @@ impl CandidateData {
             counts.push((out.len() - before) as u32);
         }
     }
+}
+
+/// One cell of the list build: its members (an index range), the cells next to it, the
+/// box's image shifts [L] and the list's reach δ_cut,max + skin [L].
+pub(super) struct CellScan<'a> {
+    pub members: Range<usize>,
+    pub stencil: &'a [StencilCell],
+    pub shifts: &'a [DVec3; 27],
+    pub reach: f64,
 }
 
 /// One cell of a particle's stencil: its index range, whether all its members are
@@ -283,13 +271,8 @@ mod tests {
             return;
         }
         let mut p = Particles::default();
-        let mut state = 7u64;
-        let mut rnd = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::analysis::test_rng::TestRng(7);
+        let mut rnd = || rng.uniform();
         for k in 0..200 {
             let x = DVec3::new(rnd(), rnd(), rnd()) * 0.05;
             p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
@@ -326,19 +309,16 @@ mod tests {
                         code: 22,
                     },
                 ];
-                let members = 30..60;
+                let cell = CellScan {
+                    members: 30..60,
+                    stencil: &stencil,
+                    shifts: &shifts,
+                    reach: 0.01,
+                };
                 let (mut a, mut b, mut ca, mut cb) =
                     (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-                data.scan_cell(
-                    members.clone(),
-                    &stencil,
-                    &shifts,
-                    0.01,
-                    true,
-                    &mut a,
-                    &mut ca,
-                );
-                data.scan_cell(members, &stencil, &shifts, 0.01, false, &mut b, &mut cb);
+                data.scan_cell(&cell, true, &mut a, &mut ca);
+                data.scan_cell(&cell, false, &mut b, &mut cb);
                 assert_eq!((&a, &ca), (&b, &cb), "start {start}, len {len}");
                 assert!(!a.is_empty() || len == 0);
             }

@@ -24,7 +24,7 @@
 //! partner, so the slab argument above is unchanged (a thin axis x has a single slab:
 //! slabs are at least one cutoff wide, four of them).
 
-use super::candidates::{CandidateData, StencilCell};
+use super::candidates::{CandidateData, CellScan, StencilCell};
 use super::{Domain, Particles};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -306,15 +306,13 @@ impl NeighbourList {
                                 }
                             }
                         }
-                        candidates.scan_cell(
-                            cs..ce,
-                            &stencil,
-                            &shifts,
+                        let cell = CellScan {
+                            members: cs..ce,
+                            stencil: &stencil,
+                            shifts: &shifts,
                             reach,
-                            vector,
-                            &mut js,
-                            &mut counts,
-                        );
+                        };
+                        candidates.scan_cell(&cell, vector, &mut js, &mut counts);
                     }
                 }
                 (counts, js)
@@ -400,13 +398,8 @@ mod tests {
         ] {
             let mut p = Particles::default();
             let domain = Domain::new(lengths, periodic);
-            let mut state = 12345u64;
-            let mut rnd = || {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (state >> 11) as f64 / (1u64 << 53) as f64
-            };
+            let mut rng = crate::analysis::test_rng::TestRng(12345);
+            let mut rnd = || rng.uniform();
             for _ in 0..400 {
                 let x = DVec3::new(rnd() * lengths.x, rnd() * lengths.y, rnd() * lengths.z);
                 p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
