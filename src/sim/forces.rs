@@ -3,7 +3,7 @@
 
 use super::neighbours::{image, partner};
 use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles, Real};
-use crate::model::PairLaw;
+use crate::model::{PairConstants, PairLaw};
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
 
@@ -313,6 +313,32 @@ pub fn pair_force_scale<T: Real>(c: &PairEntry<T>, dist2: T, vdot: T, fracture_d
     }
 }
 
+/// Σ over every list entry of `f(gap, constants)`, the pair's current gap δ [L] and its
+/// constants under `law`: each particle's row in list order, the rows in fixed chunks
+/// (the same bits for any number of threads).
+fn sum_over_entries<T>(
+    particles: &Particles,
+    neighbours: &NeighbourList,
+    law: &PairLaw,
+    domain: &Domain,
+    zero: T,
+    f: impl Fn(f64, PairConstants) -> T + Sync,
+) -> T
+where
+    T: Copy + Send + Sync + std::ops::Add<Output = T>,
+{
+    let p = particles;
+    let shifts = domain.image_shifts();
+    chunked_sum(0..p.len(), zero, |i| {
+        let mut acc = zero;
+        for (j, d) in neighbours.partner_displacements(i, &p.position, &shifts) {
+            let gap = d.length() - p.radius[i] - p.radius[j];
+            acc = acc + f(gap, law.constants(p.radius[i], p.radius[j]));
+        }
+        acc
+    })
+}
+
 /// Total pair potential energy Σ_pairs U(δ) [E·L³] (each listed image of a pair).
 pub fn pair_potential_energy(
     particles: &Particles,
@@ -320,15 +346,8 @@ pub fn pair_potential_energy(
     law: &PairLaw,
     domain: &Domain,
 ) -> f64 {
-    let p = particles;
-    let shifts = domain.image_shifts();
-    chunked_sum(0..p.len(), 0.0, |i| {
-        let mut u = 0.0;
-        for (j, d) in neighbours.partner_displacements(i, &p.position, &shifts) {
-            let gap = d.length() - p.radius[i] - p.radius[j];
-            u += law.constants(p.radius[i], p.radius[j]).potential(gap);
-        }
-        u
+    sum_over_entries(particles, neighbours, law, domain, 0.0, |gap, c| {
+        c.potential(gap)
     })
 }
 
@@ -341,16 +360,8 @@ pub fn interacting_fraction(
     law: &PairLaw,
     domain: &Domain,
 ) -> f64 {
-    let p = particles;
-    let shifts = domain.image_shifts();
-    let count = chunked_sum(0..p.len(), 0usize, |i| {
-        neighbours
-            .partner_displacements(i, &p.position, &shifts)
-            .filter(|&(j, d)| {
-                let gap = d.length() - p.radius[i] - p.radius[j];
-                gap <= law.constants(p.radius[i], p.radius[j]).cutoff
-            })
-            .count()
+    let count = sum_over_entries(particles, neighbours, law, domain, 0usize, |gap, c| {
+        (gap <= c.cutoff) as usize
     });
     count as f64 / neighbours.stats().pairs.max(1) as f64
 }
