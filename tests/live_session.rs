@@ -50,12 +50,36 @@ fn wait_for(session: &Session, what: &str, mut f: impl FnMut(&Event) -> bool) ->
     panic!("no {what} within 300 s");
 }
 
-#[test]
-fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts() {
+/// Starts a paused session on the tiny scene, writing to `out`, with the tests' shared
+/// packing cache.
+fn start_paused(out: &std::path::Path, sinks: SinkFactory) -> Session {
     std::env::set_var(
         "THIRDBODY_CACHE",
         std::env::temp_dir().join("thirdbody-test-cache"),
     );
+    let options = SessionOptions {
+        config: tiny(),
+        source: "<test>".into(),
+        out: Some(out.to_path_buf()),
+        paused: true,
+        exit_at_end: false,
+        command_line: "test".into(),
+    };
+    Session::start(options, sinks, Arc::new(|| {})).unwrap()
+}
+
+/// Steps a paused session `steps` steps and waits until it is paused again there.
+fn step_and_wait(session: &Session, steps: u64) {
+    session.send(Control::Step(steps));
+    wait_for(
+        session,
+        "end of the steps",
+        |e| matches!(e, Event::Mode { mode: Mode::Paused, step } if *step == steps),
+    );
+}
+
+#[test]
+fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("panel");
     let (tx, frames) = channel();
@@ -69,28 +93,11 @@ fn a_session_applies_requests_records_them_and_exports_a_scene_that_run_accepts(
             Collect(tx),
         )?])
     });
-    let options = SessionOptions {
-        config: tiny(),
-        source: "<test>".into(),
-        out: Some(out.clone()),
-        paused: true,
-        exit_at_end: false,
-        command_line: "test".into(),
-    };
-    let session = Session::start(options, sinks, Arc::new(|| {})).unwrap();
+    let session = start_paused(&out, sinks);
     // Paused: only the first frame comes.
     let first = frames.recv_timeout(Duration::from_secs(300)).unwrap();
     assert_eq!(first, (0, 0.1, true));
-    session.send(Control::Step(30));
-    wait_for(&session, "end of the steps", |e| {
-        matches!(
-            e,
-            Event::Mode {
-                mode: Mode::Paused,
-                step: 30
-            }
-        )
-    });
+    step_and_wait(&session, 30);
     session.send(Control::Set(Change::Strength(0.2)));
     session.send(Control::Set(Change::Strength(7.0)));
     session.send(Control::Set(Change::Pressure(0.02)));
@@ -296,33 +303,11 @@ fn an_exported_scene_round_trips_to_identical_derived_quantities() {
 /// panel.
 #[test]
 fn an_interrupted_session_says_so_in_its_status() {
-    std::env::set_var(
-        "THIRDBODY_CACHE",
-        std::env::temp_dir().join("thirdbody-test-cache"),
-    );
     let dir = tempfile::tempdir().unwrap();
     for interrupt in [true, false] {
         let out = dir.path().join(format!("panel-{interrupt}"));
-        let sinks: SinkFactory = Box::new(|_, _, _| Ok(Vec::new()));
-        let options = SessionOptions {
-            config: tiny(),
-            source: "<test>".into(),
-            out: Some(out.clone()),
-            paused: true,
-            exit_at_end: false,
-            command_line: "test".into(),
-        };
-        let session = Session::start(options, sinks, Arc::new(|| {})).unwrap();
-        session.send(Control::Step(10));
-        wait_for(&session, "end of the steps", |e| {
-            matches!(
-                e,
-                Event::Mode {
-                    mode: Mode::Paused,
-                    step: 10
-                }
-            )
-        });
+        let session = start_paused(&out, Box::new(|_, _, _| Ok(Vec::new())));
+        step_and_wait(&session, 10);
         if interrupt {
             session.note_interrupt();
         }
