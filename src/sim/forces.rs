@@ -1,10 +1,10 @@
 //! Pair forces over the neighbour list, and the quantities derived from the same sums
 //! (pair potential energy, virial stress).
 
-use super::neighbours::{image, partner};
+use super::pair_block::{gather, has_avx512, scatter, BlockRows, Quad, SharedQuads};
 use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles, Real};
 use crate::model::{PairConstants, PairLaw};
-use glam::{DMat3, DVec3};
+use glam::DMat3;
 use rayon::prelude::*;
 
 /// Pairs handled per block of the force kernel: enough for the arithmetic loop to run
@@ -16,19 +16,21 @@ const BLOCK: usize = 256;
 /// is summed in an order fixed by the list, so the result does not depend on the number
 /// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
 /// operation by operation, without fused multiply-adds). `table` holds the constants of
-/// every list entry; `fracture_distance` is the law's δ_f [L].
+/// every list entry; `fracture_distance` is the law's δ_f [L]; `accumulator` is the
+/// kernel's padded force buffer (kept by the caller so that no step allocates).
 ///
 /// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
 /// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the
 /// slabs in index order: the same bits for any number of threads); without it, 0, and
 /// the kernel is unchanged (the flag is a compile-time constant).
 ///
-/// Each slab is done in blocks of whole rows: gather the pairs' geometry into scratch
-/// arrays, compute every pair's force scale in one loop the compiler vectorises (no
-/// dependency between pairs, so the square roots and divisions pipeline), then scatter
-/// the forces in list order.
+/// Each slab is done in blocks of whole rows: gather the pairs' displacements and
+/// relative velocities ([`gather`]), compute every pair's force in loops the
+/// compiler vectorises (no dependency between pairs, so the square roots and divisions
+/// pipeline), then scatter the forces in list order ([`scatter`]).
 pub fn compute_forces<T: Real, const POWER: bool>(
     particles: &mut Particles,
+    accumulator: &mut Vec<Quad>,
     neighbours: &NeighbourList,
     table: &PairTable<T>,
     fracture_distance: f64,
@@ -38,21 +40,22 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     let vel = &particles.velocity;
     assert_eq!(table.len(), neighbours.list.len(), "pair table out of date");
     // The list's partner indices are below the particle count of its build (only
-    // `NeighbourList::build` writes it): the kernel reads through them unchecked.
+    // `NeighbourList::build` writes it) and its image codes below 27: the block
+    // gather and scatter read through them unchecked.
     assert_eq!(
         neighbours.offsets.len(),
         pos.len() + 1,
         "neighbour list built for another particle count"
     );
-    particles
-        .force
+    accumulator.resize(pos.len(), Quad::default());
+    accumulator
         .par_iter_mut()
-        .for_each(|f| *f = DVec3::ZERO);
-    let out = SharedForces(particles.force.as_mut_ptr(), particles.force.len());
+        .for_each(|f| *f = Quad::default());
+    let out = SharedQuads(accumulator.as_mut_ptr());
     let slabs = &neighbours.slabs;
-    let shifts = domain.image_shifts();
-    let offsets = &neighbours.offsets;
-    let list = &neighbours.list;
+    let shifts = domain.image_shifts().map(Quad::from);
+    let (offsets, list) = (&neighbours.offsets[..], &neighbours.list[..]);
+    let avx512 = has_avx512();
     let run_slab = |range: &std::ops::Range<usize>| -> f64 {
         let mut scratch = Scratch::<T>::default();
         scratch.reserve(BLOCK);
@@ -66,78 +69,38 @@ pub fn compute_forces<T: Real, const POWER: bool>(
             }
             let e1 = offsets[i1] as usize;
             scratch.reserve(e1 - e0);
-            // 1. Gather: displacement (with the image fixed at the build), |d|², and
-            //    the relative velocity along d.
-            let n = e1 - e0;
-            let (dx, dy, dz) = (
-                &mut scratch.dx[..n],
-                &mut scratch.dy[..n],
-                &mut scratch.dz[..n],
-            );
-            let (dist2, vdot) = (&mut scratch.dist2[..n], &mut scratch.vdot[..n]);
-            for i in i0..i1 {
-                let (xi, vi) = (pos[i], vel[i]);
-                let (lo, hi) = (offsets[i] as usize, offsets[i + 1] as usize);
-                for (k, &e) in (lo - e0..).zip(&list[lo..hi]) {
-                    let (j, code) = (partner(e), image(e));
-                    debug_assert!(j < pos.len() && code < shifts.len() && k < n);
-                    // SAFETY: the list was built for these particles (checked above):
-                    // partners are below their count, image codes below 27, and k runs
-                    // over the block's n entries.
-                    let (d, v) = unsafe {
-                        let d = *pos.get_unchecked(j) - xi + *shifts.get_unchecked(code);
-                        (d, *vel.get_unchecked(j) - vi)
-                    };
-                    unsafe {
-                        *dx.get_unchecked_mut(k) = T::from_f64(d.x);
-                        *dy.get_unchecked_mut(k) = T::from_f64(d.y);
-                        *dz.get_unchecked_mut(k) = T::from_f64(d.z);
-                        *dist2.get_unchecked_mut(k) = T::from_f64(d.length_squared());
-                        *vdot.get_unchecked_mut(k) = T::from_f64(v.dot(d));
-                    }
-                }
-            }
-            // 2. Arithmetic, vectorised.
+            let block = BlockRows {
+                start: i0,
+                end: i1,
+                offsets,
+                list,
+            };
+            // SAFETY: the list was built for these particles (checked above), and
+            // `scratch` holds the block's entries.
+            unsafe {
+                gather(
+                    block,
+                    pos,
+                    vel,
+                    &shifts,
+                    &mut scratch.d,
+                    &mut scratch.v,
+                    avx512,
+                )
+            };
             force_scales(&mut scratch, table, e0..e1, T::from_f64(fracture_distance));
             if POWER {
                 power += damping_power(&scratch, table, e0..e1);
             }
-            // 3. Scatter in list order.
-            let (dx, dy, dz, scale) = (
-                &scratch.dx[..n],
-                &scratch.dy[..n],
-                &scratch.dz[..n],
-                &scratch.scale[..n],
-            );
-            for i in i0..i1 {
-                let mut fi = DVec3::ZERO;
-                let (lo, hi) = (offsets[i] as usize, offsets[i + 1] as usize);
-                for (k, &e) in (lo - e0..).zip(&list[lo..hi]) {
-                    debug_assert!(k < n);
-                    // SAFETY: k runs over the block's n entries.
-                    let (s, x, y, z) = unsafe {
-                        (
-                            *scale.get_unchecked(k),
-                            *dx.get_unchecked(k),
-                            *dy.get_unchecked(k),
-                            *dz.get_unchecked(k),
-                        )
-                    };
-                    let f = DVec3::new((s * x).to_f64(), (s * y).to_f64(), (s * z).to_f64());
-                    fi += f;
-                    // SAFETY: j lies in this slab or the next one; slabs processed
-                    // concurrently are two apart, so no other thread touches j (and j is
-                    // below the particle count, see above).
-                    unsafe { out.sub(partner(e), f) };
-                }
-                // SAFETY: i lies in this slab.
-                unsafe { out.add(i, fi) };
-            }
+            // SAFETY: as above; the block's rows lie in this slab and their partners in
+            // this slab or the next one, and slabs processed concurrently are two apart,
+            // so no other thread touches them.
+            unsafe { scatter(block, &scratch.f, out, avx512) };
             i0 = i1;
         }
         power
     };
-    if slabs.len() < 2 {
+    let power = if slabs.len() < 2 {
         slabs.iter().map(run_slab).sum()
     } else {
         let mut power = 0.0;
@@ -151,7 +114,13 @@ pub fn compute_forces<T: Real, const POWER: bool>(
             power += per_slab.iter().sum::<f64>();
         }
         power
-    }
+    };
+    particles
+        .force
+        .par_iter_mut()
+        .zip(accumulator.par_iter())
+        .for_each(|(f, q)| *f = q.xyz());
+    power
 }
 
 /// Σ c v_N² over the block's pairs within range (gap ≤ δ_cut), from the gathered
@@ -159,7 +128,7 @@ pub fn compute_forces<T: Real, const POWER: bool>(
 fn damping_power<T: Real>(s: &Scratch<T>, t: &PairTable<T>, e: std::ops::Range<usize>) -> f64 {
     let mut sum = 0.0;
     for (k, entry) in e.enumerate() {
-        let (dist2, vdot) = (s.dist2[k], s.vdot[k]);
+        let (dist2, vdot): (T, T) = pair_geometry(s.d[k], s.v[k]);
         let gap = dist2.max(T::MIN_POSITIVE).sqrt() - t.contact[entry];
         if gap <= t.cutoff[entry] {
             sum += (t.damping[entry] * vdot * vdot / dist2.max(T::MIN_POSITIVE)).to_f64();
@@ -168,59 +137,31 @@ fn damping_power<T: Real>(s: &Scratch<T>, t: &PairTable<T>, e: std::ops::Range<u
     sum
 }
 
-/// The force array shared by the slab workers; each index is written by one worker at a
-/// time (see [`compute_forces`]).
-#[derive(Clone, Copy)]
-struct SharedForces(*mut DVec3, usize);
-unsafe impl Send for SharedForces {}
-unsafe impl Sync for SharedForces {}
-
-impl SharedForces {
-    #[inline(always)]
-    unsafe fn add(&self, i: usize, f: DVec3) {
-        debug_assert!(i < self.1);
-        *self.0.add(i) += f;
-    }
-    #[inline(always)]
-    unsafe fn sub(&self, i: usize, f: DVec3) {
-        debug_assert!(i < self.1);
-        *self.0.add(i) -= f;
-    }
-}
-
-/// Per-block scratch of the force kernel, one array per quantity.
+/// Per-block scratch of the force kernel: the gathered displacements `d` and relative
+/// velocities `v`, and the forces `f` to scatter (T: the kernel's precision).
 #[derive(Default)]
 struct Scratch<T> {
-    dx: Vec<T>,
-    dy: Vec<T>,
-    dz: Vec<T>,
-    dist2: Vec<T>,
-    vdot: Vec<T>,
-    scale: Vec<T>,
+    d: Vec<Quad>,
+    v: Vec<Quad>,
+    f: Vec<Quad>,
+    precision: std::marker::PhantomData<T>,
 }
 
 impl<T: Real> Scratch<T> {
     /// Makes room for `n` pairs. Grows only: a block uses the first n elements (each
     /// written before it is read), so shrinking and refilling would only cost time.
     fn reserve(&mut self, n: usize) {
-        if self.dx.len() >= n {
+        if self.d.len() >= n {
             return;
         }
-        for v in [
-            &mut self.dx,
-            &mut self.dy,
-            &mut self.dz,
-            &mut self.dist2,
-            &mut self.vdot,
-            &mut self.scale,
-        ] {
-            v.resize(n, T::ZERO);
+        for v in [&mut self.d, &mut self.v, &mut self.f] {
+            v.resize(n, Quad::default());
         }
     }
 }
 
-/// Fills `scratch.scale` for the table entries `entries` (the block's pairs, in order),
-/// with the widest vector instructions the machine has. Every variant performs the same
+/// Fills `scratch.f`, the force on i of each of the block's pairs (table entries
+/// `entries`, in order), with the widest vector instructions the machine has. Every variant performs the same
 /// IEEE operations, so the results are identical.
 fn force_scales<T: Real>(
     scratch: &mut Scratch<T>,
@@ -272,7 +213,7 @@ fn force_scales_portable<T: Real>(
     df: T,
 ) {
     let n = e.len();
-    let (dist2, vdot, scale) = (&s.dist2[..n], &s.vdot[..n], &mut s.scale[..n]);
+    let (d, v, f) = (&s.d[..n], &s.v[..n], &mut s.f[..n]);
     let contact = &t.contact[e.clone()];
     let stiffness = &t.stiffness[e.clone()];
     let elastic_limit = &t.elastic_limit[e.clone()];
@@ -288,8 +229,24 @@ fn force_scales_portable<T: Real>(
             cutoff: cutoff[k],
             damping: damping[k],
         };
-        scale[k] = pair_force_scale(&c, dist2[k], vdot[k], df);
+        let (dist2, vdot) = pair_geometry(d[k], v[k]);
+        let scale = pair_force_scale(&c, dist2, vdot, df);
+        // The force on i, s·d, each component rounded to T as the arithmetic is.
+        let [x, y, z, _] = d[k].0;
+        let component = |x: f64| (scale * T::from_f64(x)).to_f64();
+        f[k] = Quad([component(x), component(y), component(z), 0.0]);
     }
+}
+
+/// |d|² and (v_j − v_i)·d of a gathered pair, computed in f64 in glam's order (x, then
+/// y, then z) and rounded to T.
+#[inline(always)]
+fn pair_geometry<T: Real>(d: Quad, v: Quad) -> (T, T) {
+    let ([x, y, z, _], [vx, vy, vz, _]) = (d.0, v.0);
+    (
+        T::from_f64(x * x + y * y + z * z),
+        T::from_f64(vx * x + vy * y + vz * z),
+    )
 }
 
 /// The pair force kernel. For a pair with constants `c`, squared distance `dist2` =
@@ -403,6 +360,7 @@ pub fn virial_stress(
 mod tests {
     use super::*;
     use crate::model::{LargePairRule, Material};
+    use glam::DVec3;
 
     /// The fast kernel agrees with the reference law (constants + damping) to round-off
     /// in every branch.

@@ -8,6 +8,7 @@ mod domain;
 mod energy;
 mod forces;
 mod neighbours;
+mod pair_block;
 mod pair_table;
 mod particles;
 mod precision;

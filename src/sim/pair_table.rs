@@ -115,9 +115,10 @@ impl<T: Real> PairTable<T> {
         let (r, q) = (&particles.radius, &particles.damping_inv_mass);
         let n = particles.len();
         let len = list.list.len();
+        // Every element is overwritten below: resizing in place writes only a grown
+        // tail, and the amortised growth spares a reallocation at every build whose list
+        // is a little longer than the last.
         for c in self.columns_mut() {
-            c.clear();
-            c.reserve_exact(len);
             c.resize(len, T::ZERO);
         }
         // Blocks of whole rows, each filled by one task.

@@ -2,6 +2,7 @@
 //! Verlet (SPEC §3).
 
 use super::forces::compute_forces;
+use super::pair_block::Quad;
 use super::{
     chunked_sum, BlowUp, BodyKind, Domain, EnergyLedger, NeighbourList, PairTable, Particles,
     Precision, RigidBody, CHUNK, FREE,
@@ -65,6 +66,9 @@ pub struct Simulation {
     pub pair_table: PairTable<f64>,
     /// The same in f32 (used when `settings.precision` is [`Precision::Mixed`]).
     pub pair_table_mixed: PairTable<f32>,
+    /// The force kernel's padded accumulator, one quad per particle (kept between steps
+    /// so that no step allocates).
+    force_accumulator: Vec<Quad>,
     /// Numerical settings.
     pub settings: SimulationSettings,
     /// Steps done.
@@ -144,6 +148,7 @@ impl Simulation {
             neighbours: NeighbourList::default(),
             pair_table: PairTable::default(),
             pair_table_mixed: PairTable::default(),
+            force_accumulator: Vec::new(),
             settings,
             step: 0,
             time: 0.0,
@@ -274,8 +279,9 @@ impl Simulation {
     /// Evaluates pair forces and the bodies' total forces at the current state.
     pub fn evaluate_forces(&mut self) {
         let t0 = Instant::now();
-        let (p, nl, df, domain) = (
+        let (p, acc, nl, df, domain) = (
             &mut self.particles,
+            &mut self.force_accumulator,
             &self.neighbours,
             self.law.fracture_distance,
             &self.domain,
@@ -283,10 +289,12 @@ impl Simulation {
         let ledger = self.energy.is_some();
         let (double, mixed) = (&self.pair_table, &self.pair_table_mixed);
         let mut dissipation = match (self.settings.precision, ledger) {
-            (Precision::Double, false) => compute_forces::<_, false>(p, nl, double, df, domain),
-            (Precision::Double, true) => compute_forces::<_, true>(p, nl, double, df, domain),
-            (Precision::Mixed, false) => compute_forces::<_, false>(p, nl, mixed, df, domain),
-            (Precision::Mixed, true) => compute_forces::<_, true>(p, nl, mixed, df, domain),
+            (Precision::Double, false) => {
+                compute_forces::<_, false>(p, acc, nl, double, df, domain)
+            }
+            (Precision::Double, true) => compute_forces::<_, true>(p, acc, nl, double, df, domain),
+            (Precision::Mixed, false) => compute_forces::<_, false>(p, acc, nl, mixed, df, domain),
+            (Precision::Mixed, true) => compute_forces::<_, true>(p, acc, nl, mixed, df, domain),
         };
         let rate = self.settings.global_damping;
         if rate > 0.0 && ledger {
@@ -534,6 +542,7 @@ impl Simulation {
             + self.neighbours.memory_bytes()
             + self.pair_table.memory_bytes()
             + self.pair_table_mixed.memory_bytes()
+            + 32 * self.force_accumulator.capacity()
     }
 }
 
