@@ -11,13 +11,14 @@ use rayon::prelude::*;
 /// at full vector width, small enough for the block's scratch to stay in L1.
 const BLOCK: usize = 256;
 
-/// Computes the total pair force on every particle: each listed pair once (Newton's
+/// Computes the total pair force on every particle into `accumulator` (one padded quad
+/// per particle, [E·L²]; the caller copies it out): each listed pair once (Newton's
 /// third law), slabs of one parity in parallel, then the other. Every particle's force
 /// is summed in an order fixed by the list, so the result does not depend on the number
 /// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
 /// operation by operation, without fused multiply-adds). `table` holds the constants of
-/// every list entry; `fracture_distance` is the law's δ_f [L]; `accumulator` is the
-/// kernel's padded force buffer (kept by the caller so that no step allocates).
+/// every list entry; `fracture_distance` is the law's δ_f [L]. The caller keeps
+/// `accumulator` between calls, so that no step allocates.
 ///
 /// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
 /// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the
@@ -29,7 +30,7 @@ const BLOCK: usize = 256;
 /// compiler vectorises (no dependency between pairs, so the square roots and divisions
 /// pipeline), then scatter the forces in list order ([`scatter`]).
 pub fn compute_forces<T: Real, const POWER: bool>(
-    particles: &mut Particles,
+    particles: &Particles,
     accumulator: &mut Vec<Quad>,
     neighbours: &NeighbourList,
     table: &PairTable<T>,
@@ -57,48 +58,49 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     let (offsets, list) = (&neighbours.offsets[..], &neighbours.list[..]);
     let avx512 = has_avx512();
     let run_slab = |range: &std::ops::Range<usize>| -> f64 {
-        let mut scratch = Scratch::<T>::default();
-        scratch.reserve(BLOCK);
-        let mut power = 0.0;
-        let mut i0 = range.start;
-        while i0 < range.end {
-            let e0 = offsets[i0] as usize;
-            let mut i1 = i0 + 1;
-            while i1 < range.end && offsets[i1 + 1] as usize - e0 <= BLOCK {
-                i1 += 1;
+        SCRATCH.with_borrow_mut(|scratch| {
+            scratch.reserve(BLOCK);
+            let mut power = 0.0;
+            let mut i0 = range.start;
+            while i0 < range.end {
+                let e0 = offsets[i0] as usize;
+                let mut i1 = i0 + 1;
+                while i1 < range.end && offsets[i1 + 1] as usize - e0 <= BLOCK {
+                    i1 += 1;
+                }
+                let e1 = offsets[i1] as usize;
+                scratch.reserve(e1 - e0);
+                let block = BlockRows {
+                    start: i0,
+                    end: i1,
+                    offsets,
+                    list,
+                };
+                // SAFETY: the list was built for these particles (checked above), and
+                // `scratch` holds the block's entries.
+                unsafe {
+                    gather(
+                        block,
+                        pos,
+                        vel,
+                        &shifts,
+                        &mut scratch.d,
+                        &mut scratch.v,
+                        avx512,
+                    )
+                };
+                force_scales(scratch, table, e0..e1, T::from_f64(fracture_distance));
+                if POWER {
+                    power += damping_power(scratch, table, e0..e1);
+                }
+                // SAFETY: as above; the block's rows lie in this slab and their partners in
+                // this slab or the next one, and slabs processed concurrently are two apart,
+                // so no other thread touches them.
+                unsafe { scatter(block, &scratch.f, out, avx512) };
+                i0 = i1;
             }
-            let e1 = offsets[i1] as usize;
-            scratch.reserve(e1 - e0);
-            let block = BlockRows {
-                start: i0,
-                end: i1,
-                offsets,
-                list,
-            };
-            // SAFETY: the list was built for these particles (checked above), and
-            // `scratch` holds the block's entries.
-            unsafe {
-                gather(
-                    block,
-                    pos,
-                    vel,
-                    &shifts,
-                    &mut scratch.d,
-                    &mut scratch.v,
-                    avx512,
-                )
-            };
-            force_scales(&mut scratch, table, e0..e1, T::from_f64(fracture_distance));
-            if POWER {
-                power += damping_power(&scratch, table, e0..e1);
-            }
-            // SAFETY: as above; the block's rows lie in this slab and their partners in
-            // this slab or the next one, and slabs processed concurrently are two apart,
-            // so no other thread touches them.
-            unsafe { scatter(block, &scratch.f, out, avx512) };
-            i0 = i1;
-        }
-        power
+            power
+        })
     };
     let power = if slabs.len() < 2 {
         slabs.iter().map(run_slab).sum()
@@ -115,17 +117,12 @@ pub fn compute_forces<T: Real, const POWER: bool>(
         }
         power
     };
-    particles
-        .force
-        .par_iter_mut()
-        .zip(accumulator.par_iter())
-        .for_each(|(f, q)| *f = q.xyz());
     power
 }
 
 /// Σ c v_N² over the block's pairs within range (gap ≤ δ_cut), from the gathered
 /// geometry: c·vdot²/|d|² [E·L²·√(E/ρ)], summed in list order in f64.
-fn damping_power<T: Real>(s: &Scratch<T>, t: &PairTable<T>, e: std::ops::Range<usize>) -> f64 {
+fn damping_power<T: Real>(s: &Scratch, t: &PairTable<T>, e: std::ops::Range<usize>) -> f64 {
     let mut sum = 0.0;
     for (k, entry) in e.enumerate() {
         let (dist2, vdot): (T, T) = pair_geometry(s.d[k], s.v[k]);
@@ -138,16 +135,20 @@ fn damping_power<T: Real>(s: &Scratch<T>, t: &PairTable<T>, e: std::ops::Range<u
 }
 
 /// Per-block scratch of the force kernel: the gathered displacements `d` and relative
-/// velocities `v`, and the forces `f` to scatter (T: the kernel's precision).
+/// velocities `v`, and the forces `f` to scatter.
 #[derive(Default)]
-struct Scratch<T> {
+struct Scratch {
     d: Vec<Quad>,
     v: Vec<Quad>,
     f: Vec<Quad>,
-    precision: std::marker::PhantomData<T>,
 }
 
-impl<T: Real> Scratch<T> {
+thread_local! {
+    /// Each worker thread's scratch, kept between blocks and steps.
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
+impl Scratch {
     /// Makes room for `n` pairs. Grows only: a block uses the first n elements (each
     /// written before it is read), so shrinking and refilling would only cost time.
     fn reserve(&mut self, n: usize) {
@@ -164,7 +165,7 @@ impl<T: Real> Scratch<T> {
 /// `entries`, in order), with the widest vector instructions the machine has. Every variant performs the same
 /// IEEE operations, so the results are identical.
 fn force_scales<T: Real>(
-    scratch: &mut Scratch<T>,
+    scratch: &mut Scratch,
     table: &PairTable<T>,
     entries: std::ops::Range<usize>,
     df: T,
@@ -186,7 +187,7 @@ fn force_scales<T: Real>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn force_scales_avx512<T: Real>(
-    s: &mut Scratch<T>,
+    s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
     df: T,
@@ -197,7 +198,7 @@ unsafe fn force_scales_avx512<T: Real>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn force_scales_avx2<T: Real>(
-    s: &mut Scratch<T>,
+    s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
     df: T,
@@ -207,7 +208,7 @@ unsafe fn force_scales_avx2<T: Real>(
 
 #[inline(always)]
 fn force_scales_portable<T: Real>(
-    s: &mut Scratch<T>,
+    s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
     df: T,

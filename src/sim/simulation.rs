@@ -69,6 +69,12 @@ pub struct Simulation {
     /// The force kernel's padded accumulator, one quad per particle (kept between steps
     /// so that no step allocates).
     force_accumulator: Vec<Quad>,
+    /// Each particle's half-step velocity change per unit force, (dt/2)/m_i
+    /// [√(E/ρ)/(E·L²)], for the `kick_half` = dt/2 it was computed with; recomputed after
+    /// every list rebuild (which may reorder the particles).
+    kick: Vec<f64>,
+    /// The dt/2 of `kick` [L/√(E/ρ)] (NaN: not computed yet).
+    kick_half: f64,
     /// Numerical settings.
     pub settings: SimulationSettings,
     /// Steps done.
@@ -149,6 +155,8 @@ impl Simulation {
             pair_table: PairTable::default(),
             pair_table_mixed: PairTable::default(),
             force_accumulator: Vec::new(),
+            kick: Vec::new(),
+            kick_half: f64::NAN,
             settings,
             step: 0,
             time: 0.0,
@@ -227,6 +235,9 @@ impl Simulation {
         if order.iter().enumerate().any(|(k, &o)| o != k) {
             self.particles.permute(&order);
         }
+        // The kick factors follow the particles' order (and masses): recomputed at the
+        // next step.
+        self.kick_half = f64::NAN;
         self.timers.neighbour_sort += t0.elapsed();
         self.build_list(reach);
         self.timers.neighbours += t0.elapsed();
@@ -280,7 +291,7 @@ impl Simulation {
     pub fn evaluate_forces(&mut self) {
         let t0 = Instant::now();
         let (p, acc, nl, df, domain) = (
-            &mut self.particles,
+            &self.particles,
             &mut self.force_accumulator,
             &self.neighbours,
             self.law.fracture_distance,
@@ -304,34 +315,35 @@ impl Simulation {
                 false => 0.0,
             });
         }
-        if rate > 0.0 {
-            let p = &mut self.particles;
-            let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
-            f.par_iter_mut().enumerate().for_each(|(i, f)| {
-                if b[i] == FREE {
-                    *f -= m[i] * rate * v[i];
-                }
-            });
-        }
-        if !self.bodies.is_empty() {
-            let p = &self.particles;
-            // Per fixed chunk, each rigid particle's force added to its body's sum, the
-            // chunks then added in order: the bits of `chunked_sum` over one-body terms
-            // (the skipped terms are +0, which leaves a sum unchanged).
-            let partial: Vec<BodySums> = p
-                .force
-                .par_chunks(CHUNK)
-                .zip(p.body.par_chunks(CHUNK))
-                .map(|(f, b)| {
-                    let mut acc = BodySums::default();
-                    for (f, &k) in f.iter().zip(b) {
-                        if k != FREE {
-                            acc.0[k as usize] += *f;
-                        }
+        // One pass per fixed chunk: the pair forces copied out of the accumulator, the
+        // global drag added to the free particles', and each rigid particle's force
+        // added to its body's sum; the chunks' sums are then added in order (the bits of
+        // `chunked_sum` over one-body terms: the skipped terms are +0, which leaves a sum
+        // unchanged).
+        let with_bodies = !self.bodies.is_empty();
+        let p = &mut self.particles;
+        let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
+        let partial: Vec<BodySums> = f
+            .par_chunks_mut(CHUNK)
+            .zip(self.force_accumulator.par_chunks(CHUNK))
+            .enumerate()
+            .map(|(c, (fc, ac))| {
+                let lo = c * CHUNK;
+                let mut acc = BodySums::default();
+                for (k, (f, a)) in fc.iter_mut().zip(ac).enumerate() {
+                    let i = lo + k;
+                    *f = a.xyz();
+                    match b[i] {
+                        FREE if rate > 0.0 => *f -= m[i] * rate * v[i],
+                        FREE => {}
+                        body if with_bodies => acc.0[body as usize] += *f,
+                        _ => {}
                     }
-                    acc
-                })
-                .collect();
+                }
+                acc
+            })
+            .collect();
+        if with_bodies {
             let sums = partial.into_iter().fold(BodySums::default(), |a, b| a + b);
             for (k, b) in self.bodies.iter_mut().enumerate() {
                 b.force = sums.0[k];
@@ -351,6 +363,7 @@ impl Simulation {
         let t0 = Instant::now();
         let dt = self.settings.dt;
         let half = 0.5 * dt;
+        self.refresh_kick(half);
         let area = self.domain.area_xz();
         // 1. Rigid bodies: first half of their velocity update, and their displacement.
         let mut body_v = [DVec3::ZERO; MAX_BODIES];
@@ -377,7 +390,8 @@ impl Simulation {
         let (step2, since2) = {
             let p = &mut self.particles;
             let built = &self.neighbours.built_positions;
-            let (x, v, f, m, body) = (&mut p.position, &mut p.velocity, &p.force, &p.mass, &p.body);
+            let kick = &self.kick;
+            let (x, v, f, body) = (&mut p.position, &mut p.velocity, &p.force, &p.body);
             x.par_chunks_mut(CHUNK)
                 .zip(v.par_chunks_mut(CHUNK))
                 .enumerate()
@@ -389,7 +403,7 @@ impl Simulation {
                         let i = lo + k;
                         let b = body[i];
                         let dx = if b == FREE {
-                            let vi = vc[k] + f[i] * (half / m[i]);
+                            let vi = vc[k] + f[i] * kick[i];
                             vc[k] = vi;
                             vi * dt
                         } else {
@@ -442,16 +456,18 @@ impl Simulation {
             body_v[k] = b.velocity;
             self.body_force_sum[k] += b.force;
         }
+        self.refresh_kick(half);
         {
+            let kick = &self.kick;
             let p = &mut self.particles;
-            let (v, f, m, body) = (&mut p.velocity, &p.force, &p.mass, &p.body);
+            let (v, f, body) = (&mut p.velocity, &p.force, &p.body);
             v.par_chunks_mut(CHUNK).enumerate().for_each(|(c, vc)| {
                 let lo = c * CHUNK;
                 for (k, vk) in vc.iter_mut().enumerate() {
                     let i = lo + k;
                     let b = body[i];
                     if b == FREE {
-                        *vk += f[i] * (half / m[i]);
+                        *vk += f[i] * kick[i];
                     } else {
                         *vk = body_v[b as usize];
                     }
@@ -466,6 +482,16 @@ impl Simulation {
         self.time += dt;
         self.timers.integration += t1.elapsed();
         Ok(())
+    }
+
+    /// Makes `kick` hold (dt/2)/m_i for `half` = dt/2 and the current particle order.
+    fn refresh_kick(&mut self, half: f64) {
+        if self.kick_half.to_bits() != half.to_bits() || self.kick.len() != self.particles.len() {
+            self.kick.clear();
+            self.kick
+                .extend(self.particles.mass.iter().map(|&m| half / m));
+            self.kick_half = half;
+        }
     }
 
     /// Runs `n` steps, stopping at the first blow-up.
