@@ -116,9 +116,13 @@ impl<T: Real> PairTable<T> {
         let n = particles.len();
         let len = list.list.len();
         // Every element is overwritten below: resizing in place writes only a grown
-        // tail, and the amortised growth spares a reallocation at every build whose list
-        // is a little longer than the last.
+        // tail. A growing list gets 1/8 of headroom, which spares a reallocation at every
+        // build whose list is a little longer than the last, without the doubling of
+        // amortised growth.
         for c in self.columns_mut() {
+            if len > c.capacity() {
+                c.reserve_exact(len + len / 8 - c.len());
+            }
             c.resize(len, T::ZERO);
         }
         // Blocks of whole rows, each filled by one task.
