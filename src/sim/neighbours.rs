@@ -289,19 +289,38 @@ impl NeighbourList {
                             } else {
                                 continue;
                             };
-                            for &(ny_, ky) in &ax[1][..an[1]] {
-                                for &(nz_, kz) in &ax[2][..an[2]] {
+                            // The axis whose neighbouring cells are adjacent in
+                            // index runs innermost (z, or y on a one-cell z axis), so
+                            // that runs of adjacent cells with the same image merge
+                            // into one range (the same candidates, fewer scans).
+                            let (outer, inner) = if nz == 1 { (2, 1) } else { (1, 2) };
+                            for &(no, ko) in &ax[outer][..an[outer]] {
+                                for &(ni, ki) in &ax[inner][..an[inner]] {
+                                    let (ny_, ky, nz_, kz) = match outer {
+                                        1 => (no, ko, ni, ki),
+                                        _ => (ni, ki, no, ko),
+                                    };
                                     let c = grid.index([nx, ny_, nz_]);
                                     let (s, e) =
                                         (grid.start[c] as usize, grid.start[c + 1] as usize);
                                     let code = (9 * (kx + 1) + 3 * (ky + 1) + (kz + 1)) as u32;
-                                    if s < e {
-                                        stencil.push(StencilCell {
+                                    if s == e {
+                                        continue;
+                                    }
+                                    match stencil.last_mut() {
+                                        Some(last)
+                                            if last.end == s
+                                                && last.code == code
+                                                && last.all == all =>
+                                        {
+                                            last.end = e
+                                        }
+                                        _ => stencil.push(StencilCell {
                                             start: s,
                                             end: e,
                                             all,
                                             code,
-                                        });
+                                        }),
                                     }
                                 }
                             }
@@ -391,10 +410,15 @@ mod tests {
     /// listed pair is owned by a slab that is its own or the one to the left.
     #[test]
     fn finds_every_pair_within_reach_once() {
-        for (lengths, periodic) in [
-            (DVec3::new(0.2, 0.3, 0.03), [true, false, true]),
-            (DVec3::new(0.05, 0.06, 0.04), [true, true, true]),
-            (DVec3::new(0.2, 0.2, 0.2), [false, false, false]),
+        let reach = 0.003;
+        let w = 0.012 + reach;
+        // Cells of the smallest width, and (last case) cells so wide that the periodic z
+        // axis has one cell while every pair still has a single image within reach.
+        for (lengths, periodic, width) in [
+            (DVec3::new(0.2, 0.3, 0.03), [true, false, true], w),
+            (DVec3::new(0.05, 0.06, 0.04), [true, true, true], w),
+            (DVec3::new(0.2, 0.2, 0.2), [false, false, false], w),
+            (DVec3::new(0.2, 0.3, 0.04), [true, false, true], 0.03),
         ] {
             let mut p = Particles::default();
             let domain = Domain::new(lengths, periodic);
@@ -404,9 +428,9 @@ mod tests {
                 let x = DVec3::new(rnd() * lengths.x, rnd() * lengths.y, rnd() * lengths.z);
                 p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
             }
-            let reach = 0.003;
             let mut nl = NeighbourList::default();
-            let order = nl.sort_order(&p.position, &domain, 0.012 + reach);
+            let order = nl.sort_order(&p.position, &domain, width);
+            assert!(width < 0.03 || nl.grid.dims[2] == 1);
             p.permute(&order);
             nl.build(&p, &domain, reach);
             let mut listed = std::collections::BTreeSet::new();
