@@ -8,6 +8,10 @@ use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary, Summar
 use anyhow::{bail, Context};
 use std::collections::HashMap;
 
+/// One frame's profiles read back from `profiles.csv`, per bin: the sum of the
+/// particles' x-velocities [√(E/ρ)], their count, and the `density` column as written.
+type StepProfiles = (Vec<f64>, Vec<u32>, Vec<f64>);
+
 /// Reads a CSV file into its header and rows.
 pub(super) fn read_csv(path: &std::path::Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
     let text =
@@ -107,7 +111,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
             .with_context(|| format!("not a number: `{s}`"))
     };
     // Profiles per step.
-    let mut per_step: HashMap<u64, (Vec<f64>, Vec<u32>, Vec<f64>)> = HashMap::new();
+    let mut per_step: HashMap<u64, StepProfiles> = HashMap::new();
     for row in &profiles {
         let step: u64 = row[p_step].parse()?;
         let bin: usize = row[p_bin].parse()?;

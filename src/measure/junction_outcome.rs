@@ -208,7 +208,7 @@ pub fn bracket(results: &[(f64, JunctionOutcome)]) -> DStarBracket {
         .iter()
         .filter(|r| r.1 == JunctionOutcome::PlasticFlow && upper.is_none_or(|u| r.0 < u))
         .map(|r| r.0)
-        .last();
+        .next_back();
     let monotonic = match upper {
         Some(u) => sorted
             .iter()

@@ -275,7 +275,7 @@ pub fn generate_packing(
         let pressure = -mean_stress;
         let target = if stage == 'A' { p_jam } else { 0.0 };
         let ke = sim.kinetic_energy();
-        if sim.step % 500 == 0 {
+        if sim.step.is_multiple_of(500) {
             progress(PackingProgress {
                 steps: sim.step,
                 stage,
