@@ -22,6 +22,7 @@ mod run;
 mod run_metadata;
 mod run_tables;
 pub mod schedule;
+mod session_driver;
 mod sweep;
 mod tradeoff;
 mod tradeoff_plot;
