@@ -15,6 +15,7 @@ mod precision;
 mod reduce;
 mod simulation;
 mod snapshot;
+mod step;
 
 pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};

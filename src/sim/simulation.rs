@@ -1,11 +1,10 @@
 //! The simulation: state + neighbour list + pair law + rigid bodies, advanced by velocity
-//! Verlet (SPEC §3).
+//! Verlet (SPEC §3; the step itself is in `step.rs`).
 
-use super::forces::compute_forces;
 use super::pair_block::Quad;
 use super::{
-    chunked_sum, BlowUp, BodyKind, Domain, EnergyLedger, NeighbourList, PairTable, Particles,
-    Precision, RigidBody, CHUNK, FREE,
+    chunked_sum, Domain, EnergyLedger, NeighbourList, PairTable, Particles, Precision, RigidBody,
+    FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -68,13 +67,13 @@ pub struct Simulation {
     pub pair_table_mixed: PairTable<f32>,
     /// The force kernel's padded accumulator, one quad per particle (kept between steps
     /// so that no step allocates).
-    force_accumulator: Vec<Quad>,
+    pub(super) force_accumulator: Vec<Quad>,
     /// Each particle's half-step velocity change per unit force, (dt/2)/m_i
     /// [√(E/ρ)/(E·L²)], for the `kick_half` = dt/2 it was computed with; recomputed after
     /// every list rebuild (which may reorder the particles).
-    kick: Vec<f64>,
+    pub(super) kick: Vec<f64>,
     /// The dt/2 of `kick` [L/√(E/ρ)] (NaN: not computed yet).
-    kick_half: f64,
+    pub(super) kick_half: f64,
     /// Numerical settings.
     pub settings: SimulationSettings,
     /// Steps done.
@@ -287,221 +286,6 @@ impl Simulation {
         self.timers.pair_table += t0.elapsed();
     }
 
-    /// Evaluates pair forces and the bodies' total forces at the current state.
-    pub fn evaluate_forces(&mut self) {
-        let t0 = Instant::now();
-        let (p, acc, nl, df, domain) = (
-            &self.particles,
-            &mut self.force_accumulator,
-            &self.neighbours,
-            self.law.fracture_distance,
-            &self.domain,
-        );
-        let ledger = self.energy.is_some();
-        let (double, mixed) = (&self.pair_table, &self.pair_table_mixed);
-        let mut dissipation = match (self.settings.precision, ledger) {
-            (Precision::Double, false) => {
-                compute_forces::<_, false>(p, acc, nl, double, df, domain)
-            }
-            (Precision::Double, true) => compute_forces::<_, true>(p, acc, nl, double, df, domain),
-            (Precision::Mixed, false) => compute_forces::<_, false>(p, acc, nl, mixed, df, domain),
-            (Precision::Mixed, true) => compute_forces::<_, true>(p, acc, nl, mixed, df, domain),
-        };
-        let rate = self.settings.global_damping;
-        if rate > 0.0 && ledger {
-            let p = &self.particles;
-            dissipation += chunked_sum(0..p.len(), 0.0, |i| match p.body[i] == FREE {
-                true => p.mass[i] * rate * p.velocity[i].length_squared(),
-                false => 0.0,
-            });
-        }
-        // One pass per fixed chunk: the pair forces copied out of the accumulator, the
-        // global drag added to the free particles', and each rigid particle's force
-        // added to its body's sum; the chunks' sums are then added in order (the bits of
-        // `chunked_sum` over one-body terms: the skipped terms are +0, which leaves a sum
-        // unchanged).
-        let with_bodies = !self.bodies.is_empty();
-        let p = &mut self.particles;
-        let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
-        let partial: Vec<BodySums> = f
-            .par_chunks_mut(CHUNK)
-            .zip(self.force_accumulator.par_chunks(CHUNK))
-            .enumerate()
-            .map(|(c, (fc, ac))| {
-                let lo = c * CHUNK;
-                let mut acc = BodySums::default();
-                for (k, (f, a)) in fc.iter_mut().zip(ac).enumerate() {
-                    let i = lo + k;
-                    *f = a.xyz();
-                    match b[i] {
-                        FREE if rate > 0.0 => *f -= m[i] * rate * v[i],
-                        FREE => {}
-                        body if with_bodies => acc.0[body as usize] += *f,
-                        _ => {}
-                    }
-                }
-                acc
-            })
-            .collect();
-        if with_bodies {
-            let sums = partial.into_iter().fold(BodySums::default(), |a, b| a + b);
-            for (k, b) in self.bodies.iter_mut().enumerate() {
-                b.force = sums.0[k];
-            }
-        }
-        if self.energy.is_some() {
-            let drive = self.drive_power();
-            if let Some(l) = self.energy.as_mut() {
-                l.record_evaluation(drive, dissipation);
-            }
-        }
-        self.timers.forces += t0.elapsed();
-    }
-
-    /// Advances one velocity-Verlet step.
-    pub fn step(&mut self) -> Result<(), BlowUp> {
-        let t0 = Instant::now();
-        let dt = self.settings.dt;
-        let half = 0.5 * dt;
-        self.refresh_kick(half);
-        let area = self.domain.area_xz();
-        // 1. Rigid bodies: first half of their velocity update, and their displacement.
-        let mut body_v = [DVec3::ZERO; MAX_BODIES];
-        let mut body_dx = [DVec3::ZERO; MAX_BODIES];
-        for (k, b) in self.bodies.iter_mut().enumerate() {
-            match b.kind {
-                BodyKind::Fixed => b.velocity = DVec3::ZERO,
-                BodyKind::Driven {
-                    velocity_x,
-                    pressure,
-                } => {
-                    b.velocity.x = velocity_x;
-                    b.velocity.z = 0.0;
-                    b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
-                }
-            }
-            body_v[k] = b.velocity;
-            body_dx[k] = b.velocity * dt;
-            b.displacement += body_dx[k];
-        }
-        // 2. Half kick and drift of the free particles, rigid motion of the others;
-        //    largest step and largest displacement since the list was built
-        //    (NaN-propagating maxima, exact in any order).
-        let (step2, since2) = {
-            let p = &mut self.particles;
-            let built = &self.neighbours.built_positions;
-            let kick = &self.kick;
-            let (x, v, f, body) = (&mut p.position, &mut p.velocity, &p.force, &p.body);
-            x.par_chunks_mut(CHUNK)
-                .zip(v.par_chunks_mut(CHUNK))
-                .enumerate()
-                .map(|(c, (xc, vc))| {
-                    let lo = c * CHUNK;
-                    let mut step2: f64 = 0.0;
-                    let mut since2: f64 = 0.0;
-                    for k in 0..xc.len() {
-                        let i = lo + k;
-                        let b = body[i];
-                        let dx = if b == FREE {
-                            let vi = vc[k] + f[i] * kick[i];
-                            vc[k] = vi;
-                            vi * dt
-                        } else {
-                            vc[k] = body_v[b as usize];
-                            body_dx[b as usize]
-                        };
-                        xc[k] += dx;
-                        step2 = nan_max(step2, dx.length_squared());
-                        since2 = nan_max(since2, (xc[k] - built[i]).length_squared());
-                    }
-                    (step2, since2)
-                })
-                .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
-        };
-        // 3. Blow-up checks.
-        let d0 = self.settings.reference_diameter;
-        if !step2.is_finite()
-            || !since2.is_finite()
-            || self.bodies.iter().any(|b| !b.velocity.is_finite())
-        {
-            return Err(BlowUp::NonFinite {
-                step: self.step,
-                time: self.time,
-                dt,
-            });
-        }
-        let moved = step2.sqrt() / d0;
-        if moved > self.settings.max_step_displacement {
-            return Err(BlowUp::TooFast {
-                step: self.step,
-                time: self.time,
-                dt,
-                moved,
-                limit: self.settings.max_step_displacement,
-            });
-        }
-        self.timers.integration += t0.elapsed();
-        // 4. Neighbour list when anything moved more than half the skin.
-        if since2.sqrt() > 0.5 * self.effective_skin {
-            self.rebuild();
-        }
-        // 5. Forces at the new positions (damping with the half-step velocities).
-        self.evaluate_forces();
-        // 6. Second half kick.
-        let t1 = Instant::now();
-        for (k, b) in self.bodies.iter_mut().enumerate() {
-            if let BodyKind::Driven { pressure, .. } = b.kind {
-                b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
-            }
-            body_v[k] = b.velocity;
-            self.body_force_sum[k] += b.force;
-        }
-        self.refresh_kick(half);
-        {
-            let kick = &self.kick;
-            let p = &mut self.particles;
-            let (v, f, body) = (&mut p.velocity, &p.force, &p.body);
-            v.par_chunks_mut(CHUNK).enumerate().for_each(|(c, vc)| {
-                let lo = c * CHUNK;
-                for (k, vk) in vc.iter_mut().enumerate() {
-                    let i = lo + k;
-                    let b = body[i];
-                    if b == FREE {
-                        *vk += f[i] * kick[i];
-                    } else {
-                        *vk = body_v[b as usize];
-                    }
-                }
-            });
-        }
-        if let Some(l) = self.energy.as_mut() {
-            l.close_step(dt);
-        }
-        self.body_force_samples += 1;
-        self.step += 1;
-        self.time += dt;
-        self.timers.integration += t1.elapsed();
-        Ok(())
-    }
-
-    /// Makes `kick` hold (dt/2)/m_i for `half` = dt/2 and the current particle order.
-    fn refresh_kick(&mut self, half: f64) {
-        if self.kick_half.to_bits() != half.to_bits() || self.kick.len() != self.particles.len() {
-            self.kick.clear();
-            self.kick
-                .extend(self.particles.mass.iter().map(|&m| half / m));
-            self.kick_half = half;
-        }
-    }
-
-    /// Runs `n` steps, stopping at the first blow-up.
-    pub fn run(&mut self, n: u64) -> Result<(), BlowUp> {
-        for _ in 0..n {
-            self.step()?;
-        }
-        Ok(())
-    }
-
     /// Mean force on each body over the steps since the last call (or since the start),
     /// and the number of steps averaged; resets the accumulators. With no step done yet,
     /// the current forces.
@@ -572,32 +356,9 @@ impl Simulation {
     }
 }
 
-#[inline(always)]
-fn nan_max(a: f64, b: f64) -> f64 {
-    if a.is_nan() || b.is_nan() {
-        f64::NAN
-    } else {
-        a.max(b)
-    }
-}
-
 /// Box length change since the last list build, as a fraction of the skin, that makes
 /// [`Simulation::scale_box`] rebuild the list.
 const BOX_CHANGE_PER_SKIN: f64 = 0.02;
 
 /// Largest number of rigid bodies.
 pub const MAX_BODIES: usize = 4;
-
-/// Per-body force sums of one chunk.
-#[derive(Debug, Clone, Copy, Default)]
-struct BodySums([DVec3; MAX_BODIES]);
-
-impl std::ops::Add for BodySums {
-    type Output = BodySums;
-    fn add(mut self, o: BodySums) -> BodySums {
-        for k in 0..MAX_BODIES {
-            self.0[k] += o.0[k];
-        }
-        self
-    }
-}
