@@ -1,8 +1,10 @@
 //! Pair forces over the neighbour list, and the quantities derived from the same sums
 //! (pair potential energy, virial stress).
 
-use super::pair_block::{gather, has_avx512, scatter, BlockRows, Quad, SharedQuads};
-use super::{chunked_sum, Domain, NeighbourList, PairEntry, PairTable, Particles, Real};
+use super::pair_block::{gather, scatter, BlockRows, Quad, SharedQuads};
+use super::{
+    chunked_sum, has_avx512, Domain, NeighbourList, PairEntry, PairTable, Particles, Real,
+};
 use crate::model::{PairConstants, PairLaw};
 use glam::DMat3;
 use rayon::prelude::*;

@@ -29,3 +29,17 @@ pub use precision::{Precision, Real};
 pub use reduce::{chunked_sum, CHUNK};
 pub use simulation::{Simulation, SimulationSettings, StepTimers, MAX_BODIES};
 pub use snapshot::{state_fingerprint, RestoreError};
+
+/// Whether this machine has AVX-512 F and VL, which the vector variants of the list
+/// build and the force kernel use (each also has a scalar variant with the same bits).
+pub(crate) fn has_avx512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}

@@ -59,19 +59,6 @@ impl BlockRows<'_> {
     }
 }
 
-/// Whether this machine runs the AVX-512 variants.
-pub fn has_avx512() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("avx512vl")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 /// Writes, for the block's k-th entry (partner j of row i, image code c),
 /// `d[k] = (x_j − x_i) + shift_c` [L] and `v[k] = v_j − v_i` [√(E/ρ)]; `pos`, `vel` are
 /// the particles' positions and velocities, `shifts` the 27 image shifts. `d` and `v`
@@ -231,7 +218,7 @@ mod tests {
     /// machine has AVX-512).
     #[test]
     fn vector_and_scalar_blocks_agree() {
-        if !has_avx512() {
+        if !crate::sim::has_avx512() {
             return;
         }
         let mut rng = TestRng(7);
