@@ -57,6 +57,20 @@ impl BlockRows<'_> {
     fn rows(&self) -> Range<usize> {
         self.start..self.end
     }
+
+    /// Number of entries in the block.
+    #[inline(always)]
+    fn len(&self) -> usize {
+        (self.offsets[self.end] - self.offsets[self.start]) as usize
+    }
+
+    /// Row i's entries, each with its index k within the block.
+    #[inline(always)]
+    fn row(&self, i: usize) -> impl Iterator<Item = (usize, u32)> + '_ {
+        let first = self.offsets[self.start] as usize;
+        let (lo, hi) = (self.offsets[i] as usize, self.offsets[i + 1] as usize);
+        (lo - first..).zip(self.list[lo..hi].iter().copied())
+    }
 }
 
 /// Writes, for the block's k-th entry (partner j of row i, image code c),
@@ -76,9 +90,7 @@ pub unsafe fn gather(
     v: &mut [Quad],
     avx512: bool,
 ) {
-    let e0 = block.offsets[block.start] as usize;
-    let e1 = block.offsets[block.end] as usize;
-    assert!(d.len() >= e1 - e0 && v.len() >= e1 - e0);
+    assert!(d.len() >= block.len() && v.len() >= block.len());
     assert!(pos.len() == vel.len());
     #[cfg(target_arch = "x86_64")]
     if avx512 {
@@ -87,8 +99,7 @@ pub unsafe fn gather(
     let _ = avx512;
     for i in block.rows() {
         let (xi, vi) = (pos[i], vel[i]);
-        let (lo, hi) = (block.offsets[i] as usize, block.offsets[i + 1] as usize);
-        for (k, &e) in (lo - e0..).zip(&block.list[lo..hi]) {
+        for (k, e) in block.row(i) {
             let (j, code) = (partner(e), image(e));
             let (xj, vj, s) = (
                 *pos.get_unchecked(j),
@@ -114,9 +125,7 @@ pub unsafe fn gather(
 /// As [`gather`], with `out` of `pos.len()` quads, and no other thread touching the rows
 /// or partners of the block meanwhile.
 pub unsafe fn scatter(block: BlockRows, f: &[Quad], out: SharedQuads, avx512: bool) {
-    let e0 = block.offsets[block.start] as usize;
-    let e1 = block.offsets[block.end] as usize;
-    assert!(f.len() >= e1 - e0);
+    assert!(f.len() >= block.len());
     #[cfg(target_arch = "x86_64")]
     if avx512 {
         return scatter_avx512(block, f, out);
@@ -125,8 +134,7 @@ pub unsafe fn scatter(block: BlockRows, f: &[Quad], out: SharedQuads, avx512: bo
     let out = out.0;
     for i in block.rows() {
         let mut fi = [0.0f64; 4];
-        let (lo, hi) = (block.offsets[i] as usize, block.offsets[i + 1] as usize);
-        for (k, &e) in (lo - e0..).zip(&block.list[lo..hi]) {
+        for (k, e) in block.row(i) {
             let fk = f.get_unchecked(k).0;
             let oj = &mut (*out.add(partner(e))).0;
             for c in 0..4 {
@@ -155,15 +163,13 @@ unsafe fn gather_avx512(
     // Three lanes of a DVec3; the masked-off fourth is neither read (so the last
     // particle's load stays inside the array) nor faulted on, and comes back +0.
     const XYZ: __mmask8 = 0b0111;
-    let e0 = block.offsets[block.start] as usize;
     let (p, w) = (pos.as_ptr() as *const f64, vel.as_ptr() as *const f64);
     let (dp, vp) = (d.as_mut_ptr() as *mut f64, v.as_mut_ptr() as *mut f64);
     let sp = shifts.as_ptr() as *const f64;
     for i in block.rows() {
         let xi = _mm256_maskz_loadu_pd(XYZ, p.add(3 * i));
         let vi = _mm256_maskz_loadu_pd(XYZ, w.add(3 * i));
-        let (lo, hi) = (block.offsets[i] as usize, block.offsets[i + 1] as usize);
-        for (k, &e) in (lo - e0..).zip(block.list.get_unchecked(lo..hi)) {
+        for (k, e) in block.row(i) {
             let (j, code) = (partner(e), image(e));
             let xj = _mm256_maskz_loadu_pd(XYZ, p.add(3 * j));
             let vj = _mm256_maskz_loadu_pd(XYZ, w.add(3 * j));
@@ -178,12 +184,10 @@ unsafe fn gather_avx512(
 #[target_feature(enable = "avx512f,avx512vl")]
 unsafe fn scatter_avx512(block: BlockRows, f: &[Quad], out: SharedQuads) {
     use std::arch::x86_64::*;
-    let e0 = block.offsets[block.start] as usize;
     let (fp, op) = (f.as_ptr() as *const f64, out.0 as *mut f64);
     for i in block.rows() {
         let mut fi = _mm256_setzero_pd();
-        let (lo, hi) = (block.offsets[i] as usize, block.offsets[i + 1] as usize);
-        for (k, &e) in (lo - e0..).zip(block.list.get_unchecked(lo..hi)) {
+        for (k, e) in block.row(i) {
             let fk = _mm256_load_pd(fp.add(4 * k));
             fi = _mm256_add_pd(fi, fk);
             let oj = op.add(4 * partner(e));
