@@ -91,7 +91,7 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                         avx512,
                     )
                 };
-                force_scales(scratch, table, e0..e1, T::from_f64(fracture_distance));
+                block_forces(scratch, table, e0..e1, T::from_f64(fracture_distance));
                 if POWER {
                     power += damping_power(scratch, table, e0..e1);
                 }
@@ -166,7 +166,7 @@ impl Scratch {
 /// Fills `scratch.f`, the force on i of each of the block's pairs (table entries
 /// `entries`, in order), with the widest vector instructions the machine has. Every variant performs the same
 /// IEEE operations, so the results are identical.
-fn force_scales<T: Real>(
+fn block_forces<T: Real>(
     scratch: &mut Scratch,
     table: &PairTable<T>,
     entries: std::ops::Range<usize>,
@@ -176,40 +176,40 @@ fn force_scales<T: Real>(
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the feature was just detected.
-            return unsafe { force_scales_avx512(scratch, table, entries, df) };
+            return unsafe { block_forces_avx512(scratch, table, entries, df) };
         }
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the feature was just detected.
-            return unsafe { force_scales_avx2(scratch, table, entries, df) };
+            return unsafe { block_forces_avx2(scratch, table, entries, df) };
         }
     }
-    force_scales_portable(scratch, table, entries, df)
+    block_forces_portable(scratch, table, entries, df)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn force_scales_avx512<T: Real>(
+unsafe fn block_forces_avx512<T: Real>(
     s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
     df: T,
 ) {
-    force_scales_portable(s, t, e, df)
+    block_forces_portable(s, t, e, df)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn force_scales_avx2<T: Real>(
+unsafe fn block_forces_avx2<T: Real>(
     s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
     df: T,
 ) {
-    force_scales_portable(s, t, e, df)
+    block_forces_portable(s, t, e, df)
 }
 
 #[inline(always)]
-fn force_scales_portable<T: Real>(
+fn block_forces_portable<T: Real>(
     s: &mut Scratch,
     t: &PairTable<T>,
     e: std::ops::Range<usize>,
