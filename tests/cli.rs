@@ -128,3 +128,37 @@ fn bench_ends_with_the_throughput_line() {
         .unwrap();
     assert!(value > 0.0);
 }
+
+#[test]
+fn bench_times_a_runs_checkpoint() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let status = thirdbody()
+        .args(["run", "--steps", "100", "-q", "--headless", "--out"])
+        .arg(&out)
+        .args(TINY)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let bench = thirdbody()
+        .args(["bench", "--steps", "20", "--threads", "1", "--from"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_success(&bench);
+    let text = String::from_utf8_lossy(&bench.stdout);
+    assert!(text.contains("at step 100"), "{text}");
+    assert!(text
+        .lines()
+        .last()
+        .unwrap()
+        .starts_with("particle-steps/s: "));
+    // The checkpoint is timed as it was configured.
+    let refused = thirdbody()
+        .args(["bench", "--set", "material.strength=0.2", "--from"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--from"));
+}

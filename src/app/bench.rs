@@ -1,24 +1,41 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::cli::BenchArgs;
+use super::resume::restore_checkpoint;
 use super::{load_scene, set_threads, PackingCache};
 use crate::output::process_cpu_seconds;
 use crate::scene::build_scene;
 use crate::sim::StepTimers;
+use anyhow::bail;
 use std::time::Instant;
 
-/// Builds the scene (packings from the cache), warms up, times `--steps` steps, prints
-/// the stage times, the memory per particle and, last, `particle-steps/s: <number>`.
+/// Builds the scene (packings from the cache), or restores a run's checkpoint with
+/// `--from`, warms up, times `--steps` steps, prints the stage times, the memory per
+/// particle and, last, `particle-steps/s: <number>`.
 pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let threads = set_threads(args.scene.threads)?;
-    let (config, name) = load_scene(
-        args.scene.scene.as_deref(),
-        &args.scene.set,
-        args.scene.seed,
-    )?;
-    let mut cache = PackingCache::default_location();
-    let mut scene = build_scene(&config, &mut cache, &mut |_| {})?;
-    let sim = &mut scene.sim;
+    let (config, name, mut sim) = match &args.from {
+        Some(dir) => {
+            if args.scene.scene.is_some() || !args.scene.set.is_empty() || args.scene.seed.is_some()
+            {
+                bail!("--from times a run's checkpoint as it was configured: a scene file, --set and --seed are not accepted");
+            }
+            let (config, sim) = restore_checkpoint(dir)?;
+            let name = format!("{} at step {}", dir.display(), sim.step);
+            (config, name, sim)
+        }
+        None => {
+            let (config, name) = load_scene(
+                args.scene.scene.as_deref(),
+                &args.scene.set,
+                args.scene.seed,
+            )?;
+            let mut cache = PackingCache::default_location();
+            let scene = build_scene(&config, &mut cache, &mut |_| {})?;
+            (config, name, scene.sim)
+        }
+    };
+    let sim = &mut sim;
     if args.energy_balance {
         sim.open_energy_ledger();
     }

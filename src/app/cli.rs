@@ -369,4 +369,9 @@ pub struct BenchArgs {
     /// Keep the energy ledger open (as `tradeoff` does), to measure what it costs.
     #[arg(long)]
     pub energy_balance: bool,
+    /// Time the state of a run's last checkpoint (`RUN_DIR/checkpoint.bin`, e.g. steady
+    /// sliding) instead of the scene's start (the start-up transient). No SCENE, --set or
+    /// --seed then.
+    #[arg(long, value_name = "RUN_DIR")]
+    pub from: Option<std::path::PathBuf>,
 }

@@ -34,6 +34,7 @@ mod video;
 pub mod viewer;
 
 pub use packing_cache::PackingCache;
+#[cfg(feature = "gui")]
 pub(crate) use run::interrupt_flag;
 pub use run::{run, RunOutcome};
 

@@ -4,7 +4,7 @@
 use super::checkpoint_file::read_checkpoint;
 use super::cli::RunArgs;
 use super::run::Prepared;
-use crate::checkpoint::Reader;
+use crate::checkpoint::{Checkpoint, Reader};
 use crate::config::{RunConfig, SceneConfig};
 use crate::model::PairLaw;
 use crate::output::{timestamp, RunDir};
@@ -19,6 +19,39 @@ fn without_run(c: &SceneConfig) -> SceneConfig {
         run: RunConfig::default(),
         ..c.clone()
     }
+}
+
+/// The simulation state of a checkpoint of a run configured by `config`, refused when
+/// its time step is not the one this program derives from the configuration.
+fn decode_simulation(
+    checkpoint: &Checkpoint,
+    config: &SceneConfig,
+    ck_name: &str,
+) -> anyhow::Result<Simulation> {
+    let law = PairLaw::new(&config.material()?);
+    let mut r = Reader::new(&checkpoint.simulation);
+    let sim =
+        Simulation::decode_state(&mut r, law).with_context(|| format!("{ck_name}: refused"))?;
+    r.finish("simulation state")?;
+    let dt = scene_time_step(config)?;
+    if dt.to_bits() != sim.settings.dt.to_bits() {
+        bail!(
+            "{ck_name}: refused: its time step {:e} differs from the {:e} this program derives from the configuration",
+            sim.settings.dt,
+            dt
+        );
+    }
+    Ok(sim)
+}
+
+/// The configuration and the simulation state of the checkpoint in run folder `dir`
+/// (for `bench --from`): the state exactly as the run would continue from it.
+pub(super) fn restore_checkpoint(dir: &Path) -> anyhow::Result<(SceneConfig, Simulation)> {
+    let checkpoint = read_checkpoint(dir)?;
+    let ck_name = format!("{} (checkpoint)", dir.display());
+    let config = SceneConfig::parse(&checkpoint.config_toml, &ck_name, &[])?;
+    let sim = decode_simulation(&checkpoint, &config, &ck_name)?;
+    Ok((config, sim))
 }
 
 /// Restores the run in `dir`. None when it is already at its end (nothing to do).
@@ -36,6 +69,7 @@ pub(super) fn prepare_resume(
     let checkpoint = read_checkpoint(dir)?;
     let ck_name = format!("{} (checkpoint)", dir.display());
     let mut config = SceneConfig::parse(&checkpoint.config_toml, &ck_name, &[])?;
+    let sim = decode_simulation(&checkpoint, &config, &ck_name)?;
     let config_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&config_path)
         .with_context(|| format!("cannot read {}", config_path.display()))?;
@@ -54,19 +88,7 @@ pub(super) fn prepare_resume(
             env!("CARGO_PKG_VERSION")
         );
     }
-    let law = PairLaw::new(&config.material()?);
-    let mut r = Reader::new(&checkpoint.simulation);
-    let sim =
-        Simulation::decode_state(&mut r, law).with_context(|| format!("{}: refused", ck_name))?;
-    r.finish("simulation state")?;
-    let dt = scene_time_step(&config)?;
-    if dt.to_bits() != sim.settings.dt.to_bits() {
-        bail!(
-            "{ck_name}: refused: its time step {:e} differs from the {:e} this program derives from the configuration",
-            sim.settings.dt,
-            dt
-        );
-    }
+    let dt = sim.settings.dt;
     // A new total length, if asked (and different).
     let mut run_steps = checkpoint.run_steps;
     let mut changed = false;
