@@ -91,6 +91,11 @@ pub struct Frame {
     pub lengths: DVec3,
     /// Kinetic energy of the free particles [E·L³].
     pub kinetic_energy: f64,
+    /// Particles lost so far (left the system through a rigid layer; see
+    /// [`crate::sim::LostParticle`]).
+    pub lost_particles: usize,
+    /// Those lost since the previous frame.
+    pub newly_lost: Vec<crate::sim::LostParticle>,
     /// Steps the interval averages are taken over.
     pub averaged_steps: u64,
     /// Sliding quantities, for sliding scenes.
@@ -148,6 +153,8 @@ impl Frame {
             law: sim.law,
             lengths,
             kinetic_energy: sim.kinetic_energy(),
+            lost_particles: sim.lost_particles().len(),
+            newly_lost: sim.take_new_lost(),
             averaged_steps,
             sliding,
             particles,

@@ -349,6 +349,26 @@ impl State {
         out.measure_seconds += (t1 - t0).as_secs_f64();
         self.series
             .write(&series_row(frame, observation.as_ref()))?;
+        for l in &frame.newly_lost {
+            let distance = frame.sliding.map_or(0.0, |s| s.distance);
+            if let Some(e) = self.events.as_mut() {
+                e.write(&[
+                    l.step.to_string(),
+                    format!("{:.9e}", l.time),
+                    format!("{distance:.9e}"),
+                    "lost particle".into(),
+                    format!("id {}", l.id),
+                    format!(
+                        "frozen at y = {:.6e} L; v = ({:.3e} {:.3e} {:.3e})",
+                        l.position.y, l.velocity.x, l.velocity.y, l.velocity.z
+                    ),
+                ])?;
+            }
+            bar.println(format!(
+                "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
+                l.id, l.step, l.position.y, l.velocity.y
+            ));
+        }
         if let Some(o) = &observation {
             if let Some(w) = self.wear.as_mut() {
                 let rows: Vec<Vec<String>> = o

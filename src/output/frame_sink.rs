@@ -188,6 +188,8 @@ mod tests {
                 ),
                 lengths: DVec3::ONE,
                 kinetic_energy: 0.0,
+                lost_particles: 0,
+                newly_lost: Vec::new(),
                 averaged_steps: 1,
                 sliding: None,
                 particles: None,

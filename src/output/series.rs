@@ -44,6 +44,9 @@ pub fn series_columns(frame: &Frame, measured: bool) -> Vec<&'static str> {
         ]);
     }
     c.push("kinetic_energy");
+    if frame.sliding.is_some() {
+        c.push("lost_particles");
+    }
     if measured && frame.sliding.is_some() {
         c.extend(MEASUREMENT_COLUMNS);
     }
@@ -76,6 +79,9 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
         }
     }
     r.push(num(frame.kinetic_energy));
+    if frame.sliding.is_some() {
+        r.push(frame.lost_particles.to_string());
+    }
     if let Some(o) = observation {
         r.push(num(o.h_tbl));
         r.push(num(o.tbl.thickness));

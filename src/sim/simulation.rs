@@ -3,8 +3,8 @@
 
 use super::pair_block::Quad;
 use super::{
-    chunked_sum, Domain, EnergyLedger, NeighbourList, PairTable, Particles, Precision, RigidBody,
-    FREE,
+    chunked_sum, Domain, EnergyLedger, LostParticle, NeighbourList, PairTable, Particles,
+    Precision, RigidBody, FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -84,7 +84,7 @@ pub struct Simulation {
     pub(super) body_force_sum: Vec<DVec3>,
     pub(super) body_force_samples: u64,
     max_cutoff: f64,
-    max_radius: f64,
+    pub(super) max_radius: f64,
     /// The skin in use [L]: `settings.skin`, or less when it would exceed a periodic
     /// length (see [`Simulation::list_reach`]).
     effective_skin: f64,
@@ -94,6 +94,10 @@ pub struct Simulation {
     pub timers: StepTimers,
     /// The energy ledger, when opened ([`Simulation::open_energy_ledger`]).
     pub(super) energy: Option<EnergyLedger>,
+    /// Particles that left the system, frozen where found (see `lost.rs`).
+    pub(super) lost: Vec<LostParticle>,
+    /// How many of `lost` frames have reported ([`Simulation::take_new_lost`]).
+    pub(super) lost_reported: usize,
 }
 
 impl Simulation {
@@ -167,6 +171,8 @@ impl Simulation {
             lengths_at_build: domain.lengths,
             timers: StepTimers::default(),
             energy: None,
+            lost: Vec::new(),
+            lost_reported: 0,
         }
     }
 
@@ -221,9 +227,11 @@ impl Simulation {
         }
     }
 
-    /// Wraps positions, sorts the particles by cell and rebuilds the list.
+    /// Freezes the particles that left the system (see `lost.rs`), wraps positions,
+    /// sorts the particles by cell and rebuilds the list.
     pub fn rebuild(&mut self) {
         let t0 = Instant::now();
+        self.freeze_lost_particles();
         let domain = self.domain;
         self.particles
             .position

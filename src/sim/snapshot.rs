@@ -10,7 +10,7 @@
 //! accumulators are stored, not recomputed (a sum in another order would differ in the
 //! last bit). The step has no random numbers, so there is no generator state to keep.
 
-use super::{BodyKind, Domain, Particles, RigidBody, Simulation};
+use super::{BodyKind, Domain, LostParticle, Particles, RigidBody, Simulation};
 use super::{Precision, SimulationSettings, MAX_BODIES};
 use crate::checkpoint::{expect_len, DecodeError, Reader, Writer};
 use crate::model::PairLaw;
@@ -138,6 +138,14 @@ impl Simulation {
         w.f64(self.time);
         w.seq(&self.body_force_sum, |w, v| w.dvec3(*v));
         w.u64(self.body_force_samples);
+        w.seq(&self.lost, |w, l| {
+            w.u32(l.id);
+            w.u64(l.step);
+            w.f64(l.time);
+            w.dvec3(l.position);
+            w.dvec3(l.velocity);
+        });
+        w.usize(self.lost_reported);
     }
 
     /// Rebuilds a simulation from [`Simulation::encode_state`] bytes and its pair law;
@@ -179,12 +187,37 @@ impl Simulation {
         let body_force_sum = r.seq("body force sums", 24, |r| r.dvec3("body force sum"))?;
         expect_len("body force sums", body_force_sum.len(), bodies.len())?;
         let body_force_samples = r.u64("body force samples")?;
+        // Lost particles (absent from checkpoints written before they were recorded).
+        let (lost, lost_reported) = if r.remaining() > 0 {
+            let lost = r.seq("lost particles", 60, |r| {
+                Ok(LostParticle {
+                    id: r.u32("lost particle id")?,
+                    step: r.u64("lost particle step")?,
+                    time: r.f64("lost particle time")?,
+                    position: r.dvec3("lost particle position")?,
+                    velocity: r.dvec3("lost particle velocity")?,
+                })
+            })?;
+            let reported = r.usize("lost particles reported")?;
+            if reported > lost.len() {
+                return Err(DecodeError::Invalid {
+                    what: "lost particles reported",
+                    detail: format!("{reported}, of {} lost", lost.len()),
+                }
+                .into());
+            }
+            (lost, reported)
+        } else {
+            (Vec::new(), 0)
+        };
         let domain = Domain::new(lengths, periodic);
         let mut sim = Simulation::unbuilt(particles, domain, law, bodies, settings);
         sim.step = step;
         sim.time = time;
         sim.body_force_sum = body_force_sum;
         sim.body_force_samples = body_force_samples;
+        sim.lost = lost;
+        sim.lost_reported = lost_reported;
         // Rebuild the list exactly as it was built: from the built positions, which are
         // already in cell order (the sort must be the identity).
         let current = std::mem::replace(&mut sim.particles.position, built);
