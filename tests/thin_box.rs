@@ -61,61 +61,6 @@ fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize) {
 
 #[test]
 fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
-    let run = stirred_thin_box(DVec3::ZERO);
-    assert!(
-        run.builds > 10,
-        "{} builds: the test must cross many builds",
-        run.builds
-    );
-}
-
-/// The same packing drifting as a whole along x at 3× the stirring speed: the list's
-/// rebuild test ignores a common translation (it bounds every pair's change by the
-/// spread of the displacements), so the forces stay exact at every step while the list
-/// is rebuilt about as often as at rest, far less often than the largest displacement
-/// alone (> skin/2) would ask.
-#[test]
-fn a_drifting_packing_keeps_exact_forces_with_few_rebuilds() {
-    let rest = stirred_thin_box(DVec3::ZERO);
-    let drift = DVec3::new(0.6, 0.0, 0.0);
-    let moving = stirred_thin_box(drift);
-    let travel = drift.length() * moving.time;
-    // The classic test rebuilds at least every skin/2 of travel; the drift alone also
-    // triggers the cap on the largest displacement (two skins) every ≥ 1.5 skins.
-    let classic = (travel / (0.5 * moving.skin)).floor() as u64;
-    let capped = (travel / (1.5 * moving.skin)).ceil() as u64;
-    println!(
-        "builds: {} at rest, {} drifting over {:.2} skins (classic test: ≥ {classic})",
-        rest.builds,
-        moving.builds,
-        travel / moving.skin
-    );
-    assert!(
-        moving.builds <= rest.builds + capped + 1,
-        "{} builds drifting, {} at rest",
-        moving.builds,
-        rest.builds
-    );
-    assert!(
-        moving.builds < classic,
-        "{} builds drifting: no fewer than the classic test's {classic}",
-        moving.builds
-    );
-}
-
-/// What a stirred thin-box run reports.
-struct StirredRun {
-    builds: u64,
-    /// Simulated time [L/√(E/ρ)].
-    time: f64,
-    /// Skin [L].
-    skin: f64,
-}
-
-/// 160 particles in a thin periodic box (see the module's doc), stirred every 20 steps
-/// and moving with the common velocity `drift` on top; 400 steps, each compared with the
-/// brute force.
-fn stirred_thin_box(drift: DVec3) -> StirredRun {
     let d0 = 0.01;
     let (r_min, r_max) = (0.5 * d0, 0.55 * d0);
     let material = Material::new(0.1, 3.125e-5, 0.8, LargePairRule::Strength).unwrap();
@@ -156,7 +101,7 @@ fn stirred_thin_box(drift: DVec3) -> StirredRun {
             rng.random::<f64>() - 0.5,
             rng.random::<f64>() - 0.5,
         );
-        particles.push(x, speed * v + drift, r, 1.0);
+        particles.push(x, speed * v, r, 1.0);
     }
     let settings = SimulationSettings {
         dt: time_step(0.2, &law, 1.0, r_min, r_max),
@@ -202,14 +147,14 @@ fn stirred_thin_box(drift: DVec3) -> StirredRun {
                 .count();
         }
     }
+    let builds = sim.neighbours.builds;
+    assert!(
+        builds > 10,
+        "{builds} builds: the test must cross many builds"
+    );
     assert!(doubly_listed > 0, "no pair listed through two images");
     assert!(
         other_image > 0,
         "no interaction through an image other than the nearest one at the build"
     );
-    StirredRun {
-        builds: sim.neighbours.builds,
-        time: sim.time,
-        skin,
-    }
 }

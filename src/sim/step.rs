@@ -107,10 +107,9 @@ impl Simulation {
             b.displacement += body_dx[k];
         }
         // 2. Half kick and drift of the free particles, rigid motion of the others;
-        //    largest step, largest displacement since the list was built and the
-        //    bounding box of those displacements (NaN-propagating maxima, exact in any
-        //    order; the box's minima and maxima are exact in any order too).
-        let (step2, since2, moved_box) = {
+        //    largest step and largest displacement since the list was built
+        //    (NaN-propagating maxima, exact in any order).
+        let (step2, since2) = {
             let p = &mut self.particles;
             let built = &self.neighbours.built_positions;
             let kick = &self.kick;
@@ -122,7 +121,6 @@ impl Simulation {
                     let lo = c * CHUNK;
                     let mut step2: f64 = 0.0;
                     let mut since2: f64 = 0.0;
-                    let mut moved = DisplacementBox::EMPTY;
                     for k in 0..xc.len() {
                         let i = lo + k;
                         let b = body[i];
@@ -136,16 +134,11 @@ impl Simulation {
                         };
                         xc[k] += dx;
                         step2 = nan_max(step2, dx.length_squared());
-                        let since = xc[k] - built[i];
-                        since2 = nan_max(since2, since.length_squared());
-                        moved.include(since);
+                        since2 = nan_max(since2, (xc[k] - built[i]).length_squared());
                     }
-                    (step2, since2, moved)
+                    (step2, since2)
                 })
-                .reduce(
-                    || (0.0, 0.0, DisplacementBox::EMPTY),
-                    |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1), a.2.union(b.2)),
-                )
+                .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
         };
         // 3. Blow-up checks.
         let d0 = self.settings.reference_diameter;
@@ -170,9 +163,8 @@ impl Simulation {
             });
         }
         self.timers.integration += t0.elapsed();
-        // 4. Neighbour list when a pair may have come within reach (see
-        //    `rebuild_due`).
-        if rebuild_due(since2.sqrt(), moved_box, self.effective_skin()) {
+        // 4. Neighbour list when anything moved more than half the skin.
+        if since2.sqrt() > 0.5 * self.effective_skin() {
             self.rebuild();
         }
         // 5. Forces at the new positions (damping with the half-step velocities).
@@ -230,58 +222,6 @@ impl Simulation {
             self.step()?;
         }
         Ok(())
-    }
-}
-
-/// Whether the neighbour list must be rebuilt, given the largest displacement since the
-/// build `largest` [L], the bounding box of all displacements since the build `moved`,
-/// and the skin [L].
-///
-/// A pair left out at the build was farther apart than its reach plus the skin. Its
-/// separation has since changed by Δ_j − Δ_i = (Δ_j − u) − (Δ_i − u) for any common
-/// vector u, so it is still out of reach while every |Δ_k − u| ≤ skin/2. Two choices of
-/// u are checked: u = 0 (the classic criterion, the largest displacement) and the box's
-/// centre (|Δ_k − u| is at most the box's half-diagonal). The second ignores a common
-/// translation: sliding moves one body as a whole, and a sheared layer's displacements
-/// span [0, v t], whose half-range is half the largest, so lists last twice as long.
-/// Positions are wrapped only at builds, so the largest displacement is also capped at
-/// two skins: a packing drifting as a whole still gets rebuilt and stays near its box.
-fn rebuild_due(largest: f64, moved: DisplacementBox, skin: f64) -> bool {
-    let spread = moved.half_diagonal();
-    largest.min(spread) > 0.5 * skin || largest > 2.0 * skin
-}
-
-/// Component-wise bounding box of the particles' displacements since the list build [L].
-#[derive(Debug, Clone, Copy)]
-struct DisplacementBox {
-    lo: DVec3,
-    hi: DVec3,
-}
-
-impl DisplacementBox {
-    const EMPTY: DisplacementBox = DisplacementBox {
-        lo: DVec3::splat(f64::INFINITY),
-        hi: DVec3::splat(f64::NEG_INFINITY),
-    };
-
-    #[inline(always)]
-    fn include(&mut self, d: DVec3) {
-        self.lo = self.lo.min(d);
-        self.hi = self.hi.max(d);
-    }
-
-    fn union(self, o: DisplacementBox) -> DisplacementBox {
-        DisplacementBox {
-            lo: self.lo.min(o.lo),
-            hi: self.hi.max(o.hi),
-        }
-    }
-
-    /// Half the box's diagonal [L]: the farthest any displacement is from its centre; 0
-    /// for an empty box.
-    fn half_diagonal(self) -> f64 {
-        let extent = (self.hi - self.lo).max(DVec3::ZERO);
-        0.5 * extent.length()
     }
 }
 
