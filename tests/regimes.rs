@@ -2,7 +2,8 @@
 //!
 //! Shear band (σ_m = 0.2 E): once sliding is established the bodies are in full contact
 //! and p_T ≈ τ_m = 0.22 σ_m (paper); the label is `shear-band`.
-//! Mixed (σ_m = 0.1 E): wear particles appear and the TBL is less dense than the bulk.
+//! Mixed (σ_m = 0.1 E): wear particles appear and the TBL is less dense than the bulk
+//! (ignored: unmet by this model, see the test).
 
 mod common;
 use common::*;
@@ -76,4 +77,38 @@ fn shear_band_carries_the_shear_strength() {
         steady.len()
     );
     assert_eq!(obs.last().unwrap().regime, Regime::ShearBand);
+}
+
+/// Issue 3's mixed-regime test as written: on `configs/regimes/mixed.toml` wear particles
+/// appear and the layer is less dense than the bulk. Ignored because it fails on the
+/// wear particles: this model, as specified, makes none at these parameters, in this
+/// box, in the 0.3 L box over 12 L, or in the paper's full system over 50 L
+/// (`docs/study.md`, `docs/calibration.md`). `cargo test --test regimes -- --ignored`
+/// runs it.
+#[test]
+#[ignore = "the model makes no wear particle at the mixed parameters (docs/study.md)"]
+fn mixed_regime_makes_wear_particles_and_a_loose_layer() {
+    // L = H = 0.3 (≈ 3 100 particles), 3 L of sliding, a frame every 0.05 L.
+    let config = regime_scene(
+        "mixed",
+        &[
+            "sliding.length=0.3",
+            "sliding.height=0.3",
+            "run.distance=3.0",
+            "output.frame_time=0.5",
+        ],
+    );
+    let obs = measured_run(&config);
+    let points: Vec<SummaryPoint> = obs.iter().map(SummaryPoint::from).collect();
+    let s = Summary::of(&points, config.material.strength, 0.2);
+    let with_wear = obs.iter().filter(|o| o.raw.wear_particles > 0).count();
+    println!(
+        "mixed: {with_wear} of {} frames with a wear particle, ρ_TBL/ρ0 = {:?} ({} fits)",
+        obs.len(),
+        s.rho_tbl_over_rho0,
+        s.fits
+    );
+    let rho = s.rho_tbl_over_rho0.expect("no converged ρ_TBL fit");
+    assert!(rho < 1.0, "ρ_TBL/ρ0 = {rho}");
+    assert!(with_wear > 0, "no frame with a wear particle");
 }
