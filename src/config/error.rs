@@ -45,28 +45,70 @@ pub enum ConfigError {
     },
 }
 
-/// Collects range checks for one file.
-pub(crate) struct Checker<'a> {
-    pub(crate) file: &'a str,
+/// An interval of accepted values, each end open or closed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Bounds {
+    lo: f64,
+    hi: f64,
+    closed_lo: bool,
+    closed_hi: bool,
 }
 
-impl Checker<'_> {
-    /// Fails unless `lo < value < hi` (open) or `lo ≤ value ≤ hi` (closed), per flags.
-    pub(crate) fn range(
-        &self,
-        key: &str,
-        value: f64,
-        lo: f64,
-        hi: f64,
-        closed_lo: bool,
-        closed_hi: bool,
-        unit: &str,
-    ) -> Result<(), ConfigError> {
-        let ok_lo = if closed_lo { value >= lo } else { value > lo };
-        let ok_hi = if closed_hi { value <= hi } else { value < hi };
-        if value.is_finite() && ok_lo && ok_hi {
-            return Ok(());
+impl Bounds {
+    /// (lo, hi).
+    pub(crate) fn open(lo: f64, hi: f64) -> Self {
+        Bounds {
+            lo,
+            hi,
+            closed_lo: false,
+            closed_hi: false,
         }
+    }
+    /// [lo, hi].
+    pub(crate) fn closed(lo: f64, hi: f64) -> Self {
+        Bounds {
+            lo,
+            hi,
+            closed_lo: true,
+            closed_hi: true,
+        }
+    }
+    /// [lo, hi).
+    pub(crate) fn closed_open(lo: f64, hi: f64) -> Self {
+        Bounds {
+            lo,
+            hi,
+            closed_lo: true,
+            closed_hi: false,
+        }
+    }
+    /// (lo, hi].
+    pub(crate) fn open_closed(lo: f64, hi: f64) -> Self {
+        Bounds {
+            lo,
+            hi,
+            closed_lo: false,
+            closed_hi: true,
+        }
+    }
+
+    /// Whether `value` is finite and inside.
+    fn contains(&self, value: f64) -> bool {
+        let ok_lo = if self.closed_lo {
+            value >= self.lo
+        } else {
+            value > self.lo
+        };
+        let ok_hi = if self.closed_hi {
+            value <= self.hi
+        } else {
+            value < self.hi
+        };
+        value.is_finite() && ok_lo && ok_hi
+    }
+
+    /// The interval as an error message shows it, e.g. `(0, 1] E`.
+    fn describe(&self, unit: &str) -> String {
         let fmt = |v: f64| {
             if v.is_infinite() {
                 "∞".to_string()
@@ -74,22 +116,43 @@ impl Checker<'_> {
                 format!("{v}")
             }
         };
+        format!(
+            "{}{}, {}{}{}",
+            if self.closed_lo { "[" } else { "(" },
+            fmt(self.lo),
+            fmt(self.hi),
+            if self.closed_hi { "]" } else { ")" },
+            if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            }
+        )
+    }
+}
+
+/// Collects range checks for one file.
+pub(crate) struct Checker<'a> {
+    pub(crate) file: &'a str,
+}
+
+impl Checker<'_> {
+    /// Fails unless `value` lies within `bounds` (`unit` is shown in the message).
+    pub(crate) fn range(
+        &self,
+        key: &str,
+        value: f64,
+        bounds: Bounds,
+        unit: &str,
+    ) -> Result<(), ConfigError> {
+        if bounds.contains(value) {
+            return Ok(());
+        }
         Err(ConfigError::Range {
             file: self.file.to_string(),
             key: key.to_string(),
             value: format!("{value}"),
-            accepted: format!(
-                "{}{}, {}{}{}",
-                if closed_lo { "[" } else { "(" },
-                fmt(lo),
-                fmt(hi),
-                if closed_hi { "]" } else { ")" },
-                if unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" {unit}")
-                }
-            ),
+            accepted: bounds.describe(unit),
         })
     }
 

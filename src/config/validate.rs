@@ -1,6 +1,6 @@
 //! Range checks of a parsed scene.
 
-use super::error::Checker;
+use super::error::{Bounds, Checker};
 use super::{ConfigError, SceneConfig, SCENE_VERSION};
 use crate::model::{Material, PairLaw};
 
@@ -19,12 +19,12 @@ impl SceneConfig {
             });
         }
         let m = &self.material;
-        c.range("material.strength", m.strength, 0.0, 1.0, false, false, "E")?;
+        c.range("material.strength", m.strength, Bounds::open(0.0, 1.0), "E")?;
         if let Some(g) = m.surface_energy {
-            c.range("material.surface_energy", g, 0.0, INF, false, false, "E·L")?;
+            c.range("material.surface_energy", g, Bounds::open(0.0, INF), "E·L")?;
         }
         if let Some(d) = m.critical_length {
-            c.range("material.critical_length", d, 0.0, INF, false, false, "L")?;
+            c.range("material.critical_length", d, Bounds::open(0.0, INF), "L")?;
         }
         if m.surface_energy.is_some() && m.critical_length.is_some() {
             return Err(c.conflict(
@@ -34,10 +34,7 @@ impl SceneConfig {
         c.range(
             "material.restitution",
             m.restitution,
-            0.0,
-            1.0,
-            true,
-            true,
+            Bounds::closed(0.0, 1.0),
             "",
         )?;
 
@@ -45,84 +42,75 @@ impl SceneConfig {
         c.range(
             "particles.diameter",
             p.diameter,
-            0.0,
-            INF,
-            false,
-            false,
+            Bounds::open(0.0, INF),
             "L",
         )?;
         c.range(
             "particles.size_std",
             p.size_std,
-            0.0,
-            0.5,
-            true,
-            false,
+            Bounds::closed_open(0.0, 0.5),
             "× d0",
         )?;
         c.range(
             "particles.size_min",
             p.size_min,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "× d0",
         )?;
         c.range(
             "particles.size_max",
             p.size_max,
-            1.0,
-            INF,
-            true,
-            false,
+            Bounds::closed_open(1.0, INF),
             "× d0",
         )?;
-        c.range("particles.density", p.density, 0.0, INF, false, false, "ρ")?;
+        c.range("particles.density", p.density, Bounds::open(0.0, INF), "ρ")?;
 
         let i = &self.integration;
         c.range(
             "integration.dt_factor",
             i.dt_factor,
-            0.0,
-            2.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 2.0),
             "",
         )?;
-        c.range("integration.skin", i.skin, 0.0, 5.0, false, true, "× d0")?;
+        c.range(
+            "integration.skin",
+            i.skin,
+            Bounds::open_closed(0.0, 5.0),
+            "× d0",
+        )?;
         c.range(
             "integration.max_step_displacement",
             i.max_step_displacement,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "× d0",
         )?;
 
         let k = &self.packing;
-        c.range("packing.fraction", k.fraction, 0.0, 0.74, false, true, "")?;
+        c.range(
+            "packing.fraction",
+            k.fraction,
+            Bounds::open_closed(0.0, 0.74),
+            "",
+        )?;
         c.range(
             "packing.insertion_fraction",
             k.insertion_fraction,
-            0.0,
-            k.fraction,
-            false,
-            true,
+            Bounds::open_closed(0.0, k.fraction),
             "(up to packing.fraction)",
         )?;
         c.range(
             "packing.stress_tolerance",
             k.stress_tolerance,
-            0.0,
-            INF,
-            false,
-            false,
+            Bounds::open(0.0, INF),
             "E",
         )?;
         c.at_least("packing.max_steps", k.max_steps, 1)?;
-        c.range("packing.dt_factor", k.dt_factor, 0.0, 0.5, false, true, "")?;
+        c.range(
+            "packing.dt_factor",
+            k.dt_factor,
+            Bounds::open_closed(0.0, 0.5),
+            "",
+        )?;
 
         let r = &self.run;
         let given = [r.distance.is_some(), r.steps.is_some(), r.time.is_some()];
@@ -130,13 +118,13 @@ impl SceneConfig {
             return Err(c.conflict("give at most one of run.distance, run.steps, run.time"));
         }
         if let Some(d) = r.distance {
-            c.range("run.distance", d, 0.0, INF, false, false, "L")?;
+            c.range("run.distance", d, Bounds::open(0.0, INF), "L")?;
             if self.sliding.is_none() {
                 return Err(c.conflict("run.distance needs a [sliding] scene"));
             }
         }
         if let Some(t) = r.time {
-            c.range("run.time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
+            c.range("run.time", t, Bounds::open(0.0, INF), "L/√(E/ρ)")?;
         }
         if let Some(s) = r.steps {
             c.at_least("run.steps", s, 1)?;
@@ -144,17 +132,14 @@ impl SceneConfig {
         c.range(
             "output.frame_time",
             self.output.frame_time,
-            0.0,
-            INF,
-            false,
-            false,
+            Bounds::open(0.0, INF),
             "L/√(E/ρ)",
         )?;
         if let Some(s) = self.output.frame_steps {
             c.at_least("output.frame_steps", s, 1)?;
         }
         if let Some(t) = self.output.dump_time {
-            c.range("output.dump_time", t, 0.0, INF, false, false, "L/√(E/ρ)")?;
+            c.range("output.dump_time", t, Bounds::open(0.0, INF), "L/√(E/ρ)")?;
         }
         if let Some(s) = self.output.dump_steps {
             c.at_least("output.dump_steps", s, 1)?;
@@ -163,10 +148,7 @@ impl SceneConfig {
         c.range(
             "output.color_bands",
             self.output.color_bands as f64,
-            0.0,
-            256.0,
-            true,
-            true,
+            Bounds::closed(0.0, 256.0),
             "(0 = continuous)",
         )?;
 
@@ -183,46 +165,31 @@ impl SceneConfig {
         c.range(
             "measurements.lower_threshold",
             q.lower_threshold,
-            0.0,
-            q.upper_threshold,
-            false,
-            false,
+            Bounds::open(0.0, q.upper_threshold),
             "(below upper_threshold)",
         )?;
         c.range(
             "measurements.upper_threshold",
             q.upper_threshold,
-            q.lower_threshold,
-            1.0,
-            false,
-            false,
+            Bounds::open(q.lower_threshold, 1.0),
             "(above lower_threshold)",
         )?;
         c.range(
             "measurements.large_particle_fraction",
             q.large_particle_fraction,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "× H",
         )?;
         c.range(
             "measurements.gap_density",
             q.gap_density,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "× ρ0",
         )?;
         c.range(
             "measurements.transient_fraction",
             q.transient_fraction,
-            0.0,
-            1.0,
-            true,
-            false,
+            Bounds::closed_open(0.0, 1.0),
             "",
         )?;
 
@@ -277,35 +244,31 @@ impl SceneConfig {
             }
         };
         if let Some(s) = &self.sliding {
-            c.range("sliding.length", s.length, 0.0, INF, false, false, "L")?;
-            c.range("sliding.height", s.height, 0.0, INF, false, false, "L")?;
+            c.range("sliding.length", s.length, Bounds::open(0.0, INF), "L")?;
+            c.range("sliding.height", s.height, Bounds::open(0.0, INF), "L")?;
             c.range(
                 "sliding.thickness",
                 s.thickness,
-                0.0,
-                INF,
-                false,
-                false,
+                Bounds::open(0.0, INF),
                 "L",
             )?;
             let half_layers = 0.25 * s.height / d0;
             c.range(
                 "sliding.rigid_layer",
                 s.rigid_layer,
-                0.0,
-                half_layers,
-                false,
-                false,
+                Bounds::open(0.0, half_layers),
                 "× d0 (below a quarter of the height)",
             )?;
-            c.range("sliding.pressure", s.pressure, 0.0, 1.0, true, false, "E")?;
+            c.range(
+                "sliding.pressure",
+                s.pressure,
+                Bounds::closed_open(0.0, 1.0),
+                "E",
+            )?;
             c.range(
                 "sliding.velocity",
                 s.velocity,
-                0.0,
-                1.0,
-                true,
-                false,
+                Bounds::closed_open(0.0, 1.0),
                 "√(E/ρ)",
             )?;
             periodic_ok("sliding.length", s.length)?;
@@ -323,16 +286,13 @@ impl SceneConfig {
                 .iter()
                 .enumerate()
             {
-                c.range(name, b.size[a], 0.0, INF, false, false, "L")?;
+                c.range(name, b.size[a], Bounds::open(0.0, INF), "L")?;
                 periodic_ok(name, b.size[a])?;
             }
             c.range(
                 "bulk.agitation",
                 b.agitation,
-                0.0,
-                INF,
-                true,
-                false,
+                Bounds::closed_open(0.0, INF),
                 "√(E/ρ)",
             )?;
         }
@@ -347,10 +307,7 @@ impl SceneConfig {
                 c.range(
                     &format!("box.size.{a}"),
                     bx.size[a],
-                    0.0,
-                    INF,
-                    false,
-                    false,
+                    Bounds::open(0.0, INF),
                     "L",
                 )?;
             }
@@ -358,29 +315,20 @@ impl SceneConfig {
                 c.range(
                     &format!("particle.{n}.radius"),
                     q.radius,
-                    0.0,
-                    INF,
-                    false,
-                    false,
+                    Bounds::open(0.0, INF),
                     "L",
                 )?;
                 for a in 0..3 {
                     c.range(
                         &format!("particle.{n}.position.{a}"),
                         q.position[a],
-                        -INF,
-                        INF,
-                        false,
-                        false,
+                        Bounds::open(-INF, INF),
                         "L",
                     )?;
                     c.range(
                         &format!("particle.{n}.velocity.{a}"),
                         q.velocity[a],
-                        -INF,
-                        INF,
-                        false,
-                        false,
+                        Bounds::open(-INF, INF),
                         "√(E/ρ)",
                     )?;
                 }

@@ -1,6 +1,6 @@
 //! Range checks of the calibration parts, `[junction]` and `[strain]`.
 
-use super::error::Checker;
+use super::error::{Bounds, Checker};
 use super::{ConfigError, JunctionConfig, SceneConfig, StrainConfig};
 
 const INF: f64 = f64::INFINITY;
@@ -15,15 +15,12 @@ impl SceneConfig {
         periodic_ok: &dyn Fn(&str, f64) -> Result<(), ConfigError>,
     ) -> Result<(), ConfigError> {
         let d0 = self.particles.diameter;
-        c.range("junction.length", j.length, 0.0, INF, false, false, "L")?;
-        c.range("junction.height", j.height, 0.0, INF, false, false, "L")?;
+        c.range("junction.length", j.length, Bounds::open(0.0, INF), "L")?;
+        c.range("junction.height", j.height, Bounds::open(0.0, INF), "L")?;
         c.range(
             "junction.thickness",
             j.thickness,
-            0.0,
-            INF,
-            false,
-            false,
+            Bounds::open(0.0, INF),
             "L",
         )?;
         periodic_ok("junction.length", j.length)?;
@@ -33,10 +30,7 @@ impl SceneConfig {
         c.range(
             "junction.rigid_layer",
             j.rigid_layer,
-            0.0,
-            INF,
-            false,
-            false,
+            Bounds::open(0.0, INF),
             "× d0",
         )?;
         // Each body (H − d)/2 keeps at least two free layers above its rigid layer.
@@ -44,54 +38,49 @@ impl SceneConfig {
         c.range(
             "junction.size",
             j.size,
-            0.0,
-            largest.max(0.0),
-            false,
-            true,
+            Bounds::open_closed(0.0, largest.max(0.0)),
             "L (up to L_x/2 and to H − 2 (rigid_layer + 2) d0)",
         )?;
         c.range(
             "junction.velocity",
             j.velocity,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "√(E/ρ)",
         )?;
-        c.range("junction.travel", j.travel, 0.0, INF, false, false, "× d")?;
+        c.range("junction.travel", j.travel, Bounds::open(0.0, INF), "× d")?;
         c.range(
             "junction.check_every",
             j.check_every,
-            0.0,
-            j.travel,
-            false,
-            true,
+            Bounds::open_closed(0.0, j.travel),
             "× d (up to junction.travel)",
         )?;
         c.range(
             "junction.wear_fraction",
             j.wear_fraction,
-            0.0,
-            1.0,
-            false,
-            true,
+            Bounds::open_closed(0.0, 1.0),
             "× d",
         )
     }
 
     /// Checks `[strain]`.
     pub(super) fn validate_strain(c: &Checker, s: &StrainConfig) -> Result<(), ConfigError> {
-        c.range("strain.rate", s.rate, 0.0, 1.0, false, true, "√(E/ρ)/L")?;
-        c.range("strain.max_strain", s.max_strain, 0.0, 1.0, false, true, "")?;
+        c.range(
+            "strain.rate",
+            s.rate,
+            Bounds::open_closed(0.0, 1.0),
+            "√(E/ρ)/L",
+        )?;
+        c.range(
+            "strain.max_strain",
+            s.max_strain,
+            Bounds::open_closed(0.0, 1.0),
+            "",
+        )?;
         if let Some(t) = s.relaxation_time {
             c.range(
                 "strain.relaxation_time",
                 t,
-                0.0,
-                INF,
-                false,
-                false,
+                Bounds::open(0.0, INF),
                 "L/√(E/ρ)",
             )?;
         }
@@ -99,10 +88,7 @@ impl SceneConfig {
             c.range(
                 "strain.fit_strain",
                 f,
-                0.0,
-                s.max_strain,
-                false,
-                true,
+                Bounds::open_closed(0.0, s.max_strain),
                 "(up to strain.max_strain)",
             )?;
         }
