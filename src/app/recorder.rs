@@ -364,10 +364,16 @@ impl State {
                     ),
                 ])?;
             }
-            bar.println(format!(
+            let warning = format!(
                 "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
                 l.id, l.step, l.position.y, l.velocity.y
-            ));
+            );
+            // A warning is printed even without a progress bar (-q, or no terminal).
+            if bar.is_hidden() {
+                eprintln!("{warning}");
+            } else {
+                bar.println(warning);
+            }
         }
         if let Some(o) = &observation {
             if let Some(w) = self.wear.as_mut() {
