@@ -1,7 +1,7 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::cli::BenchArgs;
-use super::resume::restore_checkpoint;
+use super::resume::{check_time_step, restore_checkpoint};
 use super::{load_scene, set_threads, PackingCache};
 use crate::output::process_cpu_seconds;
 use crate::scene::build_scene;
@@ -16,13 +16,13 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let threads = set_threads(args.scene.threads)?;
     let (config, name, mut sim) = match &args.from {
         Some(dir) => {
-            if args.scene.scene.is_some() || !args.scene.set.is_empty() || args.scene.seed.is_some()
-            {
+            if args.scene.selects_a_scene() {
                 bail!("--from times a run's checkpoint as it was configured: a scene file, --set and --seed are not accepted");
             }
-            let (config, sim) = restore_checkpoint(dir)?;
-            let name = format!("{} at step {}", dir.display(), sim.step);
-            (config, name, sim)
+            let r = restore_checkpoint(dir)?;
+            check_time_step(&r.sim, &r.config, &r.name)?;
+            let name = format!("{} at step {}", dir.display(), r.sim.step);
+            (r.config, name, r.sim)
         }
         None => {
             let (config, name) = load_scene(

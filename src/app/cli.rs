@@ -308,6 +308,14 @@ pub struct SceneArgs {
     pub threads: Option<usize>,
 }
 
+impl SceneArgs {
+    /// Whether a scene file, `--set` or `--seed` was given (refused where a checkpoint
+    /// fixes the scene).
+    pub fn selects_a_scene(&self) -> bool {
+        self.scene.is_some() || !self.set.is_empty() || self.seed.is_some()
+    }
+}
+
 /// `run` arguments.
 #[derive(Debug, Args, Clone, Default)]
 pub struct RunArgs {

@@ -2,16 +2,12 @@
 //! 0) or of a run's checkpoint, as a LAMMPS data file (atom_style sphere) or an extended
 //! XYZ file.
 
-use super::checkpoint_file::read_checkpoint;
 use super::cli::ExportArgs;
+use super::resume::restore_checkpoint;
 use super::{load_scene, PackingCache};
-use crate::checkpoint::Reader;
-use crate::config::SceneConfig;
 use crate::frame::ParticleDump;
-use crate::model::PairLaw;
 use crate::output::{write_lammps_data, write_xyz};
 use crate::scene::build_scene;
-use crate::sim::Simulation;
 use anyhow::Context;
 use std::io::Write;
 
@@ -19,18 +15,15 @@ use std::io::Write;
 pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
     let (config, dump, title) = match &args.checkpoint {
         Some(dir) => {
-            let c = read_checkpoint(dir)?;
-            let config = SceneConfig::parse(&c.config_toml, &dir.display().to_string(), &[])?;
-            let law = PairLaw::new(&config.material()?);
-            let sim = Simulation::decode_state(&mut Reader::new(&c.simulation), law)?;
+            let r = restore_checkpoint(dir)?;
             let title = format!(
                 "`{}` at step {} (checkpoint of {})",
-                config.name,
-                sim.step,
+                r.config.name,
+                r.sim.step,
                 dir.display()
             );
-            let dump = ParticleDump::capture(&sim, &c.kind);
-            (config, dump, title)
+            let dump = ParticleDump::capture(&r.sim, &r.kind);
+            (r.config, dump, title)
         }
         None => {
             let (config, source) = load_scene(

@@ -8,7 +8,7 @@ use crate::checkpoint::{Checkpoint, Reader};
 use crate::config::{RunConfig, SceneConfig};
 use crate::model::PairLaw;
 use crate::output::{timestamp, RunDir};
-use crate::scene::{run_and_frame_steps, scene_time_step};
+use crate::scene::{run_and_frame_steps, scene_time_step, SceneKind};
 use crate::sim::Simulation;
 use anyhow::{bail, Context};
 use std::path::Path;
@@ -21,8 +21,8 @@ fn without_run(c: &SceneConfig) -> SceneConfig {
     }
 }
 
-/// The simulation state of a checkpoint of a run configured by `config`, refused when
-/// its time step is not the one this program derives from the configuration.
+/// The simulation state of a checkpoint of a run configured by `config` (`ck_name`
+/// names the checkpoint in errors).
 fn decode_simulation(
     checkpoint: &Checkpoint,
     config: &SceneConfig,
@@ -33,6 +33,16 @@ fn decode_simulation(
     let sim =
         Simulation::decode_state(&mut r, law).with_context(|| format!("{ck_name}: refused"))?;
     r.finish("simulation state")?;
+    Ok(sim)
+}
+
+/// Refuses a restored state whose time step is not the one this program derives from
+/// its configuration (it would not continue as the run did).
+pub(super) fn check_time_step(
+    sim: &Simulation,
+    config: &SceneConfig,
+    ck_name: &str,
+) -> anyhow::Result<()> {
     let dt = scene_time_step(config)?;
     if dt.to_bits() != sim.settings.dt.to_bits() {
         bail!(
@@ -41,17 +51,32 @@ fn decode_simulation(
             dt
         );
     }
-    Ok(sim)
+    Ok(())
 }
 
-/// The configuration and the simulation state of the checkpoint in run folder `dir`
-/// (for `bench --from`): the state exactly as the run would continue from it.
-pub(super) fn restore_checkpoint(dir: &Path) -> anyhow::Result<(SceneConfig, Simulation)> {
+/// A checkpoint of a run folder restored (for `bench --from` and `export
+/// --checkpoint`): the configuration, the simulation state exactly as the run would
+/// continue from it, and the scene's kind.
+pub(super) struct RestoredCheckpoint {
+    pub config: SceneConfig,
+    pub sim: Simulation,
+    pub kind: SceneKind,
+    /// How errors name the checkpoint.
+    pub name: String,
+}
+
+/// Reads and decodes the checkpoint in run folder `dir`.
+pub(super) fn restore_checkpoint(dir: &Path) -> anyhow::Result<RestoredCheckpoint> {
     let checkpoint = read_checkpoint(dir)?;
-    let ck_name = format!("{} (checkpoint)", dir.display());
-    let config = SceneConfig::parse(&checkpoint.config_toml, &ck_name, &[])?;
-    let sim = decode_simulation(&checkpoint, &config, &ck_name)?;
-    Ok((config, sim))
+    let name = format!("{} (checkpoint)", dir.display());
+    let config = SceneConfig::parse(&checkpoint.config_toml, &name, &[])?;
+    let sim = decode_simulation(&checkpoint, &config, &name)?;
+    Ok(RestoredCheckpoint {
+        config,
+        sim,
+        kind: checkpoint.kind,
+        name,
+    })
 }
 
 /// Restores the run in `dir`. None when it is already at its end (nothing to do).
@@ -61,7 +86,7 @@ pub(super) fn prepare_resume(
     command_line: &str,
     threads: usize,
 ) -> anyhow::Result<Option<Prepared>> {
-    if args.scene.scene.is_some() || !args.scene.set.is_empty() || args.scene.seed.is_some() {
+    if args.scene.selects_a_scene() {
         bail!(
             "--resume continues the run as it was configured: a scene file, --set and --seed are not accepted (only --steps or --distance, to change its length, --threads and --checkpoint-every)"
         );
@@ -70,6 +95,7 @@ pub(super) fn prepare_resume(
     let ck_name = format!("{} (checkpoint)", dir.display());
     let mut config = SceneConfig::parse(&checkpoint.config_toml, &ck_name, &[])?;
     let sim = decode_simulation(&checkpoint, &config, &ck_name)?;
+    check_time_step(&sim, &config, &ck_name)?;
     let config_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&config_path)
         .with_context(|| format!("cannot read {}", config_path.display()))?;

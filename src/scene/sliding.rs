@@ -170,14 +170,7 @@ fn stack(
 /// at `velocity` [√(E/ρ)] under the normal `pressure` [E] (y free).
 pub fn fixed_and_driven_bodies(velocity: f64, pressure: f64) -> Vec<RigidBody> {
     vec![
-        RigidBody {
-            name: "bottom".into(),
-            kind: BodyKind::Fixed,
-            mass: 0.0,
-            velocity: DVec3::ZERO,
-            displacement: DVec3::ZERO,
-            force: DVec3::ZERO,
-        },
+        RigidBody::fixed("bottom"),
         RigidBody {
             name: "top".into(),
             kind: BodyKind::Driven {

@@ -35,6 +35,18 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
+    /// An immovable body named `name` (its mass is set by [`crate::sim::Simulation::new`]).
+    pub fn fixed(name: &str) -> Self {
+        RigidBody {
+            name: name.into(),
+            kind: BodyKind::Fixed,
+            mass: 0.0,
+            velocity: DVec3::ZERO,
+            displacement: DVec3::ZERO,
+            force: DVec3::ZERO,
+        }
+    }
+
     /// True when the body never moves.
     pub fn is_fixed(&self) -> bool {
         matches!(self.kind, BodyKind::Fixed)

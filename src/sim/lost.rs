@@ -48,12 +48,11 @@ struct Edge {
 }
 
 impl Simulation {
-    /// Freezes and records the free particles that have left the system (module doc);
-    /// returns how many were found. Called at every list build, before the particles
-    /// are wrapped and sorted.
-    pub(super) fn freeze_lost_particles(&mut self) -> usize {
+    /// Freezes and records the free particles that have left the system (module doc).
+    /// Called at every list build, before the particles are wrapped and sorted.
+    pub(super) fn freeze_lost_particles(&mut self) {
         if self.bodies.is_empty() || self.domain.periodic[1] {
-            return 0;
+            return;
         }
         let p = &self.particles;
         let mut low: Option<Edge> = None;
@@ -75,7 +74,7 @@ impl Simulation {
             }
         }
         let (Some(low), Some(high)) = (low, high) else {
-            return 0;
+            return;
         };
         let margin = LOSS_RANGES * (2.0 * self.max_radius + self.max_cutoff());
         let mut found = Vec::new();
@@ -106,7 +105,6 @@ impl Simulation {
             p.velocity[i] = DVec3::ZERO;
             p.force[i] = DVec3::ZERO;
         }
-        found.len()
     }
 
     /// Every particle lost so far, in the order they were found.
@@ -127,7 +125,7 @@ mod tests {
     use super::*;
     use crate::checkpoint::{Reader, Writer};
     use crate::model::{LargePairRule, Material, PairLaw};
-    use crate::sim::{BodyKind, Domain, Particles, Precision, RigidBody, SimulationSettings};
+    use crate::sim::{Domain, Particles, Precision, RigidBody, SimulationSettings};
 
     /// A fixed layer of two particles at y = 0.1, a free particle bonded on top of it, and
     /// a free particle shot upwards from just above: the shot one is frozen once it is
@@ -164,14 +162,7 @@ mod tests {
             particles,
             domain,
             law,
-            vec![RigidBody {
-                name: "bottom".into(),
-                kind: BodyKind::Fixed,
-                mass: 0.0,
-                velocity: DVec3::ZERO,
-                displacement: DVec3::ZERO,
-                force: DVec3::ZERO,
-            }],
+            vec![RigidBody::fixed("bottom")],
             settings,
         );
         sim.open_energy_ledger();
