@@ -1,5 +1,6 @@
 //! The panel's window: status bar, controls, particle view, profiles and series.
 
+use super::display_frame::DisplayFrame;
 use super::feed::PanelFeed;
 use super::parameter_form::{Field, ParameterForm};
 use super::particle_canvas::ParticleCanvas;
@@ -38,6 +39,8 @@ pub struct PanelApp<'a> {
     /// Set by SIGINT/SIGTERM: save a checkpoint and close.
     interrupted: Arc<AtomicBool>,
     scenes_seen: u64,
+    /// Lost particles already reported in the messages (of the current scene).
+    lost_reported: usize,
 }
 
 impl<'a> PanelApp<'a> {
@@ -66,6 +69,7 @@ impl<'a> PanelApp<'a> {
             exit_at_end,
             interrupted,
             scenes_seen: 0,
+            lost_reported: 0,
         }
     }
 
@@ -79,6 +83,15 @@ impl<'a> PanelApp<'a> {
     fn send(&mut self, c: Control) {
         if !self.session.send(c) {
             self.say(Color32::RED, "the simulation has ended".into());
+        }
+    }
+
+    /// Says when particles have left the system through a rigid layer (frozen where they
+    /// were found; see `sim::lost`). Frames the panel skipped are covered by the count.
+    fn report_lost(&mut self, f: &DisplayFrame) {
+        if let Some(m) = lost_message(self.lost_reported, f) {
+            self.lost_reported = f.lost_particles;
+            self.say(Color32::YELLOW, m);
         }
     }
 
@@ -367,9 +380,13 @@ impl eframe::App for PanelApp<'_> {
             .unwrap_or((None, 0, Vec::new(), 0, 0));
         if scenes != self.scenes_seen {
             self.scenes_seen = scenes;
+            self.lost_reported = 0;
             if let Ok(mut st) = self.stats.lock() {
                 st.restart_numbering(scene_start);
             }
+        }
+        if let Some(f) = latest.as_deref() {
+            self.report_lost(f);
         }
         let regime = latest.as_ref().and_then(|f| f.regime).map(|r| r.as_str());
         egui::Panel::top("status").show(ui, |ui| self.status_bar(ui, &status, regime));
@@ -407,5 +424,68 @@ impl eframe::App for PanelApp<'_> {
         if self.continuous {
             ui.ctx().request_repaint();
         }
+    }
+}
+
+/// The message for the particles lost since `reported` were, if any: how many, the ids
+/// the frame names (those lost since the previous frame), and the total.
+fn lost_message(reported: usize, f: &DisplayFrame) -> Option<String> {
+    if f.lost_particles <= reported {
+        return None;
+    }
+    let ids: Vec<String> = f.newly_lost.iter().map(|id| id.to_string()).collect();
+    let which = match ids.is_empty() {
+        true => String::new(),
+        false => format!(" (id {})", ids.join(", ")),
+    };
+    Some(format!(
+        "step {}: {} particle(s) left the system through a rigid layer{which}, frozen; {} \
+         lost in all",
+        f.step,
+        f.lost_particles - reported,
+        f.lost_particles
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(lost: usize, new: Vec<u32>) -> DisplayFrame {
+        DisplayFrame {
+            step: 120,
+            time: 0.0,
+            distance: 0.0,
+            length_x: 1.0,
+            bottom: 0.0,
+            height: 1.0,
+            discs: Vec::new(),
+            highlighted: Vec::new(),
+            particles: (0, 0),
+            color_range: (0.0, 1.0, 0),
+            tbl: (None, None),
+            velocity_profile: Vec::new(),
+            density: Default::default(),
+            regime: None,
+            lost_particles: lost,
+            newly_lost: new,
+        }
+    }
+
+    /// A loss is reported once, with the frame's ids; one seen only through the count
+    /// (its frame was skipped) is still counted.
+    #[test]
+    fn lost_particles_are_reported_once() {
+        assert_eq!(lost_message(0, &frame(0, vec![])), None);
+        let m = lost_message(0, &frame(1, vec![21288])).unwrap();
+        assert!(m.starts_with("step 120: 1 particle(s)"), "{m}");
+        assert!(
+            m.contains("(id 21288)") && m.ends_with("1 lost in all"),
+            "{m}"
+        );
+        assert_eq!(lost_message(1, &frame(1, vec![])), None);
+        let m = lost_message(1, &frame(3, vec![7])).unwrap();
+        assert!(m.contains(": 2 particle(s)") && m.contains("(id 7)"), "{m}");
+        assert!(m.ends_with("3 lost in all"), "{m}");
     }
 }

@@ -51,6 +51,10 @@ pub struct DisplayFrame {
     pub density: [Vec<[f64; 2]>; 3],
     /// The regime label.
     pub regime: Option<Regime>,
+    /// Particles lost so far (left through a rigid layer, frozen; see `sim::lost`).
+    pub lost_particles: usize,
+    /// Ids of those lost since the previous frame.
+    pub newly_lost: Vec<u32>,
 }
 
 /// Builds display frames; keeps the colours and grouping of the first frame (they
@@ -173,6 +177,8 @@ impl DisplayBuilder {
             velocity_profile,
             density,
             regime: o.map(|o| o.regime),
+            lost_particles: f.lost_particles,
+            newly_lost: f.newly_lost.iter().map(|l| l.id).collect(),
         })
     }
 }
