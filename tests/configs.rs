@@ -118,6 +118,20 @@ fn errors_name_file_key_value_and_range() {
         e.contains("sliding.thickness") && e.contains("interaction"),
         "{e}"
     );
+    // The corrugation's teeth must stay below a quarter of the height (default scene:
+    // H = 0.4 L = 40 d0, rigid_layer 1.5 d0: a < (10 − 1.5)/2 = 4.25 d0).
+    let e = SceneConfig::default_scene(&["sliding.layer_roughness=5".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("sliding.layer_roughness") && e.contains("[0, 4.25)"),
+        "{e}"
+    );
+    let e = SceneConfig::default_scene(&["sliding.layer_wavelength=0".into()])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("sliding.layer_wavelength"), "{e}");
+    SceneConfig::default_scene(&["sliding.layer_roughness=2".into()]).unwrap();
     // Overrides reach every level.
     let c = SceneConfig::default_scene(&["material.strength=0.2".into(), "seed=9".into()]).unwrap();
     assert_eq!((c.material.strength, c.seed), (0.2, 9));

@@ -90,6 +90,15 @@ pub struct SlidingConfig {
     pub thickness: f64,
     /// Thickness of each rigid layer, relative to d0 [-]. Default 1.5.
     pub rigid_layer: f64,
+    /// Amplitude a of a corrugation of the rigid layers, relative to d0 [-]: a layer
+    /// holds the particles whose centres lie within `rigid_layer` + a(1 + sin 2πx/λ) of
+    /// the system's outer edge (the top layer's profile shifted by λ/4), so its teeth
+    /// reach `rigid_layer` + 2a. Default 0: flat layers, as in the paper. A flat rigid
+    /// surface is a ready-made slip plane (docs/study.md, "Why at a rigid layer?").
+    pub layer_roughness: f64,
+    /// Wavelength λ of the corrugation, relative to d0 [-], rounded so that the box
+    /// length holds a whole number of them. Default 10.
+    pub layer_wavelength: f64,
     /// Normal pressure p_N on the top body [E]. Default 0.01.
     pub pressure: f64,
     /// Sliding velocity v of the top body [√(E/ρ)]. Default 0.1.
@@ -118,6 +127,8 @@ impl Default for SlidingConfig {
             height: 1.0,
             thickness: 0.03,
             rigid_layer: 1.5,
+            layer_roughness: 0.0,
+            layer_wavelength: 10.0,
             pressure: 0.01,
             velocity: 0.1,
             interface: Interface::Cut,

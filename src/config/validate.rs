@@ -260,6 +260,19 @@ impl SceneConfig {
                 "× d0 (below a quarter of the height)",
             )?;
             c.range(
+                "sliding.layer_roughness",
+                s.layer_roughness,
+                Bounds::closed_open(0.0, 0.5 * (half_layers - s.rigid_layer)),
+                "× d0 (the teeth, rigid_layer + 2 × layer_roughness, below a quarter of the \
+                 height)",
+            )?;
+            c.range(
+                "sliding.layer_wavelength",
+                s.layer_wavelength,
+                Bounds::open_closed(0.0, s.length / d0),
+                "× d0 (at most the box length)",
+            )?;
+            c.range(
                 "sliding.pressure",
                 s.pressure,
                 Bounds::closed_open(0.0, 1.0),

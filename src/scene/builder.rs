@@ -256,6 +256,8 @@ pub fn build_scene(
     let (sim, kind) = if let Some(s) = &config.sliding {
         let setup = SlidingSetup {
             rigid_layer: s.rigid_layer * d0,
+            roughness: s.layer_roughness * d0,
+            wavelength: s.layer_wavelength * d0,
             pressure: s.pressure,
             velocity: s.velocity,
             density: config.particles.density,
@@ -287,7 +289,8 @@ pub fn build_scene(
                 initial_height: height,
                 initial_density,
                 bottom,
-                rigid_layer: setup.rigid_layer,
+                // To the teeth's tips: the measurements exclude the layers.
+                rigid_layer: setup.rigid_layer + 2.0 * setup.roughness,
                 diameter: d0,
             },
         )

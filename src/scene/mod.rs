@@ -16,7 +16,7 @@ pub use junction::{assemble_junction, JunctionSetup};
 pub use packing::*;
 pub use sizes::SizeDistribution;
 pub use sliding::{
-    assemble_sliding, assemble_sliding_independent, fixed_and_driven_bodies, SlidingSetup, BOTTOM,
-    TOP,
+    assemble_sliding, assemble_sliding_independent, fixed_and_driven_bodies, LayerProfile,
+    SlidingSetup, BOTTOM, TOP,
 };
 pub use strain::{AxisControl, StrainLoad, StrainSample};

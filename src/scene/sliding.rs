@@ -11,6 +11,11 @@ use glam::DVec3;
 pub struct SlidingSetup {
     /// Thickness of each rigid layer [L] (1.5 d0 in the paper).
     pub rigid_layer: f64,
+    /// Amplitude a of the layers' corrugation [L] (0: flat, as in the paper).
+    pub roughness: f64,
+    /// Requested wavelength λ of the corrugation [L] (rounded to a whole number per box
+    /// length).
+    pub wavelength: f64,
     /// Normal pressure on the top body [E].
     pub pressure: f64,
     /// x-velocity of the top body [√(E/ρ)].
@@ -32,7 +37,7 @@ pub const TOP: usize = 1;
 /// smallest distance that leaves no overlap: the two surfaces just touch and no particle
 /// belongs to both. Particles with centres less than `rigid_layer` above the bottom of
 /// the packing form the fixed body; those less than `rigid_layer` below its top form
-/// the driven body. Returns the particles (body tags set), the bodies, and the initial
+/// the driven body (plus the corrugation's profile, [`LayerProfile`]). Returns the particles (body tags set), the bodies, and the initial
 /// height H (bottom of the bottom layer to top of the top layer) [L].
 pub fn assemble_sliding(
     packing: &Packing,
@@ -132,15 +137,20 @@ fn stack(
         shift = mid;
     }
     let top_of_top = shift + top_height;
+    let profile = LayerProfile::new(setup, lx);
     // Classify: bottom body, top body, free (bottom half then top half).
     let mut groups: [Vec<(DVec3, f64)>; 3] = [Vec::new(), Vec::new(), Vec::new()];
     for &(p, r) in &bottom {
-        let g = if p.y < setup.rigid_layer { 0 } else { 2 };
+        let g = if p.y < setup.rigid_layer + profile.bottom(p.x) {
+            0
+        } else {
+            2
+        };
         groups[g].push((p, r));
     }
     for &(p, r) in &top {
         let lifted = DVec3::new(p.x, p.y + shift, p.z);
-        let g = if lifted.y > top_of_top - setup.rigid_layer {
+        let g = if lifted.y > top_of_top - setup.rigid_layer - profile.top(p.x) {
             1
         } else {
             2
@@ -166,6 +176,45 @@ fn stack(
     (particles, bodies, top_of_system - bottom_of_system)
 }
 
+/// The corrugation of the rigid layers: a(1 + sin 2πx/λ) added to the layers' thickness
+/// [L], λ the requested wavelength rounded so that the box length `lx` holds a whole
+/// number of them; the top layer's profile is shifted by λ/4. With a = 0 both are 0.
+#[derive(Debug, Clone, Copy)]
+pub struct LayerProfile {
+    amplitude: f64,
+    wavelength: f64,
+}
+
+impl LayerProfile {
+    /// The profile of `setup`'s layers in a box of length `lx` [L].
+    pub fn new(setup: &SlidingSetup, lx: f64) -> Self {
+        let periods = (lx / setup.wavelength).round().max(1.0);
+        LayerProfile {
+            amplitude: setup.roughness,
+            wavelength: lx / periods,
+        }
+    }
+
+    /// The wavelength in use [L].
+    pub fn wavelength(&self) -> f64 {
+        self.wavelength
+    }
+
+    /// Extra thickness of the bottom layer at x [L].
+    pub fn bottom(&self, x: f64) -> f64 {
+        if self.amplitude == 0.0 {
+            return 0.0;
+        }
+        let phase = std::f64::consts::TAU * x / self.wavelength;
+        self.amplitude * (1.0 + phase.sin())
+    }
+
+    /// Extra thickness of the top layer at x [L].
+    pub fn top(&self, x: f64) -> f64 {
+        self.bottom(x + 0.25 * self.wavelength)
+    }
+}
+
 /// The two rigid bodies of a sheared system: [`BOTTOM`] fixed, [`TOP`] dragged along x
 /// at `velocity` [√(E/ρ)] under the normal `pressure` [E] (y free).
 pub fn fixed_and_driven_bodies(velocity: f64, pressure: f64) -> Vec<RigidBody> {
@@ -183,4 +232,83 @@ pub fn fixed_and_driven_bodies(velocity: f64, pressure: f64) -> Vec<RigidBody> {
             force: DVec3::ZERO,
         },
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::packing::PackingReport;
+
+    /// A simple cubic lattice of spheres of diameter `d`, `n` × `m` × 2 of them.
+    fn lattice(n: usize, m: usize, d: f64) -> Packing {
+        let mut positions = Vec::new();
+        for i in 0..n {
+            for j in 0..m {
+                for k in 0..2 {
+                    let c = |a: usize| (a as f64 + 0.5) * d;
+                    positions.push(DVec3::new(c(i), c(j), c(k)));
+                }
+            }
+        }
+        Packing {
+            lengths: DVec3::new(n as f64 * d, m as f64 * d, 2.0 * d),
+            radii: vec![0.5 * d; positions.len()],
+            positions,
+            report: PackingReport {
+                stress: [[0.0; 3]; 3],
+                mean_stress: 0.0,
+                fraction: 0.52,
+                coordination: 6.0,
+                contact_coordination: 6.0,
+                steps: 0,
+                converged: true,
+            },
+        }
+    }
+
+    fn setup(roughness: f64, wavelength: f64) -> SlidingSetup {
+        SlidingSetup {
+            rigid_layer: 0.012,
+            roughness,
+            wavelength,
+            pressure: 0.01,
+            velocity: 0.1,
+            density: 1.0,
+        }
+    }
+
+    /// Corrugated layers hold exactly the particles under their profile (the top one's
+    /// shifted by λ/4), the wavelength fits the box a whole number of times, and a zero
+    /// amplitude gives the flat layers.
+    #[test]
+    fn corrugated_layers_follow_their_profile() {
+        let d = 0.01;
+        let packing = lattice(40, 40, d);
+        let (flat, _, h_flat) = assemble_sliding(&packing, 0.0, &setup(0.0, 0.1));
+        let (rough, _, h_rough) = assemble_sliding(&packing, 0.0, &setup(0.02, 0.13));
+        assert_eq!(h_flat, h_rough);
+        let profile = LayerProfile::new(&setup(0.02, 0.13), 0.4);
+        assert!((profile.wavelength() - 0.4 / 3.0).abs() < 1e-15);
+        let count =
+            |p: &Particles, body: usize| p.body.iter().filter(|&&b| b == body as u8).count();
+        // Flat: the row of centres within 1.2 d0 of each end (40 × 2 particles).
+        assert_eq!(count(&flat, BOTTOM), 80);
+        assert_eq!(count(&flat, TOP), 80);
+        assert!(count(&rough, BOTTOM) > 80 && count(&rough, TOP) > 80);
+        // The lattice starts at y = 0 and the top half, stacked without offset, ends
+        // at the system's top: the layers are measured from 0 and from H.
+        let top_of_top = h_rough;
+        for i in 0..rough.len() {
+            let (p, b) = (rough.position[i], rough.body[i]);
+            let in_bottom = p.y < 0.012 + profile.bottom(p.x);
+            let in_top = p.y > top_of_top - 0.012 - profile.top(p.x);
+            assert_eq!(b == BOTTOM as u8, in_bottom, "particle {i} at {p}");
+            assert_eq!(b == TOP as u8, in_top, "particle {i} at {p}");
+        }
+        // The profile: 0 at its troughs, 2a at its crests, λ/4 apart from top to bottom.
+        let lam = profile.wavelength();
+        assert!(profile.bottom(0.75 * lam).abs() < 1e-15);
+        assert!((profile.bottom(0.25 * lam) - 0.04).abs() < 1e-15);
+        assert!((profile.top(0.0) - 0.04).abs() < 1e-15);
+    }
 }
