@@ -97,7 +97,7 @@ pub struct SlidingConfig {
     /// surface is a ready-made slip plane (docs/study.md, "Why at a rigid layer?").
     pub layer_roughness: f64,
     /// Wavelength λ of the corrugation, relative to d0 [-], rounded so that the box
-    /// length holds a whole number of them. Default 10.
+    /// length holds a whole number of them (at least one). Default 10.
     pub layer_wavelength: f64,
     /// Normal pressure p_N on the top body [E]. Default 0.01.
     pub pressure: f64,

@@ -269,8 +269,8 @@ impl SceneConfig {
             c.range(
                 "sliding.layer_wavelength",
                 s.layer_wavelength,
-                Bounds::open_closed(0.0, s.length / d0),
-                "× d0 (at most the box length)",
+                Bounds::open(0.0, INF),
+                "× d0",
             )?;
             c.range(
                 "sliding.pressure",
