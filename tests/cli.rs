@@ -103,6 +103,19 @@ fn check_prints_the_derived_quantities() {
     }
     // d* = 0.05 L: d_m = 0.625 d0 < every pair, all pairs are large.
     assert!(text.contains("100.00%"), "{text}");
+    assert!(!text.contains("teeth"), "flat layers by default: {text}");
+    // Corrugated layers: L = 100 d0 holds 14 wavelengths of about 7 d0.
+    let rough = thirdbody()
+        .args(["check", paper, "--set", "sliding.layer_roughness=2"])
+        .args(["--set", "sliding.layer_wavelength=7"])
+        .output()
+        .unwrap();
+    assert!(rough.status.success());
+    let text = String::from_utf8_lossy(&rough.stdout);
+    assert!(
+        text.contains("teeth to 5.5 d0, 14 per box length (λ = 7.143 d0)"),
+        "{text}"
+    );
     let bad = thirdbody()
         .args(["check", paper, "--set", "material.restitution=2"])
         .output()

@@ -26,6 +26,19 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         );
         println!("  dt                       {:.6e} L/√(E/ρ)", d.dt);
         println!("  particles                {}", d.particles);
+        if let Some(s) = config.sliding.as_ref().filter(|s| s.layer_roughness > 0.0) {
+            let periods = (s.length / (s.layer_wavelength * config.particles.diameter))
+                .round()
+                .max(1.0);
+            println!(
+                "  rigid layers             {} d0 + {} d0 (1 + sin 2πx/λ): teeth to {} d0, \
+                 {periods} per box length (λ = {:.3} d0)",
+                s.rigid_layer,
+                s.layer_roughness,
+                s.rigid_layer + 2.0 * s.layer_roughness,
+                s.length / periods / config.particles.diameter
+            );
+        }
         println!(
             "  steps                    {} (frame every {})",
             d.steps, d.frame_steps
