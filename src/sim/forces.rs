@@ -20,7 +20,7 @@ const BLOCK: usize = 256;
 /// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
 /// operation by operation, without fused multiply-adds). `table` holds the constants of
 /// every list entry; `fracture_distance` is the law's δ_f [L]. The caller keeps
-/// `accumulator` between calls, so that no step allocates.
+/// `accumulator` between calls (each call allocates only its per-slab power sums).
 ///
 /// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
 /// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the

@@ -65,8 +65,9 @@ pub struct Simulation {
     pub pair_table: PairTable<f64>,
     /// The same in f32 (used when `settings.precision` is [`Precision::Mixed`]).
     pub pair_table_mixed: PairTable<f32>,
-    /// The force kernel's padded accumulator, one quad per particle (kept between steps
-    /// so that no step allocates).
+    /// The force kernel's padded accumulator, one quad per particle (kept between steps:
+    /// a step allocates only its few per-chunk and per-slab partial sums, not per
+    /// particle).
     pub(super) force_accumulator: Vec<Quad>,
     /// Each particle's half-step velocity change per unit force, (dt/2)/m_i
     /// [√(E/ρ)/(E·L²)], for the `kick_half` = dt/2 it was computed with; recomputed after
