@@ -2,7 +2,7 @@
 
 use super::cli::CheckArgs;
 use super::load_scene;
-use crate::scene::Derived;
+use crate::scene::{Derived, LayerProfile};
 
 /// Prints the derived quantities of each scene; fails at the first invalid one.
 pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
@@ -27,16 +27,17 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         println!("  dt                       {:.6e} L/√(E/ρ)", d.dt);
         println!("  particles                {}", d.particles);
         if let Some(s) = config.sliding.as_ref().filter(|s| s.layer_roughness > 0.0) {
-            let periods = (s.length / (s.layer_wavelength * config.particles.diameter))
-                .round()
-                .max(1.0);
+            let d0 = config.particles.diameter;
+            let profile =
+                LayerProfile::new(s.layer_roughness * d0, s.layer_wavelength * d0, s.length);
             println!(
                 "  rigid layers             {} d0 + {} d0 (1 + sin 2πx/λ): teeth to {} d0, \
-                 {periods} per box length (λ = {:.3} d0)",
+                 {} per box length (λ = {:.3} d0)",
                 s.rigid_layer,
                 s.layer_roughness,
-                s.rigid_layer + 2.0 * s.layer_roughness,
-                s.length / periods / config.particles.diameter
+                s.rigid_layer + profile.crest() / d0,
+                (s.length / profile.wavelength()).round(),
+                profile.wavelength() / d0
             );
         }
         println!(

@@ -2,8 +2,8 @@
 
 use super::{
     assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing, time_step,
-    JunctionSetup, Packing, PackingProgress, PackingReport, PackingSpec, SizeDistribution,
-    SlidingSetup, StrainLoad,
+    JunctionSetup, LayerProfile, Packing, PackingProgress, PackingReport, PackingSpec,
+    SizeDistribution, SlidingSetup, StrainLoad,
 };
 use crate::config::{Interface, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};
@@ -290,7 +290,9 @@ pub fn build_scene(
                 initial_density,
                 bottom,
                 // To the teeth's tips: the measurements exclude the layers.
-                rigid_layer: setup.rigid_layer + 2.0 * setup.roughness,
+                rigid_layer: setup.rigid_layer
+                    + LayerProfile::new(setup.roughness, setup.wavelength, made[0].lengths.x)
+                        .crest(),
                 diameter: d0,
             },
         )

@@ -37,8 +37,9 @@ pub const TOP: usize = 1;
 /// smallest distance that leaves no overlap: the two surfaces just touch and no particle
 /// belongs to both. Particles with centres less than `rigid_layer` above the bottom of
 /// the packing form the fixed body; those less than `rigid_layer` below its top form
-/// the driven body (plus the corrugation's profile, [`LayerProfile`]). Returns the particles (body tags set), the bodies, and the initial
-/// height H (bottom of the bottom layer to top of the top layer) [L].
+/// the driven body (plus the corrugation's profile, [`LayerProfile`]). Returns the
+/// particles (body tags set), the bodies, and the initial height H (bottom of the bottom
+/// layer to top of the top layer) [L].
 pub fn assemble_sliding(
     packing: &Packing,
     x_offset: f64,
@@ -137,7 +138,7 @@ fn stack(
         shift = mid;
     }
     let top_of_top = shift + top_height;
-    let profile = LayerProfile::new(setup, lx);
+    let profile = LayerProfile::new(setup.roughness, setup.wavelength, lx);
     // Classify: bottom body, top body, free (bottom half then top half).
     let mut groups: [Vec<(DVec3, f64)>; 3] = [Vec::new(), Vec::new(), Vec::new()];
     for &(p, r) in &bottom {
@@ -186,11 +187,12 @@ pub struct LayerProfile {
 }
 
 impl LayerProfile {
-    /// The profile of `setup`'s layers in a box of length `lx` [L].
-    pub fn new(setup: &SlidingSetup, lx: f64) -> Self {
-        let periods = (lx / setup.wavelength).round().max(1.0);
+    /// The profile of amplitude `amplitude` [L] and requested wavelength `wavelength`
+    /// [L] in a box of length `lx` [L].
+    pub fn new(amplitude: f64, wavelength: f64, lx: f64) -> Self {
+        let periods = (lx / wavelength).round().max(1.0);
         LayerProfile {
-            amplitude: setup.roughness,
+            amplitude,
             wavelength: lx / periods,
         }
     }
@@ -198,6 +200,11 @@ impl LayerProfile {
     /// The wavelength in use [L].
     pub fn wavelength(&self) -> f64 {
         self.wavelength
+    }
+
+    /// Height of the teeth above the flat layer's thickness, 2a [L].
+    pub fn crest(&self) -> f64 {
+        2.0 * self.amplitude
     }
 
     /// Extra thickness of the bottom layer at x [L].
@@ -287,7 +294,7 @@ mod tests {
         let (flat, _, h_flat) = assemble_sliding(&packing, 0.0, &setup(0.0, 0.1));
         let (rough, _, h_rough) = assemble_sliding(&packing, 0.0, &setup(0.02, 0.13));
         assert_eq!(h_flat, h_rough);
-        let profile = LayerProfile::new(&setup(0.02, 0.13), 0.4);
+        let profile = LayerProfile::new(0.02, 0.13, 0.4);
         assert!((profile.wavelength() - 0.4 / 3.0).abs() < 1e-15);
         let count =
             |p: &Particles, body: usize| p.body.iter().filter(|&&b| b == body as u8).count();
