@@ -76,11 +76,16 @@ fn the_embedded_default_is_the_shipped_default() {
     SceneConfig::default_scene(&[]).unwrap();
 }
 
+/// The error the embedded default scene gives with the override `set`.
+fn default_scene_error(set: &str) -> String {
+    SceneConfig::default_scene(&[set.into()])
+        .unwrap_err()
+        .to_string()
+}
+
 #[test]
 fn errors_name_file_key_value_and_range() {
-    let e = SceneConfig::default_scene(&["material.strength=1.5".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("material.strength=1.5");
     assert!(
         e.contains("<embedded default scene>")
             && e.contains("material.strength")
@@ -88,9 +93,7 @@ fn errors_name_file_key_value_and_range() {
             && e.contains("(0, 1) E"),
         "{e}"
     );
-    let e = SceneConfig::default_scene(&["sliding.pressure=-0.1".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("sliding.pressure=-0.1");
     assert!(
         e.contains("sliding.pressure") && e.contains("[0, 1) E"),
         "{e}"
@@ -103,33 +106,23 @@ fn errors_name_file_key_value_and_range() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("version"), "{e}");
-    let e = SceneConfig::default_scene(&["material.surface_energy=1e-5".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("material.surface_energy=1e-5");
     assert!(e.contains("not both"), "{e}");
-    let e = SceneConfig::default_scene(&["integration.dt_factor=abc".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("integration.dt_factor=abc");
     assert!(e.contains("dt_factor"), "{e}");
-    let e = SceneConfig::default_scene(&["sliding.thickness=0.02".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("sliding.thickness=0.02");
     assert!(
         e.contains("sliding.thickness") && e.contains("interaction"),
         "{e}"
     );
     // The corrugation's teeth must stay below a quarter of the height (default scene:
     // H = 0.4 L = 40 d0, rigid_layer 1.5 d0: a < (10 − 1.5)/2 = 4.25 d0).
-    let e = SceneConfig::default_scene(&["sliding.layer_roughness=5".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("sliding.layer_roughness=5");
     assert!(
         e.contains("sliding.layer_roughness") && e.contains("[0, 4.25)"),
         "{e}"
     );
-    let e = SceneConfig::default_scene(&["sliding.layer_wavelength=0".into()])
-        .unwrap_err()
-        .to_string();
+    let e = default_scene_error("sliding.layer_wavelength=0");
     assert!(e.contains("sliding.layer_wavelength"), "{e}");
     SceneConfig::default_scene(&["sliding.layer_roughness=2".into()]).unwrap();
     // Overrides reach every level.

@@ -43,10 +43,21 @@ fn measured_run(config: &SceneConfig) -> Vec<Observation> {
     observations
 }
 
+/// The regime scene `name` with `overrides`, run and measured: every frame's
+/// observation and the run's summary, the first fifth of the run left out as the
+/// start-up transient.
+fn summarised_run(name: &str, overrides: &[&str]) -> (Vec<Observation>, Summary) {
+    let config = regime_scene(name, overrides);
+    let obs = measured_run(&config);
+    let points: Vec<SummaryPoint> = obs.iter().map(SummaryPoint::from).collect();
+    let s = Summary::of(&points, config.material.strength, 0.2);
+    (obs, s)
+}
+
 #[test]
 fn shear_band_carries_the_shear_strength() {
     // L = H = 0.2 (≈ 1400 particles), 1 L of sliding, a frame every 0.025 L.
-    let config = regime_scene(
+    let (obs, s) = summarised_run(
         "shear-band",
         &[
             "sliding.length=0.2",
@@ -55,9 +66,6 @@ fn shear_band_carries_the_shear_strength() {
             "output.frame_time=0.25",
         ],
     );
-    let obs = measured_run(&config);
-    let points: Vec<SummaryPoint> = obs.iter().map(SummaryPoint::from).collect();
-    let s = Summary::of(&points, config.material.strength, 0.2);
     let ratio = s.p_t_over_tau_m.unwrap();
     println!(
         "shear band: p_T = {:.4e} E = {ratio:.3} × 0.22 σ_m over {} frames",
@@ -89,7 +97,7 @@ fn shear_band_carries_the_shear_strength() {
 #[ignore = "the model makes no wear particle at the mixed parameters (docs/study.md)"]
 fn mixed_regime_makes_wear_particles_and_a_loose_layer() {
     // L = H = 0.3 (≈ 3 100 particles), 3 L of sliding, a frame every 0.05 L.
-    let config = regime_scene(
+    let (obs, s) = summarised_run(
         "mixed",
         &[
             "sliding.length=0.3",
@@ -98,9 +106,6 @@ fn mixed_regime_makes_wear_particles_and_a_loose_layer() {
             "output.frame_time=0.5",
         ],
     );
-    let obs = measured_run(&config);
-    let points: Vec<SummaryPoint> = obs.iter().map(SummaryPoint::from).collect();
-    let s = Summary::of(&points, config.material.strength, 0.2);
     let with_wear = obs.iter().filter(|o| o.raw.wear_particles > 0).count();
     println!(
         "mixed: {with_wear} of {} frames with a wear particle, ρ_TBL/ρ0 = {:?} ({} fits)",
