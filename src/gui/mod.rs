@@ -7,6 +7,7 @@ mod app;
 pub mod disc_raster;
 pub mod display_frame;
 pub mod feed;
+mod lost_message;
 pub mod parameter_form;
 mod particle_canvas;
 mod plots;
