@@ -110,9 +110,11 @@ fn errors_name_file_key_value_and_range() {
     assert!(e.contains("not both"), "{e}");
     let e = default_scene_error("integration.dt_factor=abc");
     assert!(e.contains("dt_factor"), "{e}");
-    let e = default_scene_error("sliding.thickness=0.02");
+    // The list's cutoff in the default scene: 2 r_max + δ_cut + skin = 0.0125 +
+    // 0.00125 + 0.003 = 0.01675 L.
+    let e = default_scene_error("sliding.thickness=0.016");
     assert!(
-        e.contains("sliding.thickness") && e.contains("interaction"),
+        e.contains("sliding.thickness") && e.contains("neighbour list's cutoff 1.6750e-2"),
         "{e}"
     );
     // The corrugation's teeth must stay below a quarter of the height (default scene:

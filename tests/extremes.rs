@@ -122,7 +122,8 @@ fn strength_from_two_hundredths_to_half_of_e() {
         2000,
         "σ_m = 0.2 E",
     );
-    // δ_f = d*σ_m/8 grows with σ_m: the box must stay twice the interaction range thick.
+    // δ_f = d*σ_m/8 grows with σ_m: the box must stay thicker than the neighbour list's
+    // cutoff 2 r_max + δ_cut + skin.
     // Found: from σ_m = 0.3 E the packing explodes when cohesion is switched on (δ_e =
     // σ_m(r_i + r_j)/E reaches second neighbours); the error says so and stops.
     let thick = "sliding.thickness=0.04";

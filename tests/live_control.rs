@@ -197,7 +197,7 @@ fn refused_values_name_the_key_and_range_and_change_nothing() {
         // d* = 50 L gives δ_f = 4γ/σ_m = 0.625 L, beyond half the 0.15 L box.
         (
             Change::CriticalLength(50.0),
-            "at least twice the largest interaction distance",
+            "at least the neighbour list's cutoff",
         ),
     ];
     for (change, expected) in cases {

@@ -125,3 +125,28 @@ fn the_stage_a_variant_starts_in_tension() {
     assert!(r.converged, "{r:?}");
     assert!(r.mean_stress > 1e-3, "{r:?}");
 }
+
+/// The paper's quasi-2D thickness B = 3 d0 with the longest cohesive range of its
+/// materials (σ_m = 0.2 E, d* = 0.1 L: δ_f = d*σ_m/8 = 0.25 d0, so the pair reach
+/// 2 r_max + δ_cut is exactly B/2). Switching cohesion on contracts the packing by about a
+/// percent; the z axis must be free to follow, so every normal stress reaches the
+/// tolerance. (Held at twice the pair reach, as before session 12, it stayed at
+/// σ_zz ≈ +1e-2 E.)
+#[test]
+fn the_thinnest_paper_box_relaxes_along_its_thickness() {
+    let mut s = spec(5);
+    s.material = Material::from_critical_length(0.2, 0.1, 0.95, LargePairRule::Strength).unwrap();
+    s.insertion_fraction = s.fraction;
+    let p = generate_packing(&s, &mut |_| {}).unwrap();
+    let r = p.report;
+    println!("{r:?}, lengths {:?}", p.lengths);
+    assert!(r.converged, "did not converge: {r:?}");
+    for a in 0..3 {
+        assert!(
+            r.stress[a][a].abs() < s.stress_tolerance,
+            "σ_{a}{a} = {:e}",
+            r.stress[a][a]
+        );
+    }
+    assert!(p.lengths.z < 0.03, "B = {} did not contract", p.lengths.z);
+}

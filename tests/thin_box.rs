@@ -14,18 +14,20 @@ use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSetting
 /// Forces on every particle by brute force: all pairs i < j, all 27 images on the
 /// periodic axes, the pair law's normal force plus damping (SPEC §2) wherever the gap is
 /// within δ_cut. Returns the forces [E·L²], the sum over each particle's pairs of the
-/// magnitudes of the elastic and damping terms (the scale of its round-off) and the number of interactions through an
-/// image that was not the minimum image at the last list build.
-fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize) {
+/// magnitudes of the elastic and damping terms (the scale of its round-off), the number of
+/// interactions through an image that was not the minimum image at the last list build,
+/// and the number of pairs interacting through two images at once.
+fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize, usize) {
     let p = &sim.particles;
     let domain = &sim.domain;
     let built = &sim.neighbours.built_positions;
     let shifts = domain.image_shifts();
     let n = p.len();
     let (mut force, mut scale) = (vec![DVec3::ZERO; n], vec![0.0; n]);
-    let mut other_image = 0;
+    let (mut other_image, mut two_images) = (0, 0);
     for i in 0..n {
         for j in i + 1..n {
+            let mut images = 0;
             let (_, nearest_at_build) = domain.minimum_image_code(built[j] - built[i]);
             for (code, shift) in shifts.iter().enumerate() {
                 let periodic = (0..3).all(|a| domain.periodic[a] || shift[a] == 0.0);
@@ -53,27 +55,50 @@ fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize) {
                 if code as u32 != nearest_at_build {
                     other_image += 1;
                 }
+                images += 1;
             }
+            two_images += (images > 1) as usize;
         }
     }
-    (force, scale, other_image)
+    (force, scale, other_image, two_images)
 }
 
+/// Thickness 0.5% above 2(2 r_max + δ_cut), where at most one image of a pair interacts;
+/// a skin of 0.8 d0 puts the list cutoff well beyond half the thickness, so both z images
+/// of many pairs are within reach at a build.
 #[test]
 fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
+    let two_images = thin_box_forces(2.01, 0.8, 17);
+    println!("{two_images} pair-steps interacting through two images");
+}
+
+/// Thickness 1.3 (2 r_max + δ_cut), the list's cutoff (skin 0.25 d0) just inside it: a
+/// pair can interact through both of its z images at once, which the packing's axis
+/// hold (2 r_max + δ_cut + skin/2) allows.
+#[test]
+fn list_forces_match_an_all_images_brute_force_where_pairs_interact_through_two_images() {
+    let two_images = thin_box_forces(1.3, 0.25, 23);
+    assert!(
+        two_images > 0,
+        "no pair interacting through two images at once"
+    );
+}
+
+/// Runs 400 stirred steps of 160 cohesive particles in a box of thickness
+/// `thickness` × (2 r_max + δ_cut) with a Verlet skin of `skin` d0, checking the list's
+/// forces against the brute force at every step; returns the pair-steps interacting
+/// through two images at once.
+fn thin_box_forces(thickness: f64, skin: f64, seed: u64) -> usize {
     let d0 = 0.01;
     let (r_min, r_max) = (0.5 * d0, 0.55 * d0);
     let material = Material::new(0.1, 3.125e-5, 0.8, LargePairRule::Strength).unwrap();
     let law = PairLaw::new(&material);
     let interaction = 2.0 * r_max + law.max_cutoff(r_min, r_max);
-    // Thickness 0.5% above the physical limit 2(2 r_max + δ_cut); a skin of 0.8 d0 puts
-    // the list cutoff well beyond half the thickness, so both z images of many pairs are
-    // within reach at a build.
-    let lengths = DVec3::new(12.0 * d0, 12.0 * d0, 2.01 * interaction);
-    let skin = 0.8 * d0;
-    assert!(2.0 * r_max + law.max_cutoff(r_min, r_max) + skin > 0.5 * lengths.z);
+    let lengths = DVec3::new(12.0 * d0, 12.0 * d0, thickness * interaction);
+    let skin = skin * d0;
+    assert!(interaction + skin > 0.5 * lengths.z && interaction + skin <= lengths.z);
     let domain = Domain::new(lengths, [true; 3]);
-    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut particles = Particles::default();
     let speed = 0.2;
     let mut centres: Vec<(DVec3, f64)> = Vec::new();
@@ -113,7 +138,7 @@ fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
     };
     let mut sim = Simulation::new(particles, domain, law, Vec::new(), settings);
     assert_eq!(sim.effective_skin(), skin, "the skin is not reduced");
-    let (mut other_image, mut doubly_listed) = (0, 0);
+    let (mut other_image, mut doubly_listed, mut two_images) = (0, 0, 0);
     for step in 0..400 {
         if step % 20 == 10 {
             // Stir again: cohesion and damping slow the particles down.
@@ -129,8 +154,9 @@ fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
         sim.step().unwrap();
         // The forces of the current velocities (the step's used the half-step ones).
         sim.evaluate_forces();
-        let (expected, scale, other) = brute_force(&sim);
+        let (expected, scale, other, two) = brute_force(&sim);
         other_image += other;
+        two_images += two;
         for i in 0..sim.len() {
             let err = (sim.particles.force[i] - expected[i]).length();
             assert!(
@@ -157,4 +183,5 @@ fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
         other_image > 0,
         "no interaction through an image other than the nearest one at the build"
     );
+    two_images
 }

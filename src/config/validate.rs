@@ -217,8 +217,11 @@ impl SceneConfig {
         }
 
         let d0 = p.diameter;
-        // Largest interaction distance centre to centre, which must stay below half of
-        // every periodic length (minimum image).
+        // Largest interaction distance centre to centre. The neighbour list holds every
+        // periodic image of a pair within reach, and needs only its cutoff (this reach
+        // plus the Verlet skin) not to exceed a periodic length, so that the two nearest
+        // images along an axis are all that can interact (src/sim/simulation.rs,
+        // `list_reach`).
         let material = self.material().map_err(|e| ConfigError::Range {
             file: file.to_string(),
             key: "material".into(),
@@ -228,8 +231,9 @@ impl SceneConfig {
         let law = PairLaw::new(&material);
         let (r_min, r_max) = (0.5 * p.size_min * d0, 0.5 * p.size_max * d0);
         let reach = 2.0 * r_max + law.max_cutoff(r_min, r_max);
+        let list_cutoff = reach + self.integration.skin * d0;
         let periodic_ok = |key: &str, len: f64| {
-            if reach <= 0.5 * len + 1e-12 * len {
+            if list_cutoff <= len + 1e-12 * len {
                 Ok(())
             } else {
                 Err(ConfigError::Range {
@@ -237,8 +241,8 @@ impl SceneConfig {
                     key: key.to_string(),
                     value: format!("{len}"),
                     accepted: format!(
-                        "at least twice the largest interaction distance {reach:.4e} L \
-                         (2 r_max + δ_cut; periodic minimum image)"
+                        "at least the neighbour list's cutoff {list_cutoff:.4e} L \
+                         (2 r_max + δ_cut + integration.skin × d0)"
                     ),
                 })
             }

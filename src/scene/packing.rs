@@ -46,8 +46,10 @@ use rand_chacha::ChaCha8Rng;
 /// 8: the list holds every periodic image within reach and keeps the full skin in thin
 /// boxes (other rebuild steps and list order, so other round-off). 9: each periodic
 /// image from the cell offset, not a minimum image per candidate (other list order, so
-/// other round-off).
-pub const PACKING_ALGORITHM_VERSION: u32 = 9;
+/// other round-off). 10: a movable axis is held at the pair reach plus half the skin
+/// (it was held at twice the pair reach, which kept the B = 3 d0 packings of the
+/// δ_f = 0.25 d0 materials, σ_m = 0.2 E or d* = 0.2 L, in tension along z).
+pub const PACKING_ALGORITHM_VERSION: u32 = 10;
 
 /// Everything that determines a packing.
 #[derive(Debug, Clone, PartialEq)]
@@ -328,12 +330,13 @@ pub fn generate_packing(
                 s[a] = (rate * dt * control_every as f64).exp();
             }
         }
-        // At most one image of a pair may interact (the minimum image the stress and
-        // the configuration checks assume): every periodic length stays above twice the
-        // pair reach 2 r_max + δ_cut. An axis that would shrink below it is held there (its stress then stays above
-        // the tolerance, and the report says the packing did not converge).
+        // The neighbour list lists every periodic image of a pair within reach, as long
+        // as its cutoff (2 r_max + δ_cut + skin) does not exceed a periodic length; it
+        // shrinks the skin where a box is thinner. A movable axis that would shrink
+        // below the pair reach plus half the skin is held there (its stress then stays
+        // above the tolerance, and the report says the packing did not converge).
         let (_, r_max) = sim.particles.radius_range();
-        let limit = 2.0 * (2.0 * r_max + sim.max_cutoff());
+        let limit = 2.0 * r_max + sim.max_cutoff() + 0.5 * spec.skin;
         for a in 0..3 {
             let l = sim.domain.lengths[a];
             if spec.movable[a] && l * s[a] < limit {
