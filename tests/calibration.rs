@@ -270,10 +270,12 @@ fn a_small_junction_flows_plastically() {
 /// between the two sizes (plastic flow below, a wear particle above). The model as
 /// specified does not: in the junction scene's box (configs/calibration/junction.toml)
 /// junctions of 0.5, 2 and 3 d* all flow plastically (docs/calibration.md), as the
-/// bulk does in tension (no localisation up to 25% strain). Kept as the record; run it
-/// with `cargo test --test calibration -- --ignored` (minutes).
+/// bulk does in tension (no localisation up to 60% strain). In a 2.4 × 2.0 L box the
+/// solid's own d* is bracketed instead at 3–4.2 × the target (plastic flow at 3 d*, a
+/// wear particle at 4.2 d*; 130 000–144 000 particles, minutes each: not a test).
+/// Kept as the record; run it with `cargo test --test calibration -- --ignored`.
 #[test]
-#[ignore = "junctions up to 3 d* flow plastically in this model (docs/calibration.md)"]
+#[ignore = "junctions up to 3 d* flow plastically in this model; its own d* is 3-4.2 x the target (docs/calibration.md)"]
 fn a_junction_sweep_brackets_the_target_d_star() {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),

@@ -26,7 +26,10 @@ pub struct JunctionConfig {
     /// x-velocity of the top body [√(E/ρ)]. Default 0.05.
     pub velocity: f64,
     /// Displacement of the top body at the end of the test, relative to d [-].
-    /// Default 1.5.
+    /// Default 3. A large junction may first separate from one body and detach from the
+    /// other only later: at 6 d* (σ_m = 0.1 E, d* = 0.1 L) the bodies disconnected at
+    /// 1.3 d and the wear particle appeared at 1.6 d (docs/calibration.md), so the
+    /// earlier 1.5 d called it plastic flow.
     pub travel: f64,
     /// Junction outcomes are checked every this displacement, relative to d [-].
     /// Default 0.05.
@@ -45,7 +48,7 @@ impl Default for JunctionConfig {
             thickness: 0.03,
             rigid_layer: 1.5,
             velocity: 0.05,
-            travel: 1.5,
+            travel: 3.0,
             check_every: 0.05,
             wear_fraction: 0.5,
         }
