@@ -335,8 +335,7 @@ pub fn generate_packing(
         // shrinks the skin where a box is thinner. A movable axis that would shrink
         // below the pair reach plus half the skin is held there (its stress then stays
         // above the tolerance, and the report says the packing did not converge).
-        let (_, r_max) = sim.particles.radius_range();
-        let limit = 2.0 * r_max + sim.max_cutoff() + 0.5 * spec.skin;
+        let limit = sim.pair_reach() + 0.5 * spec.skin;
         for a in 0..3 {
             let l = sim.domain.lengths[a];
             if spec.movable[a] && l * s[a] < limit {

@@ -76,7 +76,7 @@ impl Simulation {
         let (Some(low), Some(high)) = (low, high) else {
             return;
         };
-        let margin = LOSS_RANGES * (2.0 * self.max_radius + self.max_cutoff());
+        let margin = LOSS_RANGES * self.pair_reach();
         let mut found = Vec::new();
         for i in 0..p.len() {
             if p.body[i] != FREE {

@@ -197,6 +197,11 @@ impl Simulation {
         self.max_cutoff
     }
 
+    /// Largest centre distance at which a pair interacts, 2 r_max + δ_cut [L].
+    pub fn pair_reach(&self) -> f64 {
+        2.0 * self.max_radius + self.max_cutoff
+    }
+
     /// Replaces the pair law (e.g. a new material); the neighbour list is rebuilt with the
     /// new interaction range and the forces re-evaluated.
     pub fn set_law(&mut self, law: PairLaw) {
@@ -259,7 +264,7 @@ impl Simulation {
     /// shift by at most one length). A skin beyond that, L − (2 r_max + δ_cut), which is
     /// at least 2 r_max + δ_cut in a box the configuration accepts, is reduced to it.
     pub(super) fn list_reach(&mut self) -> f64 {
-        let interaction = 2.0 * self.max_radius + self.max_cutoff;
+        let interaction = self.pair_reach();
         let room = self.domain.min_periodic_length() - interaction;
         self.effective_skin = self.settings.skin.min(room.max(0.0));
         self.max_cutoff + self.effective_skin
