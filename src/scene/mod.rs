@@ -6,6 +6,7 @@ mod builder;
 mod derived;
 mod junction;
 mod packing;
+mod packing_codec;
 mod sizes;
 mod sliding;
 mod strain;
