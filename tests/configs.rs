@@ -127,6 +127,25 @@ fn errors_name_file_key_value_and_range() {
     let e = default_scene_error("sliding.layer_wavelength=0");
     assert!(e.contains("sliding.layer_wavelength"), "{e}");
     SceneConfig::default_scene(&["sliding.layer_roughness=2".into()]).unwrap();
+    // The junction scene's keys, in its own file's name.
+    let junction = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/configs/calibration/junction.toml"
+    ))
+    .unwrap();
+    let e = SceneConfig::parse(
+        &junction,
+        "junction.toml",
+        &["junction.after_separation=-1".into()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("junction.toml")
+            && e.contains("junction.after_separation")
+            && e.contains("[0, ∞) × d"),
+        "{e}"
+    );
     // Overrides reach every level.
     let c = SceneConfig::default_scene(&["material.strength=0.2".into(), "seed=9".into()]).unwrap();
     assert_eq!((c.material.strength, c.seed), (0.2, 9));

@@ -2,7 +2,7 @@
 //! plastic flow or wear particle, brackets d* and compares it with 32γE/σ_m².
 
 use super::calibrate::{build_calibration_scene, load_calibration_scene, progress_bar};
-use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, RED};
+use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
 use super::cli::JunctionSweepArgs;
 use super::set_threads;
 use crate::config::JUNCTION_SCENE;
@@ -72,6 +72,10 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             &junction,
             config.measurements.min_wear_particles,
             &mut |c: &JunctionCheck| {
+                // A separation moves the end on (junction.after_separation).
+                if bar.length().is_some_and(|n| c.step - start > n) {
+                    bar.set_length(c.step - start);
+                }
                 bar.set_position(c.step - start);
                 bar.set_message(format!(
                     "d = {d:.4} L, travel {:.2} d, detached side {:.2} d",
@@ -106,10 +110,11 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             result.outcome.as_str(),
             result.largest_debris_particles,
             result.largest_debris_side / d,
-            result
-                .detached_at
-                .map(|t| format!(" (seen at travel {:.2} d)", t / d))
-                .unwrap_or_default(),
+            match (result.detached_at, result.separated_at) {
+                (Some(t), _) => format!(" (seen at travel {:.2} d)", t / d),
+                (None, Some(t)) => format!(" (bodies apart from travel {:.2} d)", t / d),
+                (None, None) => String::new(),
+            },
             result.peak_junction_stress,
             scene.sim.len(),
             wall
@@ -150,6 +155,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "largest_debris_side": r.largest_debris_side,
             "largest_debris_particles": r.largest_debris_particles,
             "detached_at": r.detached_at,
+            "separated_at": r.separated_at,
             "peak_shear_force": r.peak_shear_force,
             "peak_junction_stress": r.peak_junction_stress,
             "bodies_connected_at_end": r.bodies_connected_at_end,
@@ -182,7 +188,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         base.name
     );
     println!(
-        "  largest plastic size below the first wear particle: {}",
+        "  largest size without wear particle below the first: {}",
         fmt(b.lower)
     );
     println!(
@@ -250,6 +256,12 @@ fn outcome_chart(
             label: "wear particle".into(),
             colour: RED,
             points: pick(JunctionOutcome::WearParticle),
+            style: Style::Markers,
+        },
+        Series {
+            label: "separated (no wear particle)".into(),
+            colour: PURPLE,
+            points: pick(JunctionOutcome::Separated),
             style: Style::Markers,
         },
         Series {

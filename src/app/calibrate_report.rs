@@ -18,6 +18,7 @@ pub(super) const RED: (u8, u8, u8) = (214, 39, 40);
 pub(super) const GREEN: (u8, u8, u8) = (44, 160, 44);
 pub(super) const ORANGE: (u8, u8, u8) = (255, 127, 14);
 pub(super) const GREY: (u8, u8, u8) = (127, 127, 127);
+pub(super) const PURPLE: (u8, u8, u8) = (148, 103, 189);
 
 /// One measured quantity and its target.
 #[derive(Debug, Clone, PartialEq)]

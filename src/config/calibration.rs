@@ -31,6 +31,11 @@ pub struct JunctionConfig {
     /// 1.3 d and the wear particle appeared at 1.6 d (docs/calibration.md), so the
     /// earlier 1.5 d called it plastic flow.
     pub travel: f64,
+    /// Travel the test runs on for once the bodies have parted, relative to d [-]:
+    /// a separation first seen within `travel` moves the end to at least this far past
+    /// it, and a wear particle torn free meanwhile still counts. Default 1 (the 6 d*
+    /// junction above tore free 0.3 d after the separation).
+    pub after_separation: f64,
     /// Junction outcomes are checked every this displacement, relative to d [-].
     /// Default 0.05.
     pub check_every: f64,
@@ -49,6 +54,7 @@ impl Default for JunctionConfig {
             rigid_layer: 1.5,
             velocity: 0.05,
             travel: 3.0,
+            after_separation: 1.0,
             check_every: 0.05,
             wear_fraction: 0.5,
         }

@@ -49,6 +49,12 @@ impl SceneConfig {
         )?;
         c.range("junction.travel", j.travel, Bounds::open(0.0, INF), "× d")?;
         c.range(
+            "junction.after_separation",
+            j.after_separation,
+            Bounds::closed_open(0.0, INF),
+            "× d",
+        )?;
+        c.range(
             "junction.check_every",
             j.check_every,
             Bounds::open_closed(0.0, j.travel),

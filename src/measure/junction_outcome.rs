@@ -2,6 +2,7 @@
 //! connected components of the interaction graph; and the bracket a sweep over the
 //! junction size d puts on d*.
 
+use super::JunctionWatch;
 use crate::analysis::find_clusters;
 use crate::config::JunctionConfig;
 use crate::frame::{Frame, FrameContent};
@@ -17,11 +18,15 @@ pub const CONFIRMING_CHECKS: usize = 2;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum JunctionOutcome {
-    /// No detached cluster of the junction's size: the junction flowed (smeared),
-    /// the bodies stayed connected or parted leaving material on both.
+    /// No detached cluster of the junction's size and the bodies still joined at the
+    /// end: the junction flowed (smeared).
     PlasticFlow,
     /// A detached cluster of size ≈ d formed.
     WearParticle,
+    /// The bodies parted without a wear particle, even `after_separation`·d after
+    /// they did: the junction broke, leaving its material on both surfaces (a ductile
+    /// break). Below d* like plastic flow, for the bracket.
+    Separated,
 }
 
 impl JunctionOutcome {
@@ -30,6 +35,7 @@ impl JunctionOutcome {
         match self {
             JunctionOutcome::PlasticFlow => "plastic-flow",
             JunctionOutcome::WearParticle => "wear-particle",
+            JunctionOutcome::Separated => "separated",
         }
     }
 }
@@ -67,6 +73,8 @@ pub struct JunctionResult {
     pub largest_debris_particles: u32,
     /// Top-body displacement at which the wear particle was first seen [L].
     pub detached_at: Option<f64>,
+    /// Top-body displacement from which the bodies stayed apart to the end [L].
+    pub separated_at: Option<f64>,
     /// Largest mean shear force on the top body [E·L²].
     pub peak_shear_force: f64,
     /// Peak shear force over the junction's area d·B: the junction's shear strength [E].
@@ -104,8 +112,9 @@ pub fn check_frame(
 }
 
 /// Runs a junction test on a built junction scene: the top body travels
-/// `config.travel`·d, checked every `config.check_every`·d; the test stops early once
-/// a wear particle has been confirmed. `progress` sees every check.
+/// `config.travel`·d, checked every `config.check_every`·d, with the end moved on to
+/// `config.after_separation`·d past a lasting separation; the test stops early once a
+/// wear particle has been confirmed ([`JunctionWatch`]). `progress` sees every check.
 pub fn run_junction(
     sim: &mut Simulation,
     kind: &SceneKind,
@@ -124,18 +133,16 @@ pub fn run_junction(
     };
     let dt = sim.settings.dt;
     let every = ((config.check_every * size / (velocity * dt)).ceil() as u64).max(1);
-    let total = (config.travel * size / (velocity * dt)).ceil() as u64;
     let content = FrameContent {
         particles: true,
         pairs: true,
     };
-    let mut checks: Vec<JunctionCheck> = Vec::new();
-    let mut seen = 0usize;
-    let mut detached_at = None;
+    let mut watch = JunctionWatch::new(config, size, velocity * dt);
     let start = sim.step;
     sim.take_body_force_means();
-    while sim.step - start < total && detached_at.is_none() {
-        sim.run(every.min(total - (sim.step - start)))?;
+    while !watch.finished(sim.step - start) {
+        let done = sim.step - start;
+        sim.run(every.min(watch.end_step() - done))?;
         let (means, _) = sim.take_body_force_means();
         let frame = Frame::capture(sim, kind, content);
         let (connected, debris_particles, debris_side) =
@@ -150,16 +157,11 @@ pub fn run_junction(
             debris_side,
         };
         progress(&check);
-        seen = if debris_side >= config.wear_fraction * size {
-            seen + 1
-        } else {
-            0
-        };
-        if seen >= CONFIRMING_CHECKS {
-            detached_at = Some(checks[checks.len() + 1 - CONFIRMING_CHECKS].travel);
-        }
-        checks.push(check);
+        watch.record(check);
     }
+    let outcome = watch.outcome();
+    let (detached_at, separated_at) = (watch.detached_at(), watch.separated_at());
+    let checks = watch.into_checks();
     let largest = checks
         .iter()
         .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
@@ -168,14 +170,11 @@ pub fn run_junction(
     Ok(JunctionResult {
         size,
         thickness,
-        outcome: if detached_at.is_some() {
-            JunctionOutcome::WearParticle
-        } else {
-            JunctionOutcome::PlasticFlow
-        },
+        outcome,
         largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
         largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
         detached_at,
+        separated_at,
         peak_shear_force: peak,
         peak_junction_stress: peak / (size * thickness),
         bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
@@ -186,13 +185,14 @@ pub fn run_junction(
 /// The bracket a sweep puts on d*.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DStarBracket {
-    /// Largest size that flowed plastically below the smallest wear-particle size [L].
+    /// Largest size without a wear particle (plastic flow or separated) below the
+    /// smallest wear-particle size [L].
     pub lower: Option<f64>,
     /// Smallest size that made a wear particle [L].
     pub upper: Option<f64>,
     /// Geometric mean of the bounds, when both exist [L].
     pub estimate: Option<f64>,
-    /// Every size below `upper` flowed and every size from it on made a wear particle.
+    /// Every size below `upper` made no wear particle and every size from it on did.
     pub monotonic: bool,
 }
 
@@ -206,13 +206,13 @@ pub fn bracket(results: &[(f64, JunctionOutcome)]) -> DStarBracket {
         .map(|r| r.0);
     let lower = sorted
         .iter()
-        .filter(|r| r.1 == JunctionOutcome::PlasticFlow && upper.is_none_or(|u| r.0 < u))
+        .filter(|r| r.1 != JunctionOutcome::WearParticle && upper.is_none_or(|u| r.0 < u))
         .map(|r| r.0)
         .next_back();
     let monotonic = match upper {
         Some(u) => sorted
             .iter()
-            .all(|r| (r.0 < u) == (r.1 == JunctionOutcome::PlasticFlow)),
+            .all(|r| (r.0 < u) == (r.1 != JunctionOutcome::WearParticle)),
         None => true,
     };
     DStarBracket {
@@ -229,7 +229,7 @@ mod tests {
     use crate::frame::FrameParticles;
     use crate::sim::FREE;
     use glam::DVec3;
-    use JunctionOutcome::{PlasticFlow as P, WearParticle as W};
+    use JunctionOutcome::{PlasticFlow as P, Separated as S, WearParticle as W};
 
     /// Bottom body 0–1, top body 2–3, a detached chain 4–5–6 and a lone particle 7.
     #[test]
@@ -291,6 +291,12 @@ mod tests {
         let all_plastic = bracket(&[(0.05, P), (0.1, P)]);
         assert_eq!((all_plastic.lower, all_plastic.upper), (Some(0.1), None));
         assert_eq!(all_plastic.estimate, None);
+        // A separation is below d*, like plastic flow.
+        let parted = bracket(&[(0.05, P), (0.3, S), (0.42, W), (0.6, W)]);
+        assert_eq!((parted.lower, parted.upper), (Some(0.3), Some(0.42)));
+        assert!(parted.monotonic);
+        let parted_above = bracket(&[(0.05, P), (0.3, W), (0.42, S)]);
+        assert!(!parted_above.monotonic);
         let all_wear = bracket(&[(0.05, W)]);
         assert_eq!((all_wear.lower, all_wear.upper), (None, Some(0.05)));
     }

@@ -17,6 +17,7 @@
 mod affine;
 mod analyzer;
 mod junction_outcome;
+mod junction_watch;
 mod raw;
 mod steady_state;
 mod stress_strain;
@@ -28,6 +29,7 @@ pub use junction_outcome::{
     bracket, check_frame, run_junction, DStarBracket, JunctionCheck, JunctionOutcome,
     JunctionResult, CONFIRMING_CHECKS,
 };
+pub use junction_watch::JunctionWatch;
 pub use raw::RawMeasurement;
 pub use steady_state::{RelativeError, SteadyState, STEADY_STATE_BLOCKS};
 pub use stress_strain::{
