@@ -93,7 +93,9 @@ fn shear_band_carries_the_shear_strength() {
 /// box, in the 0.3 L box over 12 L, or in the paper's full system over 50 L
 /// (`docs/study.md`, `docs/calibration.md`). The junction test puts this solid's own d*
 /// at ≈ 0.36 L, 3.6 × the target 0.1 L (`docs/calibration.md`): its smallest wear
-/// particle is larger than this 0.3 L box and a third of the paper's.
+/// particle is larger than this 0.3 L box and a third of the paper's. Scale alone does
+/// not explain it: the d* = 0.05 L member, whose own d* is ≈ 0.18 L, makes none either
+/// at full size over 10 L (its band sits at the top rigid layer; `docs/study.md`).
 /// `cargo test --test regimes -- --ignored` runs it.
 #[test]
 #[ignore = "the model makes no wear particle at the mixed parameters: its own d* is ≈ 3.6 × the target (docs/calibration.md)"]
