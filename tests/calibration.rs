@@ -3,7 +3,7 @@
 //! junction sweep.
 
 use glam::DVec3;
-use thirdbody::config::{SceneConfig, StrainConfig, StrainTest};
+use thirdbody::config::{JunctionConfig, SceneConfig, StrainConfig, StrainTest, JUNCTION_SCENE};
 use thirdbody::measure::{
     affine_moduli, bracket, run_junction, tension_properties, JunctionOutcome, JunctionResult,
     DEFAULT_FIT_STRAIN,
@@ -234,20 +234,28 @@ velocity = 0.05
 travel = 1.0
 "#;
 
-fn junction_outcome(overrides: &[String]) -> JunctionResult {
-    let config = SceneConfig::parse(SMALL_JUNCTION, "<test>", overrides).unwrap();
+/// Builds the junction scene `text` (named `name` in errors) with `overrides`, runs its
+/// test and prints the outcome; returns the result and the scene's `[junction]`.
+fn junction_test(text: &str, name: &str, overrides: &[String]) -> (JunctionResult, JunctionConfig) {
+    let config = SceneConfig::parse(text, name, overrides).unwrap();
     let mut scene = build(&config);
     let j = config.junction.clone().unwrap();
     let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
     println!(
-        "d = {}: {} ({} particles), largest detached side {:.3} d, peak junction stress {:.4} E",
+        "d = {}: {} ({} particles), largest detached side {:.3} d, peak junction stress {:.4} E, detached at {:?} d, apart from {:?} d",
         r.size,
         r.outcome.as_str(),
         scene.sim.len(),
         r.largest_debris_side / r.size,
-        r.peak_junction_stress
+        r.peak_junction_stress,
+        r.detached_at.map(|t| t / r.size),
+        r.separated_at.map(|t| t / r.size)
     );
-    r
+    (r, j)
+}
+
+fn junction_outcome(overrides: &[String]) -> JunctionResult {
+    junction_test(SMALL_JUNCTION, "<test>", overrides).0
 }
 
 /// A clearly small junction (d = d*/2) flows: no detached cluster of its size, and the
@@ -279,11 +287,6 @@ fn a_small_junction_flows_plastically() {
 /// cannot be much larger than the junction (side < 1.5 d).
 #[test]
 fn a_junction_sweep_brackets_the_solids_own_d_star() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/configs/calibration/junction.toml"
-    ))
-    .unwrap();
     let mut outcomes = Vec::new();
     for d in [0.3, 0.42] {
         let overrides = [
@@ -291,18 +294,7 @@ fn a_junction_sweep_brackets_the_solids_own_d_star() {
             "junction.length=1.2".to_string(),
             "junction.height=1.0".to_string(),
         ];
-        let config = SceneConfig::parse(&text, "junction.toml", &overrides).unwrap();
-        let mut scene = build(&config);
-        let j = config.junction.clone().unwrap();
-        let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
-        println!(
-            "d = {d}: {} ({} particles), largest detached side {:.3} d, detached at {:?}, apart from {:?}",
-            r.outcome.as_str(),
-            scene.sim.len(),
-            r.largest_debris_side / d,
-            r.detached_at.map(|t| t / d),
-            r.separated_at.map(|t| t / d)
-        );
+        let (r, j) = junction_test(JUNCTION_SCENE, "junction.toml", &overrides);
         if d < 0.4 {
             assert_ne!(r.outcome, JunctionOutcome::WearParticle, "{r:?}");
             assert!(r.largest_debris_side < j.wear_fraction * d, "{r:?}");
@@ -331,18 +323,13 @@ fn a_junction_sweep_brackets_the_solids_own_d_star() {
 #[test]
 #[ignore = "junctions up to 3 d* flow plastically in this model; its own d* is 3-4.2 x the target (docs/calibration.md)"]
 fn a_junction_sweep_brackets_the_target_d_star() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/configs/calibration/junction.toml"
-    ))
-    .unwrap();
     let mut outcomes = Vec::new();
     for d in [0.05, 0.2] {
-        let config =
-            SceneConfig::parse(&text, "junction.toml", &[format!("junction.size={d}")]).unwrap();
-        let mut scene = build(&config);
-        let j = config.junction.clone().unwrap();
-        let r = run_junction(&mut scene.sim, &scene.kind, &j, 2, &mut |_| {}).unwrap();
+        let (r, _) = junction_test(
+            JUNCTION_SCENE,
+            "junction.toml",
+            &[format!("junction.size={d}")],
+        );
         outcomes.push((d, r.outcome));
     }
     assert_ne!(outcomes[0].1, JunctionOutcome::WearParticle);

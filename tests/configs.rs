@@ -128,13 +128,8 @@ fn errors_name_file_key_value_and_range() {
     assert!(e.contains("sliding.layer_wavelength"), "{e}");
     SceneConfig::default_scene(&["sliding.layer_roughness=2".into()]).unwrap();
     // The junction scene's keys, in its own file's name.
-    let junction = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/configs/calibration/junction.toml"
-    ))
-    .unwrap();
     let e = SceneConfig::parse(
-        &junction,
+        thirdbody::config::JUNCTION_SCENE,
         "junction.toml",
         &["junction.after_separation=-1".into()],
     )

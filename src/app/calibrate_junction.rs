@@ -1,5 +1,5 @@
 //! `thirdbody calibrate junction`: sweeps the junction size d, classifies each test as
-//! plastic flow or wear particle, brackets d* and compares it with 32γE/σ_m².
+//! plastic flow, separated or wear particle, brackets d* and compares it with 32γE/σ_m².
 
 use super::calibrate::{build_calibration_scene, load_calibration_scene, progress_bar};
 use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, PURPLE, RED};

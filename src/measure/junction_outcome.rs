@@ -1,6 +1,6 @@
-//! The junction test's outcome (SPEC §7): plastic flow or a wear particle, from the
-//! connected components of the interaction graph; and the bracket a sweep over the
-//! junction size d puts on d*.
+//! The junction test's outcome (SPEC §7): plastic flow, separation or a wear particle,
+//! from the connected components of the interaction graph; and the bracket a sweep over
+//! the junction size d puts on d*.
 
 use super::JunctionWatch;
 use crate::analysis::find_clusters;

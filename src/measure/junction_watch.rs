@@ -16,8 +16,6 @@ use crate::config::JunctionConfig;
 /// Follows a running junction test: when to stop and what it became.
 #[derive(Debug, Clone)]
 pub struct JunctionWatch {
-    /// Junction side d [L].
-    size: f64,
     /// Top-body travel per step, velocity·dt [L].
     step_travel: f64,
     /// The planned travel, `travel`·d [L].
@@ -41,7 +39,6 @@ impl JunctionWatch {
     /// per step.
     pub fn new(config: &JunctionConfig, size: f64, step_travel: f64) -> Self {
         JunctionWatch {
-            size,
             step_travel,
             planned: config.travel * size,
             after_separation: config.after_separation * size,
@@ -116,19 +113,9 @@ impl JunctionWatch {
         }
     }
 
-    /// Every check recorded.
-    pub fn checks(&self) -> &[JunctionCheck] {
-        &self.checks
-    }
-
     /// The checks, giving the watch up.
     pub fn into_checks(self) -> Vec<JunctionCheck> {
         self.checks
-    }
-
-    /// Junction side d [L].
-    pub fn size(&self) -> f64 {
-        self.size
     }
 }
 
