@@ -141,6 +141,17 @@ fn errors_name_file_key_value_and_range() {
             && e.contains("[0, ∞) × d"),
         "{e}"
     );
+    let e = SceneConfig::parse(
+        thirdbody::config::JUNCTION_SCENE,
+        "junction.toml",
+        &["junction.position=1".into()],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("junction.toml") && e.contains("junction.position") && e.contains("[0, 1)"),
+        "{e}"
+    );
     // Overrides reach every level.
     let c = SceneConfig::default_scene(&["material.strength=0.2".into(), "seed=9".into()]).unwrap();
     assert_eq!((c.material.strength, c.seed), (0.2, 9));

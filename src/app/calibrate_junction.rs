@@ -1,5 +1,7 @@
 //! `thirdbody calibrate junction`: sweeps the junction size d, classifies each test as
 //! plastic flow, separated or wear particle, brackets d* and compares it with 32γE/σ_m².
+//! With `--realisations N` every size is tested N times, the junction cut at N x
+//! positions of the same packing, and the bracket uses each size's majority outcome.
 
 use super::calibrate::{build_calibration_scene, load_calibration_scene, progress_bar};
 use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
@@ -7,13 +9,25 @@ use super::cli::JunctionSweepArgs;
 use super::set_threads;
 use crate::config::JUNCTION_SCENE;
 use crate::measure::{
-    bracket, run_junction, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
+    bracket, run_junction, tally, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
+    SizeTally,
 };
 use crate::output::{draw_chart, Chart, ChartSeries as Series, RunDir, SeriesWriter, Style};
 use anyhow::Context;
 use std::time::Instant;
 
 const EMBEDDED: (&str, &str) = (JUNCTION_SCENE, "<embedded junction scene>");
+
+/// One junction test of the sweep.
+struct JunctionRun {
+    result: JunctionResult,
+    /// x of the junction's centre [× L_x].
+    position: f64,
+    /// Particles in the test [-].
+    particles: usize,
+    /// Wall time [s].
+    wall: f64,
+}
 
 /// Runs the sweep and writes calibration.json, junction_checks.csv and the charts.
 pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::Result<()> {
@@ -23,6 +37,12 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         .as_ref()
         .with_context(|| format!("{source}: a junction sweep needs a [junction] scene"))?;
     let target = base.material()?.critical_length();
+    let realisations = args.realisations.max(1) as usize;
+    let first_position = base.junction.as_ref().map_or(0.5, |j| j.position);
+    // Realisation k's junction centre, a k/N turn of the periodic x axis on.
+    let positions: Vec<f64> = (0..realisations)
+        .map(|k| (first_position + k as f64 / realisations as f64).fract())
+        .collect();
     let mut sizes: Vec<f64> = if args.sizes.is_empty() {
         args.factors.iter().map(|f| f * target).collect()
     } else {
@@ -39,6 +59,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         &dir.file("junction_checks.csv"),
         &[
             "size",
+            "position",
             "step",
             "travel",
             "travel_over_size",
@@ -49,13 +70,20 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "debris_side",
         ],
     )?;
-    let mut results: Vec<(JunctionResult, usize, f64)> = Vec::new();
+    let mut results: Vec<JunctionRun> = Vec::new();
     let mut info = None;
     let mut run_one = |d: f64,
-                       results: &mut Vec<(JunctionResult, usize, f64)>|
+                       position: f64,
+                       results: &mut Vec<JunctionRun>|
      -> anyhow::Result<()> {
-        let (config, _) =
-            load_calibration_scene(&args.scene, EMBEDDED, &[format!("junction.size={d:?}")])?;
+        let (config, _) = load_calibration_scene(
+            &args.scene,
+            EMBEDDED,
+            &[
+                format!("junction.size={d:?}"),
+                format!("junction.position={position:?}"),
+            ],
+        )?;
         let junction = config
             .junction
             .clone()
@@ -78,7 +106,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
                 }
                 bar.set_position(c.step - start);
                 bar.set_message(format!(
-                    "d = {d:.4} L, travel {:.2} d, detached side {:.2} d",
+                    "d = {d:.4} L at x = {position:.3} L_x, travel {:.2} d, detached side {:.2} d",
                     c.travel / d,
                     c.debris_side / d
                 ));
@@ -92,6 +120,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             .map(|c| {
                 vec![
                     format!("{d:.6e}"),
+                    format!("{position:.6}"),
                     c.step.to_string(),
                     format!("{:.6e}", c.travel),
                     format!("{:.6e}", c.travel / d),
@@ -105,7 +134,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             .collect();
         csv.write_many(&rows)?;
         println!(
-            "d = {d:.4} L ({:.2} d*): {}, largest detached cluster {} particles, side {:.2} d{}, peak junction stress {:.4} E, {} particles, {:.0} s",
+            "d = {d:.4} L ({:.2} d*, x = {position:.3} L_x): {}, largest detached cluster {} particles, side {:.2} d{}, peak junction stress {:.4} E, {} particles, {:.0} s",
             d / target,
             result.outcome.as_str(),
             result.largest_debris_particles,
@@ -122,21 +151,31 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         info.get_or_insert_with(|| {
             RunInfo::new(&config, &source, command_line, threads, &scene, wall)
         });
-        results.push((result, scene.sim.len(), wall));
+        results.push(JunctionRun {
+            result,
+            position,
+            particles: scene.sim.len(),
+            wall,
+        });
         Ok(())
     };
     for &d in &sizes {
-        run_one(d, &mut results)?;
+        for &x in &positions {
+            run_one(d, x, &mut results)?;
+        }
     }
     for _ in 0..args.refine {
-        let b = bracket_of(&results);
+        let b = bracket(&counted_outcomes(&tally_of(&results)));
         let (Some(lo), Some(hi)) = (b.lower, b.upper) else {
             break;
         };
-        run_one((lo * hi).sqrt(), &mut results)?;
+        for &x in &positions {
+            run_one((lo * hi).sqrt(), x, &mut results)?;
+        }
     }
-    results.sort_by(|a, b| a.0.size.total_cmp(&b.0.size));
-    let b = bracket_of(&results);
+    results.sort_by(|a, b| a.result.size.total_cmp(&b.result.size));
+    let tallies = tally_of(&results);
+    let b = bracket(&counted_outcomes(&tallies));
     let json = serde_json::json!({
         "test": "junction",
         "run": info.map(|i| i.to_json()),
@@ -148,9 +187,21 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "estimate": b.estimate.map(|x| x / target),
         },
         "target_inside_bracket": contains(&b, target),
-        "sizes": results.iter().map(|(r, n, wall)| serde_json::json!({
+        "realisations": realisations,
+        "tallies": tallies.iter().map(|t| serde_json::json!({
+            "size": t.size,
+            "size_over_target": t.size / target,
+            "runs": t.runs,
+            "wear_particle": t.wear_particle,
+            "separated": t.separated,
+            "plastic_flow": t.plastic_flow,
+            "wear_fraction": t.wear_fraction(),
+            "counted_as": t.outcome(),
+        })).collect::<Vec<_>>(),
+        "sizes": results.iter().map(|run| (&run.result, run)).map(|(r, run)| serde_json::json!({
             "size": r.size,
             "size_over_target": r.size / target,
+            "position": run.position,
             "outcome": r.outcome,
             "largest_debris_side": r.largest_debris_side,
             "largest_debris_particles": r.largest_debris_particles,
@@ -159,8 +210,8 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "peak_shear_force": r.peak_shear_force,
             "peak_junction_stress": r.peak_junction_stress,
             "bodies_connected_at_end": r.bodies_connected_at_end,
-            "particles": n,
-            "wall_seconds": wall,
+            "particles": run.particles,
+            "wall_seconds": run.wall,
         })).collect::<Vec<_>>(),
     });
     dir.write("calibration.json", &serde_json::to_string_pretty(&json)?)?;
@@ -179,6 +230,13 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         &stress_chart(&results, &base.name),
         (1000, 700),
     )?;
+    if realisations > 1 {
+        draw_chart(
+            &dir.file("junction_probability.png"),
+            &probability_chart(&tallies, &b, target, &base.name),
+            (1000, 700),
+        )?;
+    }
     let fmt = |v: Option<f64>| {
         v.map(|x| format!("{x:.4} L ({:.2} d*)", x / target))
             .unwrap_or_else(|| "none".into())
@@ -199,6 +257,20 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         "  estimate (geometric mean):                          {}",
         fmt(b.estimate)
     );
+    if realisations > 1 {
+        println!("  realisations per size: {realisations} (a size counts as making wear particles from half of them)");
+        for t in &tallies {
+            println!(
+                "    d = {:.4} L ({:.2} d*): wear particle {}/{}, separated {}, plastic flow {}",
+                t.size,
+                t.size / target,
+                t.wear_particle,
+                t.runs,
+                t.separated,
+                t.plastic_flow
+            );
+        }
+    }
     println!(
         "  target inside the bracket: {}; outcomes monotonic in d: {}",
         contains(&b, target),
@@ -208,10 +280,17 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
     Ok(())
 }
 
-fn bracket_of(results: &[(JunctionResult, usize, f64)]) -> DStarBracket {
-    let pairs: Vec<(f64, JunctionOutcome)> =
-        results.iter().map(|r| (r.0.size, r.0.outcome)).collect();
-    bracket(&pairs)
+fn tally_of(results: &[JunctionRun]) -> Vec<SizeTally> {
+    let pairs: Vec<(f64, JunctionOutcome)> = results
+        .iter()
+        .map(|r| (r.result.size, r.result.outcome))
+        .collect();
+    tally(&pairs)
+}
+
+/// Each size with the outcome it counts as (its realisations' majority).
+fn counted_outcomes(tallies: &[SizeTally]) -> Vec<(f64, JunctionOutcome)> {
+    tallies.iter().map(|t| (t.size, t.outcome())).collect()
 }
 
 /// Whether d* = `target` lies in (lower, upper]; unknown sides count as open.
@@ -220,7 +299,7 @@ fn contains(b: &DStarBracket, target: f64) -> bool {
 }
 
 fn outcome_chart(
-    results: &[(JunctionResult, usize, f64)],
+    results: &[JunctionRun],
     b: &DStarBracket,
     target: f64,
     wear_fraction: f64,
@@ -229,14 +308,15 @@ fn outcome_chart(
     let pick = |o: JunctionOutcome| -> Vec<(f64, f64)> {
         results
             .iter()
-            .filter(|r| r.0.outcome == o)
-            .map(|r| (r.0.size, r.0.largest_debris_side / r.0.size))
+            .map(|r| &r.result)
+            .filter(|r| r.outcome == o)
+            .map(|r| (r.size, r.largest_debris_side / r.size))
             .collect()
     };
-    let d_max = results.iter().map(|r| r.0.size).fold(target, f64::max) * 1.1;
+    let d_max = d_max(results.iter().map(|r| r.result.size), target);
     let y_max = results
         .iter()
-        .map(|r| r.0.largest_debris_side / r.0.size)
+        .map(|r| r.result.largest_debris_side / r.result.size)
         .fold(1.2, f64::max)
         * 1.05;
     let vertical = |label: &str, colour, x: f64| Series {
@@ -301,7 +381,61 @@ fn outcome_chart(
     }
 }
 
-fn stress_chart(results: &[(JunctionResult, usize, f64)], name: &str) -> Chart {
+/// The chart's d axis: 10% beyond the largest size (or the target).
+fn d_max(sizes: impl Iterator<Item = f64>, target: f64) -> f64 {
+    sizes.fold(target, f64::max) * 1.1
+}
+
+/// Fraction of each size's realisations that made a wear particle, against d.
+fn probability_chart(tallies: &[SizeTally], b: &DStarBracket, target: f64, name: &str) -> Chart {
+    let d_max = d_max(tallies.iter().map(|t| t.size), target);
+    let vertical = |label: &str, colour, x: f64| Series {
+        label: label.to_string(),
+        colour,
+        points: vec![(x, 0.0), (x, 1.05)],
+        style: Style::Dashed,
+    };
+    let runs = tallies.iter().map(|t| t.runs).max().unwrap_or(1);
+    let mut series = vec![
+        Series {
+            label: "fraction with a wear particle".into(),
+            colour: RED,
+            points: tallies
+                .iter()
+                .map(|t| (t.size, t.wear_fraction()))
+                .collect(),
+            style: Style::Markers,
+        },
+        Series {
+            label: "half".into(),
+            colour: GREY,
+            points: vec![(0.0, 0.5), (d_max, 0.5)],
+            style: Style::Dashed,
+        },
+        vertical("target d* = 32γE/σ_m²", GREEN, target),
+    ];
+    for (k, x) in [b.lower, b.upper].into_iter().flatten().enumerate() {
+        series.push(vertical(if k == 0 { "bracket" } else { "" }, ORANGE, x));
+    }
+    Chart {
+        title: format!("{name}: detachment against junction size ({runs} realisations per size)"),
+        x_label: "junction size d [L]".into(),
+        y_label: "fraction of realisations with a wear particle".into(),
+        series,
+        notes: vec![
+            format!("target d* = {target:.4} L"),
+            format!(
+                "bracket ({}, {}] L",
+                b.lower.map_or("?".into(), |x| format!("{x:.4}")),
+                b.upper.map_or("?".into(), |x| format!("{x:.4}"))
+            ),
+        ],
+        x_range: Some((0.0, d_max)),
+        y_range: Some((0.0, 1.05)),
+    }
+}
+
+fn stress_chart(results: &[JunctionRun], name: &str) -> Chart {
     let palette = [
         BLUE,
         ORANGE,
@@ -315,10 +449,16 @@ fn stress_chart(results: &[(JunctionResult, usize, f64)], name: &str) -> Chart {
     let series = results
         .iter()
         .enumerate()
-        .map(|(k, (r, _, _))| {
+        .map(|(k, run)| {
+            let r = &run.result;
             let area = r.size * r.thickness;
             Series {
-                label: format!("d = {:.4} ({})", r.size, r.outcome.as_str()),
+                label: format!(
+                    "d = {:.4} at x = {:.2} L_x ({})",
+                    r.size,
+                    run.position,
+                    r.outcome.as_str()
+                ),
                 colour: palette[k % palette.len()],
                 points: r
                     .checks

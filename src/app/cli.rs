@@ -180,6 +180,11 @@ pub struct JunctionSweepArgs {
     /// Bisection steps (geometric mean of the bracket) after the sweep.
     #[arg(long, default_value_t = 0)]
     pub refine: u32,
+    /// Realisations per size: the junction cut at N x positions of the same packing,
+    /// junction.position + k/N of L_x (k = 0…N−1). A size counts as making wear
+    /// particles when at least half its realisations do.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub realisations: u32,
     /// Output folder (default `runs/calibrate-junction-<scene>-<time>`).
     #[arg(long)]
     pub out: Option<PathBuf>,

@@ -15,6 +15,11 @@ use serde::{Deserialize, Serialize};
 pub struct JunctionConfig {
     /// Junction side d [L]. Default 0.1.
     pub size: f64,
+    /// x of the junction's centre, as a fraction of L_x [-], in [0, 1). Default 0.5 (the
+    /// box centre). The packing is periodic in x, so another position cuts the junction
+    /// from another part of the same packing: an independent realisation of the test at
+    /// no packing cost (`calibrate junction --realisations N` uses N positions).
+    pub position: f64,
     /// Box length L_x (periodic, sliding direction) [L]. Default 0.6.
     pub length: f64,
     /// Box height H: bottom body, junction and top body [L]. Default 0.4.
@@ -48,6 +53,7 @@ impl Default for JunctionConfig {
     fn default() -> Self {
         JunctionConfig {
             size: 0.1,
+            position: 0.5,
             length: 0.6,
             height: 0.4,
             thickness: 0.03,

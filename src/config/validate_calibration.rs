@@ -42,6 +42,12 @@ impl SceneConfig {
             "L (up to L_x/2 and to H − 2 (rigid_layer + 2) d0)",
         )?;
         c.range(
+            "junction.position",
+            j.position,
+            Bounds::closed_open(0.0, 1.0),
+            "× L_x",
+        )?;
+        c.range(
             "junction.velocity",
             j.velocity,
             Bounds::open_closed(0.0, 1.0),

@@ -12,11 +12,12 @@
 //! The calibration scenes (SPEC §7) are measured here too: the material tests'
 //! stress–strain curves ([`tension_properties`], [`shear_properties`], against the
 //! [`affine_moduli`] bound) and the junction test's outcome ([`run_junction`],
-//! [`bracket`]).
+//! [`bracket`], over several realisations per size with [`tally`]).
 
 mod affine;
 mod analyzer;
 mod junction_outcome;
+mod junction_tally;
 mod junction_watch;
 mod raw;
 mod steady_state;
@@ -29,6 +30,7 @@ pub use junction_outcome::{
     bracket, check_frame, run_junction, DStarBracket, JunctionCheck, JunctionOutcome,
     JunctionResult, CONFIRMING_CHECKS,
 };
+pub use junction_tally::{tally, SizeTally};
 pub use junction_watch::JunctionWatch;
 pub use raw::RawMeasurement;
 pub use steady_state::{RelativeError, SteadyState, STEADY_STATE_BLOCKS};

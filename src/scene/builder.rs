@@ -300,6 +300,7 @@ pub fn build_scene(
         let packing = &made[0];
         let setup = JunctionSetup {
             size: j.size,
+            centre: j.position * packing.lengths.x,
             rigid_layer: j.rigid_layer * d0,
             velocity: j.velocity,
             density: config.particles.density,

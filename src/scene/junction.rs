@@ -10,6 +10,8 @@ use crate::sim::{Particles, RigidBody, FREE};
 pub struct JunctionSetup {
     /// Junction side d, along x and y [L].
     pub size: f64,
+    /// x of the junction's centre [L] (periodic in x: any value).
+    pub centre: f64,
     /// Thickness of each rigid layer [L].
     pub rigid_layer: f64,
     /// x-velocity of the top body [√(E/ρ)].
@@ -22,7 +24,7 @@ pub struct JunctionSetup {
 ///
 /// Particles are kept by their centre: the bottom body below y = (H − d)/2, the top
 /// body above (H + d)/2, and between them the junction, the particles within d/2 of
-/// x = L_x/2; the rest of the gap is emptied. The junction is bonded to both bodies as
+/// x = `centre` (periodic distance); the rest of the gap is emptied. The junction is bonded to both bodies as
 /// the packing was (no interface). Centres less than `rigid_layer` from the bottom
 /// (top) of the packing form the fixed (driven) body. The test starts in steady motion,
 /// not with an impact: the top body's particles move at `velocity` along x, the
@@ -35,11 +37,11 @@ pub fn assemble_junction(packing: &Packing, setup: &JunctionSetup) -> (Particles
     let d = setup.size;
     let lower = 0.5 * (h - d);
     let upper = 0.5 * (h + d);
-    let centre = 0.5 * lx;
     let mut particles = Particles::default();
     for (p, &r) in packing.positions.iter().zip(&packing.radii) {
         let in_gap = p.y >= lower && p.y < upper;
-        if in_gap && (p.x - centre).abs() >= 0.5 * d {
+        let dx = p.x - setup.centre;
+        if in_gap && (dx - lx * (dx / lx).round()).abs() >= 0.5 * d {
             continue;
         }
         let tag = if p.y < setup.rigid_layer {
@@ -85,6 +87,7 @@ mod tests {
         };
         let setup = JunctionSetup {
             size: 0.06,
+            centre: 0.1,
             rigid_layer: 0.02,
             velocity: 0.05,
             density: 1.0,
@@ -107,6 +110,44 @@ mod tests {
             // Steady start: at rest below the junction, at 0.05 above it.
             let expected = 0.05 * ((x.y - 0.07) / 0.06).clamp(0.0, 1.0);
             assert!((v.x - expected).abs() < 1e-12, "{x:?} {v:?}");
+        }
+    }
+
+    /// A junction centred near the periodic end of x keeps the columns on both sides of
+    /// the boundary: the same count as at the centre, the same columns shifted.
+    #[test]
+    fn a_junction_at_the_boundary_wraps_around_x() {
+        let mut positions = Vec::new();
+        for i in 0..20 {
+            for j in 0..20 {
+                positions.push(DVec3::new(
+                    0.005 + 0.01 * i as f64,
+                    0.005 + 0.01 * j as f64,
+                    0.005,
+                ));
+            }
+        }
+        let n = positions.len();
+        let packing = Packing {
+            lengths: DVec3::new(0.2, 0.2, 0.01),
+            positions,
+            radii: vec![0.005; n],
+            report: PackingReport::default(),
+        };
+        let setup = JunctionSetup {
+            size: 0.06,
+            centre: 0.01,
+            rigid_layer: 0.02,
+            velocity: 0.05,
+            density: 1.0,
+        };
+        let (p, _) = assemble_junction(&packing, &setup);
+        assert_eq!(p.len(), n - 6 * 20 + 6 * 6);
+        for x in &p.position {
+            if x.y > 0.07 && x.y < 0.13 {
+                // Columns 0.185, 0.195 and 0.005–0.035 (i = 18, 19 and 0–3).
+                assert!(x.x < 0.04 || x.x > 0.18, "{x:?}");
+            }
         }
     }
 }
