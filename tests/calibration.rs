@@ -234,6 +234,54 @@ velocity = 0.05
 travel = 1.0
 "#;
 
+/// `thirdbody calibrate junction --realisations 2` runs the size at x = 0.5 and 0.0 of
+/// L_x (the same packing cut twice), tallies the two outcomes and draws the
+/// probability chart.
+#[test]
+fn the_junction_sweep_runs_and_tallies_realisations() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("small-junction.toml");
+    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
+    let out = dir.path().join("j");
+    let status = common::thirdbody()
+        .args(["calibrate", "junction", "-q", "--threads", "1"])
+        .arg(&scene)
+        .args(["--sizes", "0.05", "--realisations", "2"])
+        .args(["--set", "junction.travel=0.2", "--out"])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["realisations"], 2);
+    let runs = json["sizes"].as_array().unwrap();
+    let positions: Vec<f64> = runs
+        .iter()
+        .map(|r| r["position"].as_f64().unwrap())
+        .collect();
+    assert_eq!(positions, [0.5, 0.0]);
+    let tally = &json["tallies"].as_array().unwrap()[0];
+    assert_eq!(
+        (tally["size"].as_f64(), tally["runs"].as_u64()),
+        (Some(0.05), Some(2))
+    );
+    let counted: u64 = ["wear_particle", "separated", "plastic_flow"]
+        .iter()
+        .map(|k| tally[*k].as_u64().unwrap())
+        .sum();
+    assert_eq!(counted, 2);
+    for png in [
+        "junction.png",
+        "junction_stress.png",
+        "junction_probability.png",
+    ] {
+        let bytes = std::fs::read(out.join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{png}");
+    }
+}
+
 /// Builds the junction scene `text` (named `name` in errors) with `overrides`, runs its
 /// test and prints the outcome; returns the result and the scene's `[junction]`.
 fn junction_test(text: &str, name: &str, overrides: &[String]) -> (JunctionResult, JunctionConfig) {
