@@ -222,7 +222,14 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         .unwrap_or(0.5);
     draw_chart(
         &dir.file("junction.png"),
-        &outcome_chart(&results, &b, target, wear_fraction, &base.name),
+        &outcome_chart(
+            &results,
+            &b,
+            target,
+            wear_fraction,
+            realisations,
+            &base.name,
+        ),
         (1000, 700),
     )?;
     draw_chart(
@@ -303,6 +310,7 @@ fn outcome_chart(
     b: &DStarBracket,
     target: f64,
     wear_fraction: f64,
+    realisations: usize,
     name: &str,
 ) -> Chart {
     let pick = |o: JunctionOutcome| -> Vec<(f64, f64)> {
@@ -363,19 +371,25 @@ fn outcome_chart(
         ));
     }
     let fmt = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "?".into());
+    let mut notes = vec![
+        format!("target d* = {target:.4} L"),
+        format!("bracket ({}, {}] L", fmt(b.lower), fmt(b.upper)),
+        match b.estimate {
+            Some(e) => format!("estimate {e:.4} L = {:.2} × target", e / target),
+            None => "no two-sided bracket".into(),
+        },
+    ];
+    if realisations > 1 {
+        notes.push(format!(
+            "{realisations} realisations per size: markers overlap (counts: junction_probability.png)"
+        ));
+    }
     Chart {
         title: format!("{name}: junction outcome against size"),
         x_label: "junction size d [L]".into(),
         y_label: "largest detached cluster side / d".into(),
         series,
-        notes: vec![
-            format!("target d* = {target:.4} L"),
-            format!("bracket ({}, {}] L", fmt(b.lower), fmt(b.upper)),
-            match b.estimate {
-                Some(e) => format!("estimate {e:.4} L = {:.2} × target", e / target),
-                None => "no two-sided bracket".into(),
-            },
-        ],
+        notes,
         x_range: Some((0.0, d_max)),
         y_range: Some((0.0, y_max)),
     }
@@ -422,14 +436,22 @@ fn probability_chart(tallies: &[SizeTally], b: &DStarBracket, target: f64, name:
         x_label: "junction size d [L]".into(),
         y_label: "fraction of realisations with a wear particle".into(),
         series,
-        notes: vec![
+        notes: [
             format!("target d* = {target:.4} L"),
             format!(
                 "bracket ({}, {}] L",
                 b.lower.map_or("?".into(), |x| format!("{x:.4}")),
                 b.upper.map_or("?".into(), |x| format!("{x:.4}"))
             ),
-        ],
+        ]
+        .into_iter()
+        .chain(tallies.iter().map(|t| {
+            format!(
+                "d = {:.4} L: wear particle {}/{}",
+                t.size, t.wear_particle, t.runs
+            )
+        }))
+        .collect(),
         x_range: Some((0.0, d_max)),
         y_range: Some((0.0, 1.05)),
     }
