@@ -168,6 +168,19 @@ fn a_small_packing_has_the_target_moduli() {
     );
 }
 
+/// A calibration command's `calibration.json` in `out`.
+fn calibration_json(out: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap()).unwrap()
+}
+
+/// Each of `names` in `out` is a PNG file.
+fn assert_pngs(out: &std::path::Path, names: &[&str]) {
+    for png in names {
+        let bytes = std::fs::read(out.join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{png}");
+    }
+}
+
 /// `thirdbody calibrate tension` writes calibration.json with the targets and the
 /// charts; `thirdbody run` refuses a material test.
 #[test]
@@ -189,9 +202,7 @@ fn the_calibrate_command_writes_its_report() {
         .status()
         .unwrap();
     assert!(status.success());
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap())
-            .unwrap();
+    let json = calibration_json(&out);
     assert_eq!(json["test"], "tension");
     let rows = json["comparison"].as_array().unwrap();
     let e = rows
@@ -200,10 +211,7 @@ fn the_calibrate_command_writes_its_report() {
         .unwrap();
     assert_eq!(e["target"], 1.0);
     assert!(e["measured"].as_f64().unwrap() > 0.0);
-    for png in ["stress_strain.png", "lateral_strain.png"] {
-        let bytes = std::fs::read(out.join(png)).unwrap();
-        assert_eq!(&bytes[1..4], b"PNG", "{png}");
-    }
+    assert_pngs(&out, &["stress_strain.png", "lateral_strain.png"]);
     let scene = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/configs/calibration/tension.toml"
@@ -252,9 +260,7 @@ fn the_junction_sweep_runs_and_tallies_realisations() {
         .status()
         .unwrap();
     assert!(status.success());
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("calibration.json")).unwrap())
-            .unwrap();
+    let json = calibration_json(&out);
     assert_eq!(json["realisations"], 2);
     let runs = json["sizes"].as_array().unwrap();
     let positions: Vec<f64> = runs
@@ -272,14 +278,14 @@ fn the_junction_sweep_runs_and_tallies_realisations() {
         .map(|k| tally[*k].as_u64().unwrap())
         .sum();
     assert_eq!(counted, 2);
-    for png in [
-        "junction.png",
-        "junction_stress.png",
-        "junction_probability.png",
-    ] {
-        let bytes = std::fs::read(out.join(png)).unwrap();
-        assert_eq!(&bytes[1..4], b"PNG", "{png}");
-    }
+    assert_pngs(
+        &out,
+        &[
+            "junction.png",
+            "junction_stress.png",
+            "junction_probability.png",
+        ],
+    );
 }
 
 /// Builds the junction scene `text` (named `name` in errors) with `overrides`, runs its

@@ -83,6 +83,17 @@ fn default_scene_error(set: &str) -> String {
         .to_string()
 }
 
+/// The error of the shipped junction scene, named `junction.toml`, with one override.
+fn junction_scene_error(set: &str) -> String {
+    SceneConfig::parse(
+        thirdbody::config::JUNCTION_SCENE,
+        "junction.toml",
+        &[set.into()],
+    )
+    .unwrap_err()
+    .to_string()
+}
+
 #[test]
 fn errors_name_file_key_value_and_range() {
     let e = default_scene_error("material.strength=1.5");
@@ -128,26 +139,14 @@ fn errors_name_file_key_value_and_range() {
     assert!(e.contains("sliding.layer_wavelength"), "{e}");
     SceneConfig::default_scene(&["sliding.layer_roughness=2".into()]).unwrap();
     // The junction scene's keys, in its own file's name.
-    let e = SceneConfig::parse(
-        thirdbody::config::JUNCTION_SCENE,
-        "junction.toml",
-        &["junction.after_separation=-1".into()],
-    )
-    .unwrap_err()
-    .to_string();
+    let e = junction_scene_error("junction.after_separation=-1");
     assert!(
         e.contains("junction.toml")
             && e.contains("junction.after_separation")
             && e.contains("[0, ∞) × d"),
         "{e}"
     );
-    let e = SceneConfig::parse(
-        thirdbody::config::JUNCTION_SCENE,
-        "junction.toml",
-        &["junction.position=1".into()],
-    )
-    .unwrap_err()
-    .to_string();
+    let e = junction_scene_error("junction.position=1");
     assert!(
         e.contains("junction.toml") && e.contains("junction.position") && e.contains("[0, 1)"),
         "{e}"

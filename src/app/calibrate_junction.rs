@@ -37,7 +37,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
         .as_ref()
         .with_context(|| format!("{source}: a junction sweep needs a [junction] scene"))?;
     let target = base.material()?.critical_length();
-    let realisations = args.realisations.max(1) as usize;
+    let realisations = args.realisations as usize; // ≥ 1 (the argument's range)
     let first_position = base.junction.as_ref().map_or(0.5, |j| j.position);
     // Realisation k's junction centre, a k/N turn of the periodic x axis on.
     let positions: Vec<f64> = (0..realisations)
@@ -198,7 +198,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "wear_fraction": t.wear_fraction(),
             "counted_as": t.outcome(),
         })).collect::<Vec<_>>(),
-        "sizes": results.iter().map(|run| (&run.result, run)).map(|(r, run)| serde_json::json!({
+        "sizes": results.iter().map(|run| { let r = &run.result; serde_json::json!({
             "size": r.size,
             "size_over_target": r.size / target,
             "position": run.position,
@@ -212,7 +212,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             "bodies_connected_at_end": r.bodies_connected_at_end,
             "particles": run.particles,
             "wall_seconds": run.wall,
-        })).collect::<Vec<_>>(),
+        })}).collect::<Vec<_>>(),
     });
     dir.write("calibration.json", &serde_json::to_string_pretty(&json)?)?;
     let wear_fraction = base
@@ -327,12 +327,6 @@ fn outcome_chart(
         .map(|r| r.result.largest_debris_side / r.result.size)
         .fold(1.2, f64::max)
         * 1.05;
-    let vertical = |label: &str, colour, x: f64| Series {
-        label: label.to_string(),
-        colour,
-        points: vec![(x, 0.0), (x, y_max)],
-        style: Style::Dashed,
-    };
     let mut series = vec![
         Series {
             label: "plastic flow".into(),
@@ -358,22 +352,11 @@ fn outcome_chart(
             points: vec![(0.0, wear_fraction), (d_max, wear_fraction)],
             style: Style::Dashed,
         },
-        vertical("target d* = 32γE/σ_m²", GREEN, target),
     ];
-    if let Some(l) = b.lower {
-        series.push(vertical("bracket", ORANGE, l));
-    }
-    if let Some(u) = b.upper {
-        series.push(vertical(
-            if b.lower.is_some() { "" } else { "bracket" },
-            ORANGE,
-            u,
-        ));
-    }
-    let fmt = |v: Option<f64>| v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "?".into());
+    series.extend(target_and_bracket_lines(b, target, y_max));
     let mut notes = vec![
         format!("target d* = {target:.4} L"),
-        format!("bracket ({}, {}] L", fmt(b.lower), fmt(b.upper)),
+        bracket_note(b),
         match b.estimate {
             Some(e) => format!("estimate {e:.4} L = {:.2} × target", e / target),
             None => "no two-sided bracket".into(),
@@ -395,6 +378,28 @@ fn outcome_chart(
     }
 }
 
+/// Dashed vertical lines from 0 to `y_max`: the target d* (green) and the bracket's
+/// bounds (orange, one legend entry).
+fn target_and_bracket_lines(b: &DStarBracket, target: f64, y_max: f64) -> Vec<Series> {
+    let vertical = |label: &str, colour, x: f64| Series {
+        label: label.to_string(),
+        colour,
+        points: vec![(x, 0.0), (x, y_max)],
+        style: Style::Dashed,
+    };
+    let mut lines = vec![vertical("target d* = 32γE/σ_m²", GREEN, target)];
+    for (k, x) in [b.lower, b.upper].into_iter().flatten().enumerate() {
+        lines.push(vertical(if k == 0 { "bracket" } else { "" }, ORANGE, x));
+    }
+    lines
+}
+
+/// "bracket (lower, upper] L", an unknown bound as "?".
+fn bracket_note(b: &DStarBracket) -> String {
+    let fmt = |v: Option<f64>| v.map_or("?".into(), |x| format!("{x:.4}"));
+    format!("bracket ({}, {}] L", fmt(b.lower), fmt(b.upper))
+}
+
 /// The chart's d axis: 10% beyond the largest size (or the target).
 fn d_max(sizes: impl Iterator<Item = f64>, target: f64) -> f64 {
     sizes.fold(target, f64::max) * 1.1
@@ -403,12 +408,6 @@ fn d_max(sizes: impl Iterator<Item = f64>, target: f64) -> f64 {
 /// Fraction of each size's realisations that made a wear particle, against d.
 fn probability_chart(tallies: &[SizeTally], b: &DStarBracket, target: f64, name: &str) -> Chart {
     let d_max = d_max(tallies.iter().map(|t| t.size), target);
-    let vertical = |label: &str, colour, x: f64| Series {
-        label: label.to_string(),
-        colour,
-        points: vec![(x, 0.0), (x, 1.05)],
-        style: Style::Dashed,
-    };
     let runs = tallies.iter().map(|t| t.runs).max().unwrap_or(1);
     let mut series = vec![
         Series {
@@ -426,32 +425,22 @@ fn probability_chart(tallies: &[SizeTally], b: &DStarBracket, target: f64, name:
             points: vec![(0.0, 0.5), (d_max, 0.5)],
             style: Style::Dashed,
         },
-        vertical("target d* = 32γE/σ_m²", GREEN, target),
     ];
-    for (k, x) in [b.lower, b.upper].into_iter().flatten().enumerate() {
-        series.push(vertical(if k == 0 { "bracket" } else { "" }, ORANGE, x));
-    }
+    series.extend(target_and_bracket_lines(b, target, 1.05));
     Chart {
         title: format!("{name}: detachment against junction size ({runs} realisations per size)"),
         x_label: "junction size d [L]".into(),
         y_label: "fraction of realisations with a wear particle".into(),
         series,
-        notes: [
-            format!("target d* = {target:.4} L"),
-            format!(
-                "bracket ({}, {}] L",
-                b.lower.map_or("?".into(), |x| format!("{x:.4}")),
-                b.upper.map_or("?".into(), |x| format!("{x:.4}"))
-            ),
-        ]
-        .into_iter()
-        .chain(tallies.iter().map(|t| {
-            format!(
-                "d = {:.4} L: wear particle {}/{}",
-                t.size, t.wear_particle, t.runs
-            )
-        }))
-        .collect(),
+        notes: [format!("target d* = {target:.4} L"), bracket_note(b)]
+            .into_iter()
+            .chain(tallies.iter().map(|t| {
+                format!(
+                    "d = {:.4} L: wear particle {}/{}",
+                    t.size, t.wear_particle, t.runs
+                )
+            }))
+            .collect(),
         x_range: Some((0.0, d_max)),
         y_range: Some((0.0, 1.05)),
     }

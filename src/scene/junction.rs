@@ -65,9 +65,9 @@ mod tests {
     use crate::scene::{PackingReport, BOTTOM, TOP};
     use glam::DVec3;
 
-    #[test]
-    fn keeps_the_bodies_and_one_junction() {
-        // A grid of particles 0.01 apart in a 0.2 × 0.2 × 0.01 box.
+    /// A grid of particles 0.01 apart in a 0.2 × 0.2 × 0.01 box, cut with a junction of
+    /// side 0.06 centred at x = `centre`: the particles, their bodies, and the grid's size.
+    fn grid_junction(centre: f64) -> (Particles, Vec<RigidBody>, usize) {
         let mut positions = Vec::new();
         for i in 0..20 {
             for j in 0..20 {
@@ -87,12 +87,18 @@ mod tests {
         };
         let setup = JunctionSetup {
             size: 0.06,
-            centre: 0.1,
+            centre,
             rigid_layer: 0.02,
             velocity: 0.05,
             density: 1.0,
         };
         let (p, bodies) = assemble_junction(&packing, &setup);
+        (p, bodies, n)
+    }
+
+    #[test]
+    fn keeps_the_bodies_and_one_junction() {
+        let (p, bodies, n) = grid_junction(0.1);
         // Gap rows y ∈ [0.07, 0.13): 6 rows, of which the 6 columns |x − 0.1| < 0.03 stay.
         assert_eq!(p.len(), n - 6 * 20 + 6 * 6);
         let tagged = |k: usize| p.body.iter().filter(|&&b| b == k as u8).count();
@@ -117,31 +123,7 @@ mod tests {
     /// the boundary: the same count as at the centre, the same columns shifted.
     #[test]
     fn a_junction_at_the_boundary_wraps_around_x() {
-        let mut positions = Vec::new();
-        for i in 0..20 {
-            for j in 0..20 {
-                positions.push(DVec3::new(
-                    0.005 + 0.01 * i as f64,
-                    0.005 + 0.01 * j as f64,
-                    0.005,
-                ));
-            }
-        }
-        let n = positions.len();
-        let packing = Packing {
-            lengths: DVec3::new(0.2, 0.2, 0.01),
-            positions,
-            radii: vec![0.005; n],
-            report: PackingReport::default(),
-        };
-        let setup = JunctionSetup {
-            size: 0.06,
-            centre: 0.01,
-            rigid_layer: 0.02,
-            velocity: 0.05,
-            density: 1.0,
-        };
-        let (p, _) = assemble_junction(&packing, &setup);
+        let (p, _, n) = grid_junction(0.01);
         assert_eq!(p.len(), n - 6 * 20 + 6 * 6);
         for x in &p.position {
             if x.y > 0.07 && x.y < 0.13 {
