@@ -2,49 +2,63 @@
 //! tiny scene to the end of its run length and closes by itself (`--exit-at-end`).
 //! Needs `Xvfb` (apt `xvfb`, installed by `.ci/run`); without it the test says so and
 //! passes, except in CI, where it fails.
-#![cfg(feature = "gui")]
+#![cfg(all(feature = "gui", unix))]
 
 mod common;
 
 use std::process::{Command, Stdio};
 
-/// Held by each test while its Xvfb runs: two tests starting at once would pick the same
-/// free display number, and the first to finish would kill the other's server.
+/// Held by each test while its Xvfb runs, so that one server at a time starts and stops.
 static ONE_DISPLAY_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-/// Starts `Xvfb :n` on a free display number; returns it and its display name.
-fn start_xvfb() -> Option<(std::process::Child, String)> {
-    for n in 90..120 {
-        if std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists()
-            || std::path::Path::new(&format!("/tmp/.X{n}-lock")).exists()
-        {
-            continue;
+/// How long Xvfb may take to accept connections (a loaded 2-core CI machine is slow).
+const XVFB_START: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// Starts Xvfb and returns it with its display name. Xvfb picks a free display itself
+/// (`-displayfd`) and writes its number once it accepts connections, so a display taken
+/// by another server (a socket file here, or an abstract socket of another process in
+/// the same network namespace) is never chosen. `Ok(None)`: no Xvfb installed.
+fn start_xvfb() -> Result<Option<(std::process::Child, String)>, String> {
+    use std::io::BufRead;
+    let log = tempfile::NamedTempFile::new().map_err(|e| e.to_string())?;
+    let spawned = Command::new("Xvfb")
+        .args([
+            "-displayfd",
+            "1",
+            "-screen",
+            "0",
+            "1440x900x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(log.reopen().map_err(|e| e.to_string())?)
+        .spawn();
+    let mut child = match spawned {
+        Ok(child) => child,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("Xvfb: {e}")),
+    };
+    let stdout = child.stdout.take().expect("piped stdout");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+        let _ = tx.send(line);
+    });
+    match rx.recv_timeout(XVFB_START) {
+        Ok(line) if line.trim().parse::<u32>().is_ok() => {
+            Ok(Some((child, format!(":{}", line.trim()))))
         }
-        let child = Command::new("Xvfb")
-            .args([
-                format!(":{n}").as_str(),
-                "-screen",
-                "0",
-                "1440x900x24",
-                "-nolisten",
-                "tcp",
-            ])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .ok()?;
-        // Wait for its socket.
-        for _ in 0..100 {
-            if std::path::Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() {
-                return Some((child, format!(":{n}")));
-            }
-            std::thread::sleep(std::time::Duration::from_millis(50));
+        outcome => {
+            let _ = child.kill();
+            let status = child.wait();
+            let stderr = std::fs::read_to_string(log.path()).unwrap_or_default();
+            Err(format!(
+                "Xvfb did not start within {XVFB_START:?} ({outcome:?}, {status:?}): {stderr}"
+            ))
         }
-        let mut child = child;
-        let _ = child.kill();
-        return None;
     }
-    None
 }
 
 /// A private X display for one test: holds the test's turn and stops its Xvfb when
@@ -57,12 +71,14 @@ struct Display {
 
 impl Display {
     /// Waits for this test's turn and starts Xvfb; without Xvfb, says the test is
-    /// skipped and returns None (in CI it fails instead).
+    /// skipped and returns None (in CI it fails instead). An Xvfb that is installed but
+    /// does not start fails the test with its own messages.
     fn start() -> Option<Display> {
         let turn = ONE_DISPLAY_AT_A_TIME
             .lock()
             .unwrap_or_else(|e| e.into_inner());
-        let Some((xvfb, name)) = start_xvfb() else {
+        let started = start_xvfb().unwrap_or_else(|e| panic!("{e}"));
+        let Some((xvfb, name)) = started else {
             assert!(
                 std::env::var_os("CI").is_none(),
                 "Xvfb is needed for the panel's window test (apt-get install xvfb)"
@@ -89,10 +105,19 @@ impl Display {
 
 impl Drop for Display {
     fn drop(&mut self) {
+        // SIGTERM lets the server remove its socket and lock itself; SIGKILL only if it
+        // has not gone within a few seconds.
+        // SAFETY: kill(2) on the id of the child this Display started.
+        unsafe {
+            libc::kill(self.xvfb.id() as libc::pid_t, libc::SIGTERM);
+        }
+        let t0 = std::time::Instant::now();
+        while matches!(self.xvfb.try_wait(), Ok(None)) && t0.elapsed().as_secs() < 5 {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
         let _ = self.xvfb.kill();
         let _ = self.xvfb.wait();
-        // A killed server leaves its socket and lock behind, and `start_xvfb` skips a
-        // display that has them: remove them, or repeated runs run out of displays.
+        // A killed server leaves its socket and lock behind: remove them.
         let n = self.name.trim_start_matches(':');
         let _ = std::fs::remove_file(format!("/tmp/.X11-unix/X{n}"));
         let _ = std::fs::remove_file(format!("/tmp/.X{n}-lock"));
@@ -134,7 +159,6 @@ fn the_panel_opens_draws_the_frames_and_closes_at_the_end() {
 /// Ctrl-C (SIGINT) on a paused panel: it saves a checkpoint, closes, and exits cleanly
 /// with its outputs written and its status "interrupted" (a paused panel is otherwise
 /// redrawn only on input).
-#[cfg(unix)]
 #[test]
 fn sigint_closes_a_paused_panel_with_a_checkpoint() {
     let Some(display) = Display::start() else {
