@@ -48,6 +48,23 @@ fn run_writes_measurements_and_analyze_reproduces_them() {
     let profiles = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
     // 13 frames (steps 0, 50, …, 600) × 100 bins + header.
     assert_eq!(profiles.lines().count(), 13 * 100 + 1);
+    // The velocity fluctuation: a finite speed ≥ 0 in every bin with particles, none in
+    // an empty one.
+    let head: Vec<&str> = profiles.lines().next().unwrap().split(',').collect();
+    let at = |name: &str| head.iter().position(|c| *c == name).unwrap();
+    let (count, fluctuation) = (at("count"), at("v_fluctuation_over_v0"));
+    let mut measured = 0;
+    for line in profiles.lines().skip(1) {
+        let row: Vec<&str> = line.split(',').collect();
+        if row[count] == "0" {
+            assert_eq!(row[fluctuation], "", "{line}");
+        } else {
+            let u: f64 = row[fluctuation].parse().unwrap();
+            assert!(u.is_finite() && u >= 0.0, "{line}");
+            measured += 1;
+        }
+    }
+    assert!(measured > 0);
     let original = json(&out.join("summary.json"));
     let again = thirdbody().arg("analyze").arg(&out).output().unwrap();
     assert!(

@@ -7,6 +7,8 @@
 //!   to the last bin).
 //! * [`velocity_profile`]: per-bin mean x-velocity, time-averaged over a
 //!   ring buffer of frames ([`WindowedProfile`]), returned as v/v0.
+//! * [`velocity_fluctuation`]: per-bin rms speed about the bin's mean velocity
+//!   (a granular temperature as a speed), of one frame.
 //! * [`tbl_bounds`](mod@tbl_bounds): TBL boundaries and thickness from the v/v0 profile
 //!   (first threshold crossing from each end, linear interpolation between
 //!   neighbouring non-empty bin centres).
@@ -53,6 +55,7 @@ pub mod savitzky_golay;
 pub mod tbl_bounds;
 #[cfg(test)]
 pub(crate) mod test_rng;
+pub mod velocity_fluctuation;
 pub mod velocity_profile;
 
 pub use binning::Bins;
@@ -73,4 +76,5 @@ pub use savitzky_golay::{savitzky_golay, savitzky_golay_coefficients, SgError};
 pub use tbl_bounds::{
     tbl_bounds, tbl_bounds_default, TblBounds, DEFAULT_LOWER_THRESHOLD, DEFAULT_UPPER_THRESHOLD,
 };
+pub use velocity_fluctuation::fluctuation_profile;
 pub use velocity_profile::{accumulate_velocity, WindowedProfile};

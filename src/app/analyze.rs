@@ -9,8 +9,10 @@ use anyhow::{bail, Context};
 use std::collections::HashMap;
 
 /// One frame's profiles read back from `profiles.csv`, per bin: the sum of the
-/// particles' x-velocities [√(E/ρ)], their count, and the `density` column as written.
-type StepProfiles = (Vec<f64>, Vec<u32>, Vec<f64>);
+/// particles' x-velocities [√(E/ρ)], their count, the `density` column as written, and
+/// the velocity fluctuation [√(E/ρ)] (None in an empty bin, or in a run written before
+/// the column existed).
+type StepProfiles = (Vec<f64>, Vec<u32>, Vec<f64>, Vec<Option<f64>>);
 
 /// Reads a CSV file into its header and rows.
 pub(super) fn read_csv(path: &std::path::Path) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
@@ -105,6 +107,8 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
         pc("v_frame_over_v0")?,
         pc("density")?,
     );
+    // Optional: runs written before session 15 have no fluctuation column.
+    let p_fluct = column(&ph, "v_fluctuation_over_v0", "profiles.csv").ok();
     let bins = config.measurements.bins;
     let num = |s: &str| -> anyhow::Result<f64> {
         s.parse::<f64>()
@@ -118,15 +122,23 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
         if bin >= bins {
             bail!("profiles.csv: bin {bin} beyond the run's {bins} bins");
         }
-        let entry = per_step
-            .entry(step)
-            .or_insert_with(|| (vec![0.0; bins], vec![0; bins], vec![0.0; bins]));
+        let entry = per_step.entry(step).or_insert_with(|| {
+            (
+                vec![0.0; bins],
+                vec![0; bins],
+                vec![0.0; bins],
+                vec![None; bins],
+            )
+        });
         let count: u32 = row[p_count].parse()?;
         entry.1[bin] = count;
         if !row[p_v].is_empty() {
             entry.0[bin] = num(&row[p_v])? * sliding.velocity * count as f64;
         }
         entry.2[bin] = num(&row[p_rho])?;
+        if let Some(c) = p_fluct.filter(|&c| !row[c].is_empty()) {
+            entry.3[bin] = Some(num(&row[c])? * sliding.velocity);
+        }
     }
     let d0 = config.particles.diameter;
     let rigid = sliding.rigid_layer * d0 + d0;
@@ -134,7 +146,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     let mut observations = Vec::new();
     for row in &series {
         let step: u64 = row[c_step].parse()?;
-        let Some((vsum, vcount, density)) = per_step.remove(&step) else {
+        let Some((vsum, vcount, density, fluctuation)) = per_step.remove(&step) else {
             continue;
         };
         let height = num(&row[c_h])?;
@@ -150,6 +162,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
             kinetic_energy: num(&row[c_ke])?,
             velocity_sum: vsum,
             velocity_count: vcount,
+            velocity_fluctuation: fluctuation,
             density,
             wear_particles: row[c_wear].parse()?,
             largest_wear_particles: row[c_lw].parse()?,

@@ -47,6 +47,8 @@ pub struct DisplayFrame {
     pub tbl: (Option<f64>, Option<f64>),
     /// Velocity profile points (v/v0, y/H).
     pub velocity_profile: Vec<[f64; 2]>,
+    /// The frame's rms velocity fluctuation points (u/v0, y/H).
+    pub velocity_fluctuation: Vec<[f64; 2]>,
     /// Density profile points (ρ/ρ0, y/H): raw, Savitzky–Golay, fitted Gaussian.
     pub density: [Vec<[f64; 2]>; 3],
     /// The regime label.
@@ -138,6 +140,16 @@ impl DisplayBuilder {
                     .collect()
             })
             .unwrap_or_default();
+        let velocity_fluctuation: Vec<[f64; 2]> = o
+            .map(|o| {
+                o.raw
+                    .velocity_fluctuation
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(k, u)| u.map(|u| [u / o.raw.velocity, centre(k)]))
+                    .collect()
+            })
+            .unwrap_or_default();
         let density: [Vec<[f64; 2]>; 3] = match o {
             Some(o) => [
                 o.raw
@@ -175,6 +187,7 @@ impl DisplayBuilder {
                 (at(o.tbl.lower), at(o.tbl.upper))
             }),
             velocity_profile,
+            velocity_fluctuation,
             density,
             regime: o.map(|o| o.regime),
             lost_particles: f.lost_particles,

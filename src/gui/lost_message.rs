@@ -40,6 +40,7 @@ mod tests {
             color_range: (0.0, 1.0, 0),
             tbl: (None, None),
             velocity_profile: Vec::new(),
+            velocity_fluctuation: Vec::new(),
             density: Default::default(),
             regime: None,
             lost_particles: lost,

@@ -12,8 +12,9 @@ const GREEN: Color32 = Color32::from_rgb(0x4c, 0xc0, 0x6a);
 const GREY: Color32 = Color32::from_gray(150);
 const CHANGE: Color32 = Color32::from_rgb(0xe6, 0x2e, 0x2e);
 
-/// The velocity profile v/v0 and the density profile ρ/ρ0 against y/H, side by side,
-/// with the TBL bounds as horizontal lines.
+/// The velocity profile v/v0 (with the frame's rms velocity fluctuation over v0) and the
+/// density profile ρ/ρ0 against y/H, side by side, with the TBL bounds as horizontal
+/// lines.
 pub fn profiles(ui: &mut Ui, f: Option<&DisplayFrame>, height: f32) {
     let width = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
     let tbl = f.map(|f| {
@@ -31,9 +32,14 @@ pub fn profiles(ui: &mut Ui, f: Option<&DisplayFrame>, height: f32) {
             .include_y(0.0)
             .include_y(1.0)
             .allow_scroll(false)
+            .legend(Legend::default())
             .show(ui, |p| {
                 if let Some(f) = f {
                     p.line(Line::new("v/v0", f.velocity_profile.clone()).color(BLUE));
+                    p.line(
+                        Line::new("rms fluctuation/v0", f.velocity_fluctuation.clone())
+                            .color(ORANGE),
+                    );
                 }
                 tbl_lines(p, tbl);
             });

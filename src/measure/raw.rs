@@ -1,6 +1,8 @@
 //! The window-independent part of a frame's measurements.
 
-use crate::analysis::{accumulate_velocity, find_clusters, solid_fraction_profile, Bins};
+use crate::analysis::{
+    accumulate_velocity, find_clusters, fluctuation_profile, solid_fraction_profile, Bins,
+};
 use crate::frame::Frame;
 
 /// What one frame gives, before any time averaging.
@@ -28,6 +30,9 @@ pub struct RawMeasurement {
     pub velocity_sum: Vec<f64>,
     /// Per bin: particle count.
     pub velocity_count: Vec<u32>,
+    /// Per bin of y/H: rms speed of the particles about the bin's mean velocity, this
+    /// frame only (None: empty bin) [√(E/ρ)].
+    pub velocity_fluctuation: Vec<Option<f64>>,
     /// Per bin: solid fraction over ρ0 (exact sphere–slab volumes) [-].
     pub density: Vec<f64>,
     /// Wear particles (detached clusters of at least `min_wear_particles`).
@@ -66,6 +71,8 @@ impl RawMeasurement {
             &mut velocity_sum,
             &mut velocity_count,
         );
+        let velocities: Vec<[f64; 3]> = p.velocity.iter().map(|v| v.to_array()).collect();
+        let velocity_fluctuation = fluctuation_profile(&y_over_h, &velocities, &normalised);
         let absolute = Bins::new(s.bottom, s.bottom + h, bins)?;
         let y: Vec<f64> = p.position.iter().map(|x| x.y).collect();
         let area = frame.lengths.x * frame.lengths.z;
@@ -95,6 +102,7 @@ impl RawMeasurement {
             kinetic_energy: frame.kinetic_energy,
             velocity_sum,
             velocity_count,
+            velocity_fluctuation,
             density,
             wear_particles: wear.len(),
             largest_wear_particles: largest.map_or(0, |c| c.particles),

@@ -3,7 +3,7 @@
 use crate::measure::Observation;
 
 /// Columns of `profiles.csv`.
-pub const PROFILE_COLUMNS: [&str; 10] = [
+pub const PROFILE_COLUMNS: [&str; 11] = [
     "step",
     "distance",
     "bin",
@@ -11,14 +11,16 @@ pub const PROFILE_COLUMNS: [&str; 10] = [
     "count",
     "v_frame_over_v0",
     "v_avg_over_v0",
+    "v_fluctuation_over_v0",
     "density",
     "density_smoothed",
     "density_fit",
 ];
 
 /// Rows of one observation: per bin, the frame's own mean v_x/v0 and particle count
-/// (what `thirdbody analyze` re-averages), the time-averaged profile, and the density
-/// profile ρ/ρ0 (raw, Savitzky–Golay, fitted Gaussian).
+/// (what `thirdbody analyze` re-averages), the time-averaged profile, the frame's rms
+/// speed about the bin's mean velocity over v0, and the density profile ρ/ρ0 (raw,
+/// Savitzky–Golay, fitted Gaussian).
 pub fn profile_rows(o: &Observation) -> Vec<Vec<String>> {
     let n = o.raw.density.len();
     let f = |v: f64| format!("{v:.6e}");
@@ -36,6 +38,9 @@ pub fn profile_rows(o: &Observation) -> Vec<Vec<String>> {
                 count.to_string(),
                 v_frame.map(f).unwrap_or_default(),
                 o.velocity_profile[k].map(f).unwrap_or_default(),
+                o.raw.velocity_fluctuation[k]
+                    .map(|u| f(u / o.raw.velocity))
+                    .unwrap_or_default(),
                 f(o.raw.density[k]),
                 f(o.density_smoothed[k]),
                 o.density_fit[k].map(f).unwrap_or_default(),

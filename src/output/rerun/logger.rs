@@ -27,7 +27,14 @@ pub const VELOCITY_PLOT: ProfilePlot = ProfilePlot {
     x_ticks: &[0.0, 0.5, 1.0],
     guides: &[0.1, 0.9],
     x_label: "v/v0",
-    curves: &[("average", "v/v0 (time-averaged)", [0x31, 0xa3, 0xff])],
+    curves: &[
+        ("average", "v/v0 (time-averaged)", [0x31, 0xa3, 0xff]),
+        (
+            "fluctuation",
+            "rms fluctuation/v0 (frame)",
+            [0xff, 0x8c, 0x1a],
+        ),
+    ],
 };
 
 /// The density profile view: ρ/ρ0 raw, Savitzky–Golay filtered and the fitted Gaussian.
@@ -239,6 +246,9 @@ impl RerunLogger {
         self.log_tbl_world(f, s, o)?;
         let bins = o.velocity_profile.len();
         VELOCITY_PLOT.log_curve(rec, "average", o.velocity_profile.iter().copied(), bins)?;
+        let v0 = o.raw.velocity;
+        let fluctuation = o.raw.velocity_fluctuation.iter().map(|u| u.map(|u| u / v0));
+        VELOCITY_PLOT.log_curve(rec, "fluctuation", fluctuation, bins)?;
         VELOCITY_PLOT.log_tbl(rec, o.tbl.lower, o.tbl.upper)?;
         let n = o.raw.density.len();
         DENSITY_PLOT.log_curve(rec, "raw", o.raw.density.iter().map(|&v| Some(v)), n)?;
