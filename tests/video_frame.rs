@@ -65,6 +65,7 @@ fn discs_where_particles_are_background_elsewhere() {
         regime: Some("mixed"),
         tbl: [Some(0.2), None],
         velocity_profile: &[],
+        velocity_fluctuation: &[],
     };
     for bg in ["dark", "light"] {
         let style = style(bg);
@@ -131,4 +132,57 @@ fn discs_where_particles_are_background_elsewhere() {
             "{bg}: top of the colour bar"
         );
     }
+}
+
+/// The profile panel draws the time-averaged v/v0 and the rms fluctuation, each in its
+/// theme colour, at its value on the panel's v/v0 axis ([-0.1, 1.1]).
+#[test]
+fn the_profile_panel_draws_both_curves_in_their_colours() {
+    let p = scene();
+    let (profile, fluctuation) = ([Some(0.9); 10], [Some(0.3); 10]);
+    let picture = Picture {
+        particles: &p,
+        wear_particles: &[],
+        box_length: 1.0,
+        bottom: 0.0,
+        height: 1.0,
+        distance: None,
+        regime: None,
+        tbl: [None, None],
+        velocity_profile: &profile,
+        velocity_fluctuation: &fluctuation,
+    };
+    let config = SceneConfig::default_scene(&[
+        "video.width=960".into(),
+        "video.height=480".into(),
+        "video.profile_panel=true".into(),
+    ])
+    .unwrap();
+    let style = VideoStyle::of(&config);
+    let theme = Theme::of(Background::Dark);
+    let mut r = FrameRenderer::new(style, &picture).unwrap();
+    let panel = r.layout().panel.expect("profile panel asked for");
+    let frame = r.render(&picture).clone();
+    // At mid-height, within two pixels of the curve's value, a pixel that is the
+    // background blended towards the curve's colour by one coverage α ≥ 1/2 on every
+    // channel (the line is antialiased and about 1.3 px wide).
+    let y = (panel.y + 0.5 * panel.h) as u32;
+    let tinted = |c: Rgb, colour: Rgb| {
+        let alphas: Vec<f64> = (0..3)
+            .map(|k| (c[k] as f64, colour[k] as f64, theme.background[k] as f64))
+            .filter(|(_, want, bg)| (want - bg).abs() > 30.0)
+            .map(|(got, want, bg)| (got - bg) / (want - bg))
+            .collect();
+        let (lo, hi) = alphas
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        lo >= 0.5 && hi <= 1.05 && hi - lo < 0.1
+    };
+    let found = |v: f32, colour: Rgb| {
+        let x = panel.x + (v + 0.1) / 1.2 * panel.w;
+        ((x - 2.0) as u32..=(x + 2.0) as u32).any(|px| tinted(frame.pixel(px, y), colour))
+    };
+    assert!(found(0.9, theme.curve), "v/v0 curve");
+    assert!(found(0.3, theme.second_curve), "fluctuation curve");
+    assert!(!found(0.6, theme.curve) && !found(0.6, theme.second_curve));
 }

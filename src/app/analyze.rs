@@ -10,7 +10,7 @@ use std::collections::HashMap;
 
 /// One frame's profiles read back from `profiles.csv`, per bin: the sum of the
 /// particles' x-velocities [√(E/ρ)], their count, the `density` column as written, and
-/// the velocity fluctuation [√(E/ρ)] (None in an empty bin, or in a run written before
+/// the velocity fluctuation over v0 (None in an empty bin, or in a run written before
 /// the column existed).
 type StepProfiles = (Vec<f64>, Vec<u32>, Vec<f64>, Vec<Option<f64>>);
 
@@ -137,7 +137,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
         }
         entry.2[bin] = num(&row[p_rho])?;
         if let Some(c) = p_fluct.filter(|&c| !row[c].is_empty()) {
-            entry.3[bin] = Some(num(&row[c])? * sliding.velocity);
+            entry.3[bin] = Some(num(&row[c])?);
         }
     }
     let d0 = config.particles.diameter;

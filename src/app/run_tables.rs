@@ -1,6 +1,7 @@
 //! What `thirdbody video` takes from a finished run's tables, by step: the sliding
-//! distance, regime and TBL bounds (`series.csv`) and the time-averaged velocity
-//! profile (`profiles.csv`, only when the profile panel is drawn).
+//! distance, regime and TBL bounds (`series.csv`), and the time-averaged velocity
+//! profile and the velocity fluctuation (`profiles.csv`, only when the profile panel is
+//! drawn).
 
 use super::analyze::read_csv;
 use anyhow::Context;
@@ -25,6 +26,24 @@ pub struct RunTables {
     pub series: BTreeMap<u64, SeriesPoint>,
     /// `v_avg_over_v0` per bin by step.
     pub profiles: BTreeMap<u64, Vec<Option<f64>>>,
+    /// `v_fluctuation_over_v0` per bin by step (empty for runs written without it).
+    pub fluctuations: BTreeMap<u64, Vec<Option<f64>>>,
+}
+
+/// Sets `profile[bin]` to `value`, growing the profile with empty bins as needed.
+fn set_bin(profile: &mut Vec<Option<f64>>, bin: usize, value: Option<f64>) {
+    if profile.len() <= bin {
+        profile.resize(bin + 1, None);
+    }
+    profile[bin] = value;
+}
+
+/// The profile at `step` in `by_step`, or the last one before it (empty: none).
+fn at_or_before(by_step: &BTreeMap<u64, Vec<Option<f64>>>, step: u64) -> &[Option<f64>] {
+    by_step
+        .range(..=step)
+        .next_back()
+        .map_or(&[][..], |(_, p)| &p[..])
 }
 
 fn cell(row: &[String], k: Option<usize>) -> Option<f64> {
@@ -70,6 +89,7 @@ impl RunTables {
                     .with_context(|| format!("{} has no column `{name}`", path.display()))
             };
             let (step, bin, v) = (col("step")?, col("bin")?, col("v_avg_over_v0")?);
+            let u = col("v_fluctuation_over_v0").ok();
             for row in &rows {
                 let (Some(s), Some(b)) = (
                     row.get(step).and_then(|s| s.parse::<u64>().ok()),
@@ -77,11 +97,10 @@ impl RunTables {
                 ) else {
                     continue;
                 };
-                let profile = tables.profiles.entry(s).or_default();
-                if profile.len() <= b {
-                    profile.resize(b + 1, None);
+                set_bin(tables.profiles.entry(s).or_default(), b, cell(row, Some(v)));
+                if u.is_some() {
+                    set_bin(tables.fluctuations.entry(s).or_default(), b, cell(row, u));
                 }
-                profile[b] = cell(row, Some(v));
             }
         }
         Ok(tables)
@@ -95,10 +114,12 @@ impl RunTables {
 
     /// The velocity profile at `step`, or the last one before it.
     pub fn profile_at(&self, step: u64) -> &[Option<f64>] {
-        self.profiles
-            .range(..=step)
-            .next_back()
-            .map_or(&[][..], |(_, p)| &p[..])
+        at_or_before(&self.profiles, step)
+    }
+
+    /// The velocity fluctuation at `step`, or the last one before it.
+    pub fn fluctuation_at(&self, step: u64) -> &[Option<f64>] {
+        at_or_before(&self.fluctuations, step)
     }
 }
 
@@ -116,7 +137,7 @@ mod tests {
         .unwrap();
         std::fs::write(
             dir.path().join("profiles.csv"),
-            "step,distance,bin,v_avg_over_v0\n100,0.1,0,0.05\n100,0.1,1,\n100,0.1,2,0.95\n",
+            "step,distance,bin,v_avg_over_v0,v_fluctuation_over_v0\n100,0.1,0,0.05,0.2\n100,0.1,1,,\n100,0.1,2,0.95,0.7\n",
         )
         .unwrap();
         let t = RunTables::read(dir.path(), true).unwrap();
@@ -127,6 +148,8 @@ mod tests {
             (Some(0.1), Some("mixed"), [Some(0.2), Some(0.8)])
         );
         assert_eq!(t.profile_at(120), &[Some(0.05), None, Some(0.95)]);
+        assert_eq!(t.fluctuation_at(120), &[Some(0.2), None, Some(0.7)]);
         assert!(t.profile_at(50).is_empty());
+        assert!(t.fluctuation_at(50).is_empty());
     }
 }

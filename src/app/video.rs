@@ -190,6 +190,7 @@ pub fn video(args: &VideoArgs) -> anyhow::Result<()> {
                 regime: row.and_then(|r| r.regime.as_deref()),
                 tbl: row.map_or([None, None], |r| r.tbl),
                 velocity_profile: tables.profile_at(f.step),
+                velocity_fluctuation: tables.fluctuation_at(f.step),
             };
             let t0 = Instant::now();
             let c0 = thread_cpu_seconds();

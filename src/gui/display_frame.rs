@@ -146,7 +146,7 @@ impl DisplayBuilder {
                     .velocity_fluctuation
                     .iter()
                     .enumerate()
-                    .filter_map(|(k, u)| u.map(|u| [u / o.raw.velocity, centre(k)]))
+                    .filter_map(|(k, u)| u.map(|u| [u, centre(k)]))
                     .collect()
             })
             .unwrap_or_default();

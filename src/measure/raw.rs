@@ -30,8 +30,8 @@ pub struct RawMeasurement {
     pub velocity_sum: Vec<f64>,
     /// Per bin: particle count.
     pub velocity_count: Vec<u32>,
-    /// Per bin of y/H: rms speed of the particles about the bin's mean velocity, this
-    /// frame only (None: empty bin) [√(E/ρ)].
+    /// Per bin of y/H: rms speed of the particles about the bin's mean velocity over
+    /// v0, this frame only (None: empty bin) [-].
     pub velocity_fluctuation: Vec<Option<f64>>,
     /// Per bin: solid fraction over ρ0 (exact sphere–slab volumes) [-].
     pub density: Vec<f64>,
@@ -72,7 +72,10 @@ impl RawMeasurement {
             &mut velocity_count,
         );
         let velocities: Vec<[f64; 3]> = p.velocity.iter().map(|v| v.to_array()).collect();
-        let velocity_fluctuation = fluctuation_profile(&y_over_h, &velocities, &normalised);
+        let velocity_fluctuation = fluctuation_profile(&y_over_h, &velocities, &normalised)
+            .into_iter()
+            .map(|u| u.map(|u| u / s.velocity))
+            .collect();
         let absolute = Bins::new(s.bottom, s.bottom + h, bins)?;
         let y: Vec<f64> = p.position.iter().map(|x| x.y).collect();
         let area = frame.lengths.x * frame.lengths.z;

@@ -38,9 +38,7 @@ pub fn profile_rows(o: &Observation) -> Vec<Vec<String>> {
                 count.to_string(),
                 v_frame.map(f).unwrap_or_default(),
                 o.velocity_profile[k].map(f).unwrap_or_default(),
-                o.raw.velocity_fluctuation[k]
-                    .map(|u| f(u / o.raw.velocity))
-                    .unwrap_or_default(),
+                o.raw.velocity_fluctuation[k].map(f).unwrap_or_default(),
                 f(o.raw.density[k]),
                 f(o.density_smoothed[k]),
                 o.density_fit[k].map(f).unwrap_or_default(),

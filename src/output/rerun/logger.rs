@@ -246,8 +246,7 @@ impl RerunLogger {
         self.log_tbl_world(f, s, o)?;
         let bins = o.velocity_profile.len();
         VELOCITY_PLOT.log_curve(rec, "average", o.velocity_profile.iter().copied(), bins)?;
-        let v0 = o.raw.velocity;
-        let fluctuation = o.raw.velocity_fluctuation.iter().map(|u| u.map(|u| u / v0));
+        let fluctuation = o.raw.velocity_fluctuation.iter().copied();
         VELOCITY_PLOT.log_curve(rec, "fluctuation", fluctuation, bins)?;
         VELOCITY_PLOT.log_tbl(rec, o.tbl.lower, o.tbl.upper)?;
         let n = o.raw.density.len();

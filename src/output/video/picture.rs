@@ -25,6 +25,8 @@ pub struct Picture<'a> {
     pub tbl: [Option<f64>; 2],
     /// Time-averaged velocity profile v/v0 per bin of y/H, bottom first (empty: none).
     pub velocity_profile: &'a [Option<f64>],
+    /// The frame's rms velocity fluctuation over v0 per bin of y/H (empty: none).
+    pub velocity_fluctuation: &'a [Option<f64>],
 }
 
 impl<'a> Picture<'a> {
@@ -44,6 +46,7 @@ impl<'a> Picture<'a> {
             regime: o.map(|o| o.regime.as_str()),
             tbl: o.map_or([None, None], |o| [o.tbl.lower, o.tbl.upper]),
             velocity_profile: o.map_or(&[][..], |o| &o.velocity_profile[..]),
+            velocity_fluctuation: o.map_or(&[][..], |o| &o.raw.velocity_fluctuation[..]),
         })
     }
 }

@@ -1,6 +1,7 @@
-//! The side panel: the time-averaged velocity profile v/v0 against y/H (SPEC §8), its
-//! rows aligned with the particles (a height in the panel is the same height in the
-//! view), with the TBL bounds as horizontal lines.
+//! The side panel: the time-averaged velocity profile v/v0 and the frame's rms velocity
+//! fluctuation over v0 against y/H (SPEC §8), its rows aligned with the particles (a
+//! height in the panel is the same height in the view), with the TBL bounds as
+//! horizontal lines.
 
 use super::layout::{Layout, PixelRect};
 use super::picture::Picture;
@@ -108,14 +109,26 @@ pub fn draw(
         theme.foreground,
         Align::Right,
     );
-    text.draw(
-        pixmap,
-        "velocity profile (time-averaged)",
-        (panel.x + 0.5 * panel.w, panel.y - 0.5 * size),
-        size,
-        theme.foreground,
-        Align::Centre,
-    );
+    // The legend above the panel, each line in its curve's colour.
+    for (k, (label, colour)) in [
+        ("v/v0 (time-averaged)", theme.curve),
+        ("rms fluctuation/v0 (frame)", theme.second_curve),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        text.draw(
+            pixmap,
+            label,
+            (
+                panel.x + 0.5 * panel.w,
+                panel.y - (1.7 - 1.2 * k as f32) * size,
+            ),
+            size,
+            colour,
+            Align::Centre,
+        );
+    }
     // TBL bounds, then the profile over them.
     for bound in picture.tbl.iter().flatten() {
         let y = row_of(*bound);
@@ -131,20 +144,25 @@ pub fn draw(
             );
         }
     }
-    let n = picture.velocity_profile.len();
     let width = 2.0 * layout.text_size / 18.0;
-    let mut last: Option<(f32, f32)> = None;
-    for (k, v) in picture.velocity_profile.iter().enumerate() {
-        let y = row_of((k as f64 + 0.5) / n as f64);
-        match v {
-            Some(v) if inside(y) => {
-                let point = (x_of(&panel, v.clamp(V_RANGE[0], V_RANGE[1])), y);
-                if let Some(from) = last {
-                    pixmap.stroke(from, point, width, theme.curve, 1.0);
+    for (profile, colour) in [
+        (picture.velocity_fluctuation, theme.second_curve),
+        (picture.velocity_profile, theme.curve),
+    ] {
+        let n = profile.len();
+        let mut last: Option<(f32, f32)> = None;
+        for (k, v) in profile.iter().enumerate() {
+            let y = row_of((k as f64 + 0.5) / n as f64);
+            match v {
+                Some(v) if inside(y) => {
+                    let point = (x_of(&panel, v.clamp(V_RANGE[0], V_RANGE[1])), y);
+                    if let Some(from) = last {
+                        pixmap.stroke(from, point, width, colour, 1.0);
+                    }
+                    last = Some(point);
                 }
-                last = Some(point);
+                _ => last = None,
             }
-            _ => last = None,
         }
     }
 }

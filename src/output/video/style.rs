@@ -42,6 +42,8 @@ pub struct Theme {
     pub muted: Rgb,
     /// The velocity profile.
     pub curve: Rgb,
+    /// The velocity fluctuation.
+    pub second_curve: Rgb,
 }
 
 impl Theme {
@@ -53,12 +55,14 @@ impl Theme {
                 foreground: [0xf2, 0xf2, 0xf2],
                 muted: [0x8c, 0x8e, 0x94],
                 curve: [0x3f, 0xa0, 0xff],
+                second_curve: [0xff, 0x8c, 0x1a],
             },
             Background::Light => Theme {
                 background: [0xff, 0xff, 0xff],
                 foreground: [0x10, 0x10, 0x10],
                 muted: [0x70, 0x70, 0x70],
                 curve: [0x1f, 0x6f, 0xd0],
+                second_curve: [0xd9, 0x6a, 0x00],
             },
         }
     }
