@@ -15,17 +15,21 @@ use super::binning::Bins;
 /// paired by index.
 pub fn fluctuation_profile(y: &[f64], v: &[[f64; 3]], bins: &Bins) -> Vec<Option<f64>> {
     let n = bins.count;
-    let bin_of = |yi: f64, vi: &[f64; 3]| -> Option<usize> {
-        if vi.iter().all(|c| c.is_finite()) {
-            bins.index_of(yi).filter(|&k| k < n)
-        } else {
-            None
-        }
-    };
+    // Each particle's bin, found once for both passes.
+    let bin: Vec<Option<usize>> = y
+        .iter()
+        .zip(v)
+        .map(|(&yi, vi)| {
+            vi.iter()
+                .all(|c| c.is_finite())
+                .then(|| bins.index_of(yi))
+                .flatten()
+        })
+        .collect();
     let mut sum = vec![[0.0f64; 3]; n];
     let mut count = vec![0u32; n];
-    for (&yi, vi) in y.iter().zip(v) {
-        if let Some(k) = bin_of(yi, vi) {
+    for (k, vi) in bin.iter().zip(v) {
+        if let Some(k) = *k {
             for c in 0..3 {
                 sum[k][c] += vi[c];
             }
@@ -38,8 +42,8 @@ pub fn fluctuation_profile(y: &[f64], v: &[[f64; 3]], bins: &Bins) -> Vec<Option
         .map(|(s, &c)| s.map(|x| x / c.max(1) as f64))
         .collect();
     let mut spread = vec![0.0f64; n];
-    for (&yi, vi) in y.iter().zip(v) {
-        if let Some(k) = bin_of(yi, vi) {
+    for (k, vi) in bin.iter().zip(v) {
+        if let Some(k) = *k {
             spread[k] += (0..3).map(|c| (vi[c] - mean[k][c]).powi(2)).sum::<f64>();
         }
     }

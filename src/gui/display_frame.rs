@@ -131,43 +131,30 @@ impl DisplayBuilder {
         let h = s.height;
         let bins = o.map_or(0, |o| o.velocity_profile.len());
         let centre = |k: usize| (k as f64 + 0.5) / bins as f64;
-        let velocity_profile: Vec<[f64; 2]> = o
-            .map(|o| {
-                o.velocity_profile
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(k, v)| v.map(|v| [v, centre(k)]))
-                    .collect()
-            })
-            .unwrap_or_default();
-        let velocity_fluctuation: Vec<[f64; 2]> = o
-            .map(|o| {
-                o.raw
-                    .velocity_fluctuation
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(k, u)| u.map(|u| [u, centre(k)]))
-                    .collect()
-            })
+        // (value, y/H) of each bin that has a value.
+        let points = |values: &[Option<f64>]| -> Vec<[f64; 2]> {
+            values
+                .iter()
+                .enumerate()
+                .filter_map(|(k, v)| v.map(|v| [v, centre(k)]))
+                .collect()
+        };
+        let every_point = |values: &[f64]| -> Vec<[f64; 2]> {
+            values
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| [v, centre(k)])
+                .collect()
+        };
+        let velocity_profile = o.map(|o| points(&o.velocity_profile)).unwrap_or_default();
+        let velocity_fluctuation = o
+            .map(|o| points(&o.raw.velocity_fluctuation))
             .unwrap_or_default();
         let density: [Vec<[f64; 2]>; 3] = match o {
             Some(o) => [
-                o.raw
-                    .density
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &d)| [d, centre(k)])
-                    .collect(),
-                o.density_smoothed
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &d)| [d, centre(k)])
-                    .collect(),
-                o.density_fit
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(k, d)| d.map(|d| [d, centre(k)]))
-                    .collect(),
+                every_point(&o.raw.density),
+                every_point(&o.density_smoothed),
+                points(&o.density_fit),
             ],
             None => Default::default(),
         };
