@@ -143,6 +143,49 @@ fn bench_ends_with_the_throughput_line() {
 }
 
 #[test]
+fn bench_scaling_compares_one_thread_with_the_pool_in_one_process() {
+    let out = thirdbody()
+        .args([
+            "bench",
+            "--steps",
+            "40",
+            "--threads",
+            "2",
+            "--scaling",
+            "10",
+        ])
+        .args(TINY)
+        .output()
+        .unwrap();
+    assert_success(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("20 steps on each side in blocks of 10, alternating 1 and 2 threads"),
+        "{text}"
+    );
+    for stage in ["neighbours", "forces", "integration", "step (wall)"] {
+        let row = text.lines().find(|l| l.starts_with(stage)).unwrap();
+        let times: Vec<f64> = row[22..]
+            .split_whitespace()
+            .take(2)
+            .map(|t| t.parse().unwrap())
+            .collect();
+        assert!(times.iter().all(|t| *t >= 0.0), "{row}");
+    }
+    let last = text.lines().last().unwrap();
+    let speed_up: f64 = last.strip_prefix("speed-up: ").unwrap().parse().unwrap();
+    assert!(speed_up > 0.0, "{last}");
+    // A block must be at least one step.
+    let refused = thirdbody()
+        .args(["bench", "--steps", "40", "--scaling", "0"])
+        .args(TINY)
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--scaling"));
+}
+
+#[test]
 fn bench_times_a_runs_checkpoint() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");

@@ -40,6 +40,10 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         sim.open_energy_ledger();
     }
     sim.run(50)?;
+    if let Some(block) = args.scaling {
+        println!("scene: {name} ({}), {} particles", config.name, sim.len());
+        return super::bench_scaling::scaling(sim, args.steps, block, threads);
+    }
     sim.timers = StepTimers::default();
     let builds0 = sim.neighbours.builds;
     let cpu0 = process_cpu_seconds();

@@ -387,4 +387,10 @@ pub struct BenchArgs {
     /// --seed then.
     #[arg(long, value_name = "RUN_DIR")]
     pub from: Option<std::path::PathBuf>,
+    /// Measure the speed-up over one thread instead: alternate blocks of this many
+    /// steps between one thread and the pool's threads in this one process, and print
+    /// every stage's time per step for both. A shared machine's slow phases, which
+    /// change throughput by 2× within minutes, then slow both sides alike.
+    #[arg(long, value_name = "BLOCK", value_parser = clap::value_parser!(u64).range(1..))]
+    pub scaling: Option<u64>,
 }

@@ -5,6 +5,7 @@
 
 mod analyze;
 mod bench;
+mod bench_scaling;
 mod calibrate;
 mod calibrate_junction;
 mod calibrate_report;
