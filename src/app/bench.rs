@@ -80,7 +80,7 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         "per step: neighbours {:.3} ms (sort {:.3}, list {:.3}, pair table {:.3}), forces {:.3} ms, integration {:.3} ms",
         per(t.neighbours),
         per(t.neighbour_sort),
-        per(t.neighbours.saturating_sub(t.neighbour_sort + t.pair_table)),
+        per(t.list_build()),
         per(t.pair_table),
         per(t.forces),
         per(t.integration)

@@ -23,7 +23,7 @@ impl Side {
         let t0 = Instant::now();
         sim.run(block)?;
         self.wall += t0.elapsed();
-        self.timers = add(self.timers, minus(sim.timers, timers));
+        self.timers += sim.timers - timers;
         self.steps += block;
         self.builds += sim.neighbours.builds - builds;
         Ok(())
@@ -37,32 +37,12 @@ impl Side {
         [
             per(t.neighbours),
             per(t.neighbour_sort),
-            per(t.neighbours.saturating_sub(t.neighbour_sort + t.pair_table)),
+            per(t.list_build()),
             per(t.pair_table),
             per(t.forces),
             per(t.integration),
             per(self.wall),
         ]
-    }
-}
-
-fn minus(a: StepTimers, b: StepTimers) -> StepTimers {
-    StepTimers {
-        neighbours: a.neighbours.saturating_sub(b.neighbours),
-        neighbour_sort: a.neighbour_sort.saturating_sub(b.neighbour_sort),
-        pair_table: a.pair_table.saturating_sub(b.pair_table),
-        forces: a.forces.saturating_sub(b.forces),
-        integration: a.integration.saturating_sub(b.integration),
-    }
-}
-
-fn add(a: StepTimers, b: StepTimers) -> StepTimers {
-    StepTimers {
-        neighbours: a.neighbours + b.neighbours,
-        neighbour_sort: a.neighbour_sort + b.neighbour_sort,
-        pair_table: a.pair_table + b.pair_table,
-        forces: a.forces + b.forces,
-        integration: a.integration + b.integration,
     }
 }
 

@@ -45,6 +45,40 @@ pub struct StepTimers {
     pub integration: Duration,
 }
 
+impl StepTimers {
+    /// Of the neighbour stage, the list build itself: what sorting and the pair table
+    /// leave.
+    pub fn list_build(&self) -> Duration {
+        self.neighbours
+            .saturating_sub(self.neighbour_sort + self.pair_table)
+    }
+}
+
+/// Time spent between two readings of the same timers (each stage saturates at zero).
+impl std::ops::Sub for StepTimers {
+    type Output = StepTimers;
+    fn sub(self, b: StepTimers) -> StepTimers {
+        StepTimers {
+            neighbours: self.neighbours.saturating_sub(b.neighbours),
+            neighbour_sort: self.neighbour_sort.saturating_sub(b.neighbour_sort),
+            pair_table: self.pair_table.saturating_sub(b.pair_table),
+            forces: self.forces.saturating_sub(b.forces),
+            integration: self.integration.saturating_sub(b.integration),
+        }
+    }
+}
+
+/// Stage by stage sum.
+impl std::ops::AddAssign for StepTimers {
+    fn add_assign(&mut self, b: StepTimers) {
+        self.neighbours += b.neighbours;
+        self.neighbour_sort += b.neighbour_sort;
+        self.pair_table += b.pair_table;
+        self.forces += b.forces;
+        self.integration += b.integration;
+    }
+}
+
 /// A running simulation. A particle belongs to rigid body k when `particles.body[i] ==
 /// k`, else it is free ([`FREE`]). Particles are re-sorted by cell at every neighbour
 /// list build; `particles.id` keeps their identity.
