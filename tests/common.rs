@@ -1,8 +1,10 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+use glam::DVec3;
 use thirdbody::config::SceneConfig;
 use thirdbody::scene::{build_scene, GeneratePackings, Scene};
+use thirdbody::sim::Domain;
 
 /// Parses a scene from TOML text (panics with the error on failure).
 pub fn scene_config(text: &str) -> SceneConfig {
@@ -113,4 +115,16 @@ pub fn ffprobe(path: &std::path::Path) -> Probe {
         frames: num(&s["nb_read_frames"]) as u64,
         duration: num(&v["format"]["duration"]),
     }
+}
+
+/// The periodic images of a pair in `domain`: each image code of
+/// [`Domain::image_shifts`] whose shift [L] is zero along every non-periodic axis, with
+/// that shift.
+pub fn periodic_images(domain: &Domain) -> Vec<(usize, DVec3)> {
+    domain
+        .image_shifts()
+        .into_iter()
+        .enumerate()
+        .filter(|(_, shift)| (0..3).all(|a| domain.periodic[a] || shift[a] == 0.0))
+        .collect()
 }

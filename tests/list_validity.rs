@@ -5,14 +5,14 @@
 //! close in quickly.
 
 mod common;
-use common::{build, scene_config, SMALL_SLIDING};
+use common::{build, periodic_images, scene_config, SMALL_SLIDING};
 use thirdbody::sim::{Simulation, FREE};
 
 /// The pairs (i, j), i < j, not both rigid, that interact now through some periodic
 /// image (gap ≤ δ_cut), and whether each is in the list.
 fn interacting_pairs(sim: &Simulation) -> Vec<(usize, usize, bool)> {
     let p = &sim.particles;
-    let shifts = sim.domain.image_shifts();
+    let images_of_a_pair = periodic_images(&sim.domain);
     let mut out = Vec::new();
     for i in 0..p.len() {
         for j in i + 1..p.len() {
@@ -20,10 +20,9 @@ fn interacting_pairs(sim: &Simulation) -> Vec<(usize, usize, bool)> {
                 continue;
             }
             let c = sim.law.constants(p.radius[i], p.radius[j]);
-            let interacts = shifts.iter().any(|shift| {
-                let periodic = (0..3).all(|a| sim.domain.periodic[a] || shift[a] == 0.0);
-                let d = p.position[j] - p.position[i] + *shift;
-                periodic && d.length() - p.radius[i] - p.radius[j] <= c.cutoff
+            let interacts = images_of_a_pair.iter().any(|&(_, shift)| {
+                let d = p.position[j] - p.position[i] + shift;
+                d.length() - p.radius[i] - p.radius[j] <= c.cutoff
             });
             if interacts {
                 let listed = sim.neighbours.partners(i).any(|k| k == j)

@@ -4,6 +4,8 @@
 //! list-based forces must equal, at every step, a brute-force sum over every pair and
 //! every periodic image computed directly from the pair law.
 
+mod common;
+use common::periodic_images;
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -21,7 +23,7 @@ fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize, usize) {
     let p = &sim.particles;
     let domain = &sim.domain;
     let built = &sim.neighbours.built_positions;
-    let shifts = domain.image_shifts();
+    let images_of_a_pair = periodic_images(domain);
     let n = p.len();
     let (mut force, mut scale) = (vec![DVec3::ZERO; n], vec![0.0; n]);
     let (mut other_image, mut two_images) = (0, 0);
@@ -29,12 +31,8 @@ fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize, usize) {
         for j in i + 1..n {
             let mut images = 0;
             let (_, nearest_at_build) = domain.minimum_image_code(built[j] - built[i]);
-            for (code, shift) in shifts.iter().enumerate() {
-                let periodic = (0..3).all(|a| domain.periodic[a] || shift[a] == 0.0);
-                if !periodic {
-                    continue;
-                }
-                let d = p.position[j] - p.position[i] + *shift;
+            for &(code, shift) in &images_of_a_pair {
+                let d = p.position[j] - p.position[i] + shift;
                 let dist = d.length();
                 let gap = dist - p.radius[i] - p.radius[j];
                 let c = sim.law.constants(p.radius[i], p.radius[j]);
@@ -102,6 +100,7 @@ fn thin_box_forces(thickness: f64, skin: f64, seed: u64) -> usize {
     let mut particles = Particles::default();
     let speed = 0.2;
     let mut centres: Vec<(DVec3, f64)> = Vec::new();
+    let images_of_a_pair = periodic_images(&domain);
     while centres.len() < 160 {
         let x = DVec3::new(
             rng.random::<f64>() * lengths.x,
@@ -111,10 +110,9 @@ fn thin_box_forces(thickness: f64, skin: f64, seed: u64) -> usize {
         let r = r_min + (r_max - r_min) * rng.random::<f64>();
         // Small overlaps at most (through any image): a random packing, not a blow-up.
         let clear = centres.iter().all(|&(y, s)| {
-            domain.image_shifts().iter().all(|&shift| {
-                let periodic = (0..3).all(|a| domain.periodic[a] || shift[a] == 0.0);
-                !periodic || (y - x + shift).length() > 0.95 * (r + s)
-            })
+            images_of_a_pair
+                .iter()
+                .all(|&(_, shift)| (y - x + shift).length() > 0.95 * (r + s))
         });
         if clear {
             centres.push((x, r));
