@@ -175,6 +175,24 @@ fn bench_scaling_compares_one_thread_with_the_pool_in_one_process() {
     let last = text.lines().last().unwrap();
     let speed_up: f64 = last.strip_prefix("speed-up: ").unwrap().parse().unwrap();
     assert!(speed_up > 0.0, "{last}");
+    // The host's ceiling: two independent one-thread copies at once, against one.
+    let ceiling_line = text
+        .lines()
+        .find(|l| l.starts_with("host ceiling: 2 independent one-thread copies at once, "))
+        .unwrap_or_else(|| panic!("{text}"));
+    let ceiling: f64 = ceiling_line
+        .rsplit(": ")
+        .next()
+        .and_then(|t| t.strip_suffix("× one thread"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(ceiling > 0.0, "{ceiling_line}");
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("speed-up over the ceiling: ")),
+        "{text}"
+    );
     // A block must be at least one step.
     let refused = thirdbody()
         .args(["bench", "--steps", "40", "--scaling", "0"])

@@ -3,6 +3,12 @@
 //! one-thread pool and the global pool, so that the host's slow phases (which change
 //! throughput by up to 2× between consecutive runs on a shared machine) fall on both
 //! sides alike.
+//!
+//! A third side in the same alternation measures what the host itself allows: as many
+//! independent copies of the simulation as the pool has threads, each stepping on a
+//! thread of its own with nothing shared, at once. Their combined throughput over one
+//! thread's is the host's ceiling for that many threads (shared caches, memory
+//! bandwidth, clock), which no parallel step can beat.
 
 use crate::sim::{BlowUp, Simulation, StepTimers};
 use std::time::{Duration, Instant};
@@ -46,16 +52,65 @@ impl Side {
     }
 }
 
+/// `threads` copies of a simulation, each stepped by a one-thread pool of its own on a
+/// thread of its own, all at once.
+struct Copies {
+    sims: Vec<Simulation>,
+    pools: Vec<rayon::ThreadPool>,
+    /// Wall time of the blocks, from the first copy's start to the last one's end.
+    wall: Duration,
+    /// Steps of each copy.
+    steps: u64,
+}
+
+impl Copies {
+    fn new(sim: &Simulation, threads: usize) -> anyhow::Result<Self> {
+        let pools = (0..threads)
+            .map(|_| rayon::ThreadPoolBuilder::new().num_threads(1).build())
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Copies {
+            sims: vec![sim.clone(); threads],
+            pools,
+            wall: Duration::ZERO,
+            steps: 0,
+        })
+    }
+
+    /// Runs `block` steps of every copy at once.
+    fn run(&mut self, block: u64) -> Result<(), BlowUp> {
+        let t0 = Instant::now();
+        let results: Vec<Result<(), BlowUp>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = self
+                .sims
+                .iter_mut()
+                .zip(&self.pools)
+                .map(|(sim, pool)| scope.spawn(move || pool.install(|| sim.run(block))))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().expect("a copy's thread panicked"))
+                .collect()
+        });
+        self.wall += t0.elapsed();
+        self.steps += block;
+        results.into_iter().collect()
+    }
+}
+
 /// Runs `steps` steps (rounded down to whole pairs of blocks) in blocks of `block`,
-/// alternately on one thread and on the global pool's `threads`, and prints each stage's
-/// time per step on both sides, the speed-up per stage and, last, `speed-up: <number>`.
+/// alternately on one thread and on the global pool's `threads`, with a block of the
+/// independent copies (see the module's doc) after each pair; prints each stage's time
+/// per step on both sides, the speed-up per stage, the host's ceiling and, last,
+/// `speed-up: <number>`.
 pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> anyhow::Result<()> {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let pairs = (steps / (2 * block)).max(1);
     let (mut single, mut pool) = (Side::default(), Side::default());
+    let mut copies = Copies::new(sim, threads)?;
     for _ in 0..pairs {
         one.install(|| single.run(sim, block))?;
         pool.run(sim, block)?;
+        copies.run(block)?;
     }
     let n = sim.len() as f64;
     println!(
@@ -94,9 +149,16 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         rate(&single),
         rate(&pool)
     );
+    let speed_up = single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9);
+    let together = n * (threads as u64 * copies.steps) as f64 / copies.wall.as_secs_f64().max(1e-9);
+    let ceiling = together / rate(&single).max(1e-9);
     println!(
-        "speed-up: {:.3}",
-        single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9)
+        "host ceiling: {threads} independent one-thread copies at once, {together:.4e} particle-steps/s in all: {ceiling:.2}× one thread"
     );
+    println!(
+        "speed-up over the ceiling: {:.0}%",
+        100.0 * speed_up / ceiling.max(1e-9)
+    );
+    println!("speed-up: {speed_up:.3}");
     Ok(())
 }

@@ -390,7 +390,9 @@ pub struct BenchArgs {
     /// Measure the speed-up over one thread instead: alternate blocks of this many
     /// steps between one thread and the pool's threads in this one process, and print
     /// every stage's time per step for both. A shared machine's slow phases, which
-    /// change throughput by 2× within minutes, then slow both sides alike.
+    /// change throughput by 2× within minutes, then slow both sides alike. A third
+    /// side in the same alternation runs as many independent one-thread copies of the
+    /// simulation as there are threads, at once: the host's own ceiling.
     #[arg(long, value_name = "BLOCK", value_parser = clap::value_parser!(u64).range(1..))]
     pub scaling: Option<u64>,
 }
