@@ -84,7 +84,9 @@ impl CandidateData {
     /// `out` and their number to `counts`. A stencil cell with `all` unset offers only
     /// the candidates above i. Candidates are kept when strictly closer than
     /// r_i + reach + r_j and able to interact (not both in the same rigid body, not both
-    /// immovable).
+    /// immovable). A stencil cell whose members' box is at least r_i + reach + r_max
+    /// from i's image is skipped: it holds no candidate to keep (see
+    /// [`StencilCell::lo`]), so the entries are those of a full scan.
     pub fn scan_cell(
         &self,
         cell: &CellScan,
@@ -134,13 +136,19 @@ impl CandidateData {
             let before = out.len();
             let xi = DVec3::new(self.x[i], self.y[i], self.z[i]);
             let reach_radius = self.radius[i] + cell.reach;
+            let farthest = reach_radius + cell.max_radius;
+            let farthest2 = farthest * farthest;
             for c in cell.stencil {
                 let s = if c.all { c.start } else { c.start.max(i + 1) };
                 if s >= c.end {
                     continue;
                 }
+                let origin = xi - cell.shifts[c.code as usize];
+                if box_distance2(origin, c.lo, c.hi) >= farthest2 {
+                    continue;
+                }
                 let q = Query {
-                    origin: xi - cell.shifts[c.code as usize],
+                    origin,
                     reach_radius,
                     body: self.body[i],
                     inv_mass: self.inv_mass[i],
@@ -154,12 +162,14 @@ impl CandidateData {
 }
 
 /// One cell of the list build: its members (an index range), the cells next to it, the
-/// box's image shifts [L] and the list's reach δ_cut,max + skin [L].
+/// box's image shifts [L], the list's reach δ_cut,max + skin [L] and the largest radius
+/// of any candidate [L].
 pub(super) struct CellScan<'a> {
     pub members: Range<usize>,
     pub stencil: &'a [StencilCell],
     pub shifts: &'a [DVec3; 27],
     pub reach: f64,
+    pub max_radius: f64,
 }
 
 /// One cell of a particle's stencil: its index range, whether all its members are
@@ -171,6 +181,31 @@ pub(super) struct StencilCell {
     pub end: usize,
     pub all: bool,
     pub code: u32,
+    /// Lower corner of a box holding every member's position, before the image shift
+    /// [L]. Rounding is monotonic, so a member's distance to a query point computed as
+    /// the scan computes it is at least [`box_distance2`] to this box: a box at
+    /// distance ≥ r_i + reach + r_max holds no candidate closer than r_i + reach + r_j.
+    pub lo: DVec3,
+    /// Upper corner of that box [L].
+    pub hi: DVec3,
+}
+
+/// Squared distance from `p` to the box [`lo`, `hi`] [L²], 0 inside, computed per axis
+/// as the scan computes a candidate's displacement (a difference of coordinates), so
+/// that it never exceeds the squared distance the scan finds for a member.
+#[inline(always)]
+fn box_distance2(p: DVec3, lo: DVec3, hi: DVec3) -> f64 {
+    let gap = |a: usize| {
+        if p[a] < lo[a] {
+            lo[a] - p[a]
+        } else if p[a] > hi[a] {
+            p[a] - hi[a]
+        } else {
+            0.0
+        }
+    };
+    let (x, y, z) = (gap(0), gap(1), gap(2));
+    x * x + y * y + z * z
 }
 
 /// One candidate at a time. `out` must have room for every candidate of `range`.
@@ -260,6 +295,89 @@ unsafe fn scan_avx512(
 mod tests {
     use super::*;
 
+    /// Scanning with each range's true member box keeps exactly the entries of a scan
+    /// with unbounded boxes (which tests every candidate), in both variants, while
+    /// some of the ranges are far enough from some queries to be skipped.
+    #[test]
+    fn skipping_far_boxes_keeps_every_entry() {
+        let mut p = Particles::default();
+        let mut rng = crate::analysis::test_rng::TestRng(11);
+        let mut rnd = || rng.uniform();
+        for _ in 0..300 {
+            let x = DVec3::new(rnd(), rnd(), rnd()) * 0.06;
+            p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
+        }
+        let mut data = CandidateData::default();
+        data.fill(&p);
+        let max_radius = p.radius.iter().copied().fold(0.0, f64::max);
+        let mut shifts = [DVec3::ZERO; 27];
+        for (k, s) in shifts.iter_mut().enumerate() {
+            let k = k as f64 - 13.0;
+            *s = DVec3::new(0.004 * k, -0.003 * k, 0.0025 * k);
+        }
+        let bounds = |r: Range<usize>| {
+            p.position[r]
+                .iter()
+                .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let ranges = [
+            (0, 37, 3u32),
+            (37, 80, 13),
+            (80, 81, 20),
+            (81, 150, 26),
+            (150, 300, 0),
+        ];
+        let mut skippable = 0;
+        for vector in [false, true] {
+            if vector && !CandidateData::vector_available() {
+                continue;
+            }
+            let scan = |bounded: bool| {
+                let stencil: Vec<StencilCell> = ranges
+                    .iter()
+                    .map(|&(start, end, code)| {
+                        let (lo, hi) = match bounded {
+                            true => bounds(start..end),
+                            false => (DVec3::NEG_INFINITY, DVec3::INFINITY),
+                        };
+                        StencilCell {
+                            start,
+                            end,
+                            all: code % 2 == 0,
+                            code,
+                            lo,
+                            hi,
+                        }
+                    })
+                    .collect();
+                let cell = CellScan {
+                    members: 0..300,
+                    stencil: &stencil,
+                    shifts: &shifts,
+                    reach: 0.004,
+                    max_radius,
+                };
+                let (mut out, mut counts) = (Vec::new(), Vec::new());
+                data.scan_cell(&cell, vector, &mut out, &mut counts);
+                (out, counts)
+            };
+            let (bounded, full) = (scan(true), scan(false));
+            assert!(!full.0.is_empty());
+            assert_eq!(bounded, full, "vector {vector}");
+        }
+        for i in 0..300 {
+            let farthest = p.radius[i] + 0.004 + max_radius;
+            for &(start, end, code) in &ranges {
+                let (lo, hi) = bounds(start..end);
+                let origin = p.position[i] - shifts[code as usize];
+                skippable += (box_distance2(origin, lo, hi) >= farthest * farthest) as usize;
+            }
+        }
+        assert!(skippable > 100, "{skippable} skippable ranges");
+    }
+
     /// The vector and scalar variants keep the same entries, in the same order, for
     /// every range length (the tail mask), free and rigid-body particles, immovable
     /// ones, and partial ("above i") cells.
@@ -293,18 +411,24 @@ mod tests {
                         end: start + len,
                         all: true,
                         code: 13,
+                        lo: DVec3::NEG_INFINITY,
+                        hi: DVec3::INFINITY,
                     },
                     StencilCell {
                         start: 40,
                         end: 40 + len,
                         all: false,
                         code: 4,
+                        lo: DVec3::NEG_INFINITY,
+                        hi: DVec3::INFINITY,
                     },
                     StencilCell {
                         start: 100,
                         end: 100 + len / 2,
                         all: true,
                         code: 22,
+                        lo: DVec3::NEG_INFINITY,
+                        hi: DVec3::INFINITY,
                     },
                 ];
                 let cell = CellScan {
@@ -312,6 +436,7 @@ mod tests {
                     stencil: &stencil,
                     shifts: &shifts,
                     reach: 0.01,
+                    max_radius: 0.006,
                 };
                 let (mut a, mut b, mut ca, mut cb) =
                     (Vec::new(), Vec::new(), Vec::new(), Vec::new());

@@ -155,6 +155,24 @@ impl Grid {
         c
     }
 
+    /// Each cell's box around its members' `positions` (sorted by cell): the
+    /// componentwise minimum and maximum [L]; an empty cell's is empty (+∞, −∞).
+    fn member_boxes(&self, positions: &[DVec3]) -> Vec<(DVec3, DVec3)> {
+        let cells = self.start.len().saturating_sub(1);
+        (0..cells)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|c| {
+                let members = &positions[self.start[c] as usize..self.start[c + 1] as usize];
+                members
+                    .iter()
+                    .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+                        (lo.min(p), hi.max(p))
+                    })
+            })
+            .collect()
+    }
+
     #[inline]
     fn index(&self, c: [usize; 3]) -> usize {
         (c[0] * self.dims[1] + c[1]) * self.dims[2] + c[2]
@@ -254,6 +272,8 @@ impl NeighbourList {
         let slabs = grid.slabs;
         let (ny, nz) = (grid.dims[1], grid.dims[2]);
         let shifts = domain.image_shifts();
+        let cell_boxes = grid.member_boxes(pos);
+        let max_radius = particles.radius.iter().copied().fold(0.0, f64::max);
         // One task per x-column of cells; rows come out in particle order.
         let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..grid.dims[0])
             .into_par_iter()
@@ -307,19 +327,24 @@ impl NeighbourList {
                                     if s == e {
                                         continue;
                                     }
+                                    let (lo, hi) = cell_boxes[c];
                                     match stencil.last_mut() {
                                         Some(last)
                                             if last.end == s
                                                 && last.code == code
                                                 && last.all == all =>
                                         {
-                                            last.end = e
+                                            last.end = e;
+                                            last.lo = last.lo.min(lo);
+                                            last.hi = last.hi.max(hi);
                                         }
                                         _ => stencil.push(StencilCell {
                                             start: s,
                                             end: e,
                                             all,
                                             code,
+                                            lo,
+                                            hi,
                                         }),
                                     }
                                 }
@@ -330,6 +355,7 @@ impl NeighbourList {
                             stencil: &stencil,
                             shifts: &shifts,
                             reach,
+                            max_radius,
                         };
                         candidates.scan_cell(&cell, vector, &mut js, &mut counts);
                     }
