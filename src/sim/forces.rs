@@ -20,7 +20,10 @@ const BLOCK: usize = 256;
 /// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
 /// operation by operation, without fused multiply-adds). `table` holds the constants of
 /// every list entry; `fracture_distance` is the law's δ_f [L]. The caller keeps
-/// `accumulator` between calls (each call allocates only its per-slab power sums).
+/// `accumulator` between calls (each call allocates only its per-slab power sums), and
+/// sets `zeroed` when it holds only zeros (the caller's copy-out leaves it so, which
+/// spares a pass over it here); otherwise, or when its length changed, it is cleared
+/// first.
 ///
 /// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
 /// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the
@@ -38,6 +41,7 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     table: &PairTable<T>,
     fracture_distance: f64,
     domain: &Domain,
+    zeroed: bool,
 ) -> f64 {
     let pos = &particles.position;
     let vel = &particles.velocity;
@@ -50,10 +54,13 @@ pub fn compute_forces<T: Real, const POWER: bool>(
         pos.len() + 1,
         "neighbour list built for another particle count"
     );
+    let fresh = accumulator.len() != pos.len();
     accumulator.resize(pos.len(), Quad::default());
-    accumulator
-        .par_iter_mut()
-        .for_each(|f| *f = Quad::default());
+    if !zeroed || fresh {
+        accumulator
+            .par_iter_mut()
+            .for_each(|f| *f = Quad::default());
+    }
     let out = SharedQuads(accumulator.as_mut_ptr());
     let slabs = &neighbours.slabs;
     let shifts = domain.image_shifts().map(Quad::from);

@@ -103,6 +103,8 @@ pub struct Simulation {
     /// a step allocates only its few per-chunk and per-slab partial sums, not per
     /// particle).
     pub(super) force_accumulator: Vec<Quad>,
+    /// True when every quad of `force_accumulator` is zero (the copy-out left it so).
+    pub(super) accumulator_is_zero: bool,
     /// Each particle's half-step velocity change per unit force, (dt/2)/m_i
     /// [√(E/ρ)/(E·L²)], for the `kick_half` = dt/2 it was computed with; recomputed after
     /// every list rebuild (which may reorder the particles).
@@ -193,6 +195,7 @@ impl Simulation {
             pair_table: PairTable::default(),
             pair_table_mixed: PairTable::default(),
             force_accumulator: Vec::new(),
+            accumulator_is_zero: false,
             kick: Vec::new(),
             kick_half: f64::NAN,
             settings,

@@ -20,14 +20,21 @@ impl Simulation {
             &self.domain,
         );
         let ledger = self.energy.is_some();
+        let zeroed = self.accumulator_is_zero;
         let (double, mixed) = (&self.pair_table, &self.pair_table_mixed);
         let mut dissipation = match (self.settings.precision, ledger) {
             (Precision::Double, false) => {
-                compute_forces::<_, false>(p, acc, nl, double, df, domain)
+                compute_forces::<_, false>(p, acc, nl, double, df, domain, zeroed)
             }
-            (Precision::Double, true) => compute_forces::<_, true>(p, acc, nl, double, df, domain),
-            (Precision::Mixed, false) => compute_forces::<_, false>(p, acc, nl, mixed, df, domain),
-            (Precision::Mixed, true) => compute_forces::<_, true>(p, acc, nl, mixed, df, domain),
+            (Precision::Double, true) => {
+                compute_forces::<_, true>(p, acc, nl, double, df, domain, zeroed)
+            }
+            (Precision::Mixed, false) => {
+                compute_forces::<_, false>(p, acc, nl, mixed, df, domain, zeroed)
+            }
+            (Precision::Mixed, true) => {
+                compute_forces::<_, true>(p, acc, nl, mixed, df, domain, zeroed)
+            }
         };
         let rate = self.settings.global_damping;
         if rate > 0.0 && ledger {
@@ -37,7 +44,8 @@ impl Simulation {
                 false => 0.0,
             });
         }
-        // One pass per fixed chunk: the pair forces copied out of the accumulator, the
+        // One pass per fixed chunk: the pair forces copied out of the accumulator (which
+        // is left zeroed for the next evaluation), the
         // global drag added to the free particles', and each rigid particle's force
         // added to its body's sum; the chunks' sums are then added in order (the bits of
         // `chunked_sum` over one-body terms: the skipped terms are +0, which leaves a sum
@@ -47,7 +55,7 @@ impl Simulation {
         let (f, v, m, b) = (&mut p.force, &p.velocity, &p.mass, &p.body);
         let partial: Vec<BodySums> = f
             .par_chunks_mut(CHUNK)
-            .zip(self.force_accumulator.par_chunks(CHUNK))
+            .zip(self.force_accumulator.par_chunks_mut(CHUNK))
             .enumerate()
             .map(|(c, (fc, ac))| {
                 let lo = c * CHUNK;
@@ -55,6 +63,7 @@ impl Simulation {
                 for (k, (f, a)) in fc.iter_mut().zip(ac).enumerate() {
                     let i = lo + k;
                     *f = a.xyz();
+                    *a = Default::default();
                     match b[i] {
                         FREE if rate > 0.0 => *f -= m[i] * rate * v[i],
                         FREE => {}
@@ -65,6 +74,7 @@ impl Simulation {
                 acc
             })
             .collect();
+        self.accumulator_is_zero = true;
         if with_bodies {
             let sums = partial.into_iter().fold(BodySums::default(), |a, b| a + b);
             for (k, b) in self.bodies.iter_mut().enumerate() {
