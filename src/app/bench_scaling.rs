@@ -10,6 +10,7 @@
 //! thread's is the host's ceiling for that many threads (shared caches, memory
 //! bandwidth, clock), which no parallel step can beat.
 
+use super::particle_steps_per_second;
 use crate::sim::{BlowUp, Simulation, StepTimers};
 use std::time::{Duration, Instant};
 
@@ -112,7 +113,7 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         pool.run(sim, block)?;
         copies.run(block)?;
     }
-    let n = sim.len() as f64;
+    let n = sim.len();
     println!(
         "{} steps on each side in blocks of {block}, alternating 1 and {threads} threads; list builds {} and {}",
         single.steps, single.builds, pool.builds
@@ -143,14 +144,15 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         };
         println!("{:<22}{:>12.3}{:>12.3}{speed_up:>10}", names[k], a[k], b[k]);
     }
-    let rate = |s: &Side| n * s.steps as f64 / s.wall.as_secs_f64().max(1e-9);
+    let rate = |s: &Side| particle_steps_per_second(n, s.steps, s.wall.as_secs_f64());
     println!(
         "particle-steps/s: {:.4e} on 1 thread, {:.4e} on {threads}",
         rate(&single),
         rate(&pool)
     );
     let speed_up = single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9);
-    let together = n * (threads as u64 * copies.steps) as f64 / copies.wall.as_secs_f64().max(1e-9);
+    let together =
+        particle_steps_per_second(n, threads as u64 * copies.steps, copies.wall.as_secs_f64());
     let ceiling = together / rate(&single).max(1e-9);
     println!(
         "host ceiling: {threads} independent one-thread copies at once, {together:.4e} particle-steps/s in all: {ceiling:.2}× one thread"

@@ -190,6 +190,15 @@ pub(super) struct StencilCell {
     pub hi: DVec3,
 }
 
+/// The componentwise minimum and maximum of `points` [L]; (+∞, −∞) when empty.
+pub(super) fn bounding_box(points: &[DVec3]) -> (DVec3, DVec3) {
+    points
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        })
+}
+
 /// Squared distance from `p` to the box [`lo`, `hi`] [L²], 0 inside, computed per axis
 /// as the scan computes a candidate's displacement (a difference of coordinates), so
 /// that it never exceeds the squared distance the scan finds for a member.
@@ -295,18 +304,24 @@ unsafe fn scan_avx512(
 mod tests {
     use super::*;
 
+    /// `n` free particles at random in a cube of side `side` [L], radii 0.004–0.006 L.
+    fn random_particles(seed: u64, n: usize, side: f64) -> Particles {
+        let mut p = Particles::default();
+        let mut rng = crate::analysis::test_rng::TestRng(seed);
+        let mut rnd = || rng.uniform();
+        for _ in 0..n {
+            let x = DVec3::new(rnd(), rnd(), rnd()) * side;
+            p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
+        }
+        p
+    }
+
     /// Scanning with each range's true member box keeps exactly the entries of a scan
     /// with unbounded boxes (which tests every candidate), in both variants, while
     /// some of the ranges are far enough from some queries to be skipped.
     #[test]
     fn skipping_far_boxes_keeps_every_entry() {
-        let mut p = Particles::default();
-        let mut rng = crate::analysis::test_rng::TestRng(11);
-        let mut rnd = || rng.uniform();
-        for _ in 0..300 {
-            let x = DVec3::new(rnd(), rnd(), rnd()) * 0.06;
-            p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
-        }
+        let p = random_particles(11, 300, 0.06);
         let mut data = CandidateData::default();
         data.fill(&p);
         let max_radius = p.radius.iter().copied().fold(0.0, f64::max);
@@ -315,13 +330,7 @@ mod tests {
             let k = k as f64 - 13.0;
             *s = DVec3::new(0.004 * k, -0.003 * k, 0.0025 * k);
         }
-        let bounds = |r: Range<usize>| {
-            p.position[r]
-                .iter()
-                .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x), hi.max(x))
-                })
-        };
+        let bounds = |r: Range<usize>| bounding_box(&p.position[r]);
         let ranges = [
             (0, 37, 3u32),
             (37, 80, 13),
@@ -386,12 +395,8 @@ mod tests {
         if !CandidateData::vector_available() {
             return;
         }
-        let mut p = Particles::default();
-        let mut rng = crate::analysis::test_rng::TestRng(7);
-        let mut rnd = || rng.uniform();
+        let mut p = random_particles(7, 200, 0.05);
         for k in 0..200 {
-            let x = DVec3::new(rnd(), rnd(), rnd()) * 0.05;
-            p.push(x, DVec3::ZERO, 0.004 + 0.002 * rnd(), 1.0);
             p.body[k] = [FREE, 0, 1][k % 3];
             if k % 7 == 0 {
                 p.damping_inv_mass[k] = 0.0;

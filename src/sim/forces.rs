@@ -22,8 +22,7 @@ const BLOCK: usize = 256;
 /// every list entry; `fracture_distance` is the law's δ_f [L]. The caller keeps
 /// `accumulator` between calls (each call allocates only its per-slab power sums), and
 /// sets `zeroed` when it holds only zeros (the caller's copy-out leaves it so, which
-/// spares a pass over it here); otherwise, or when its length changed, it is cleared
-/// first.
+/// spares a pass over it here; resizing keeps it so); otherwise it is cleared first.
 ///
 /// With `POWER` it also returns the power the pair dashpots dissipate, Σ_pairs c v_N²
 /// [E·L²·√(E/ρ)] with the velocities the forces see (summed per slab in list order, the
@@ -54,9 +53,8 @@ pub fn compute_forces<T: Real, const POWER: bool>(
         pos.len() + 1,
         "neighbour list built for another particle count"
     );
-    let fresh = accumulator.len() != pos.len();
     accumulator.resize(pos.len(), Quad::default());
-    if !zeroed || fresh {
+    if !zeroed {
         accumulator
             .par_iter_mut()
             .for_each(|f| *f = Quad::default());

@@ -4,6 +4,7 @@
 mod blowup;
 mod bodies;
 mod candidates;
+mod cell_grid;
 mod domain;
 mod energy;
 mod forces;
