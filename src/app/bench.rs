@@ -77,11 +77,10 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
         100.0 * sim.interacting_fraction()
     );
     println!(
-        "per step: neighbours {:.3} ms (sort {:.3}, list {:.3}, pair table {:.3}), forces {:.3} ms, integration {:.3} ms",
+        "per step: neighbours {:.3} ms (sort {:.3}, list {:.3}), forces {:.3} ms, integration {:.3} ms",
         per(t.neighbours),
         per(t.neighbour_sort),
         per(t.list_build()),
-        per(t.pair_table),
         per(t.forces),
         per(t.integration)
     );

@@ -36,16 +36,15 @@ impl Side {
         Ok(())
     }
 
-    /// Stage times per step [ms]: neighbours, sort, list, pair table, forces,
-    /// integration, and the whole step (wall).
-    fn per_step(&self) -> [f64; 7] {
+    /// Stage times per step [ms]: neighbours, sort, list, forces, integration, and the
+    /// whole step (wall).
+    fn per_step(&self) -> [f64; 6] {
         let t = self.timers;
         let per = |d: Duration| d.as_secs_f64() / self.steps.max(1) as f64 * 1e3;
         [
             per(t.neighbours),
             per(t.neighbour_sort),
             per(t.list_build()),
-            per(t.pair_table),
             per(t.forces),
             per(t.integration),
             per(self.wall),
@@ -129,7 +128,6 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         "neighbours",
         "  sort",
         "  list",
-        "  pair table",
         "forces",
         "integration",
         "step (wall)",

@@ -9,4 +9,4 @@ mod pair_law;
 
 pub use large_pair::{large_pair_fraction, LargePairRule};
 pub use material::{Material, MaterialError};
-pub use pair_law::{PairConstants, PairLaw};
+pub use pair_law::{LawVariant, PairConstants, PairLaw};

@@ -40,6 +40,21 @@ pub struct PairConstants {
     pub fracture_distance: f64,
 }
 
+/// The variants of a pair law, as [`PairLaw::variant`] names them (a const parameter of
+/// [`PairLaw::constants_for`]).
+pub struct LawVariant;
+
+impl LawVariant {
+    /// Cohesion off: repulsion only.
+    pub const NO_COHESION: u8 = 0;
+    /// Cohesive, large pairs under [`LargePairRule::Strength`].
+    pub const STRENGTH: u8 = 1;
+    /// Cohesive, large pairs under [`LargePairRule::Energy`].
+    pub const ENERGY: u8 = 2;
+    /// Cohesive, large pairs under [`LargePairRule::Range`].
+    pub const RANGE: u8 = 3;
+}
+
 impl PairLaw {
     /// The pair law of a material.
     pub fn new(material: &Material) -> Self {
@@ -69,41 +84,68 @@ impl PairLaw {
     /// Constants of the pair (r_i, r_j) [L].
     #[inline(always)]
     pub fn constants(&self, ri: f64, rj: f64) -> PairConstants {
-        let sum = ri + rj;
-        let r_eff = ri.min(rj);
+        self.constants_of(ri + rj, ri.min(rj))
+    }
+
+    /// Constants of a pair of radii whose sum is `sum` = r_i + r_j and whose smaller is
+    /// `r_eff` = min(r_i, r_j) [L] (what [`PairLaw::constants`] computes from the radii).
+    #[inline(always)]
+    pub fn constants_of(&self, sum: f64, r_eff: f64) -> PairConstants {
+        match self.variant() {
+            LawVariant::NO_COHESION => {
+                self.constants_for::<{ LawVariant::NO_COHESION }>(sum, r_eff)
+            }
+            LawVariant::STRENGTH => self.constants_for::<{ LawVariant::STRENGTH }>(sum, r_eff),
+            LawVariant::ENERGY => self.constants_for::<{ LawVariant::ENERGY }>(sum, r_eff),
+            _ => self.constants_for::<{ LawVariant::RANGE }>(sum, r_eff),
+        }
+    }
+
+    /// Which branches of the law apply ([`LawVariant`]): cohesion off, or the large-pair
+    /// rule in use.
+    #[inline(always)]
+    pub fn variant(&self) -> u8 {
+        match (self.cohesive, self.large_pair_rule) {
+            (false, _) => LawVariant::NO_COHESION,
+            (true, LargePairRule::Strength) => LawVariant::STRENGTH,
+            (true, LargePairRule::Energy) => LawVariant::ENERGY,
+            (true, LargePairRule::Range) => LawVariant::RANGE,
+        }
+    }
+
+    /// [`PairLaw::constants_of`] for a law of variant `V` (= `self.variant()`), without
+    /// branches: a regular and a large pair's values are both computed and one is
+    /// selected, so that a loop over pairs runs at full vector width (the force kernel
+    /// calls it for every pair at every step). Regular pairs (r_i + r_j ≤ d_m) soften
+    /// down to δ_f; large ones end at the rule's δ_cut.
+    #[inline(always)]
+    pub fn constants_for<const V: u8>(&self, sum: f64, r_eff: f64) -> PairConstants {
         let stiffness = 2.0 * std::f64::consts::SQRT_2 * r_eff * r_eff * self.youngs_modulus / sum;
         let elastic_limit = sum * self.strain_at_strength;
         let delta_f = self.fracture_distance;
-        if !self.cohesive {
-            PairConstants {
+        if V == LawVariant::NO_COHESION {
+            return PairConstants {
                 stiffness,
                 elastic_limit,
                 cutoff: 0.0,
                 softening_slope: 0.0,
                 fracture_distance: delta_f,
-            }
-        } else if sum <= self.max_pair_diameter {
-            PairConstants {
-                stiffness,
-                elastic_limit,
-                cutoff: delta_f,
-                softening_slope: stiffness * elastic_limit / (delta_f - elastic_limit),
-                fracture_distance: delta_f,
-            }
-        } else {
-            let ratio = sum / self.max_pair_diameter;
-            let cutoff = match self.large_pair_rule {
-                LargePairRule::Strength => elastic_limit,
-                LargePairRule::Energy => elastic_limit / ratio.sqrt(),
-                LargePairRule::Range => elastic_limit / ratio,
             };
-            PairConstants {
-                stiffness,
-                elastic_limit,
-                cutoff,
-                softening_slope: 0.0,
-                fracture_distance: delta_f,
-            }
+        }
+        let ratio = sum / self.max_pair_diameter;
+        let large_cutoff = match V {
+            LawVariant::STRENGTH => elastic_limit,
+            LawVariant::ENERGY => elastic_limit / ratio.sqrt(),
+            _ => elastic_limit / ratio,
+        };
+        let softening_slope = stiffness * elastic_limit / (delta_f - elastic_limit);
+        let regular = sum <= self.max_pair_diameter;
+        PairConstants {
+            stiffness,
+            elastic_limit,
+            cutoff: if regular { delta_f } else { large_cutoff },
+            softening_slope: if regular { softening_slope } else { 0.0 },
+            fracture_distance: delta_f,
         }
     }
 
@@ -113,7 +155,14 @@ impl PairLaw {
     /// body's total mass).
     #[inline(always)]
     pub fn damping(&self, stiffness: f64, inv_mi: f64, inv_mj: f64) -> f64 {
-        self.damping_factor * (stiffness / (inv_mi + inv_mj)).sqrt()
+        self.damping_of_sum(stiffness, inv_mi + inv_mj)
+    }
+
+    /// The same for a pair whose inverse damping masses add up to `inv_mass_sum`
+    /// [1/(ρL³)].
+    #[inline(always)]
+    pub fn damping_of_sum(&self, stiffness: f64, inv_mass_sum: f64) -> f64 {
+        self.damping_factor * (stiffness / inv_mass_sum).sqrt()
     }
 
     /// Largest interaction distance beyond contact, max over pairs of radii in

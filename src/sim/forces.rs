@@ -1,11 +1,9 @@
 //! Pair forces over the neighbour list, and the quantities derived from the same sums
 //! (pair potential energy, virial stress).
 
-use super::pair_block::{gather, scatter, BlockRows, Quad, SharedQuads};
-use super::{
-    chunked_sum, has_avx512, Domain, NeighbourList, PairEntry, PairTable, Particles, Real,
-};
-use crate::model::{PairConstants, PairLaw};
+use super::pair_block::{gather, scatter, BlockRows, Gathered, PairSources, Quad, SharedQuads};
+use super::{chunked_sum, has_avx512, Domain, NeighbourList, PairEntry, Particles, Real};
+use crate::model::{LawVariant, PairConstants, PairLaw};
 use glam::DMat3;
 use rayon::prelude::*;
 
@@ -18,8 +16,9 @@ const BLOCK: usize = 256;
 /// third law), slabs of one parity in parallel, then the other. Every particle's force
 /// is summed in an order fixed by the list, so the result does not depend on the number
 /// of threads (nor on the vector width of the machine: the arithmetic is IEEE-exact
-/// operation by operation, without fused multiply-adds). `table` holds the constants of
-/// every list entry; `fracture_distance` is the law's δ_f [L]. The caller keeps
+/// operation by operation, without fused multiply-adds). Each pair's constants come
+/// from `law` and the pair's radii and damping masses ([`PairEntry::from_sums`],
+/// computed in f64 and rounded to T). The caller keeps
 /// `accumulator` between calls (each call allocates only its per-slab power sums), and
 /// sets `zeroed` when it holds only zeros (the caller's copy-out leaves it so, which
 /// spares a pass over it here; resizing keeps it so); otherwise it is cleared first.
@@ -29,22 +28,21 @@ const BLOCK: usize = 256;
 /// slabs in index order: the same bits for any number of threads); without it, 0, and
 /// the kernel is unchanged (the flag is a compile-time constant).
 ///
-/// Each slab is done in blocks of whole rows: gather the pairs' displacements and
-/// relative velocities ([`gather`]), compute every pair's force in loops the
+/// Each slab is done in blocks of whole rows: gather the pairs' displacements,
+/// relative velocities and radius and mass sums ([`gather`]), compute every pair's
+/// constants and force in loops the
 /// compiler vectorises (no dependency between pairs, so the square roots and divisions
 /// pipeline), then scatter the forces in list order ([`scatter`]).
 pub fn compute_forces<T: Real, const POWER: bool>(
     particles: &Particles,
     accumulator: &mut Vec<Quad>,
     neighbours: &NeighbourList,
-    table: &PairTable<T>,
-    fracture_distance: f64,
+    radius_mass: &[[f64; 2]],
+    law: &PairLaw,
     domain: &Domain,
     zeroed: bool,
 ) -> f64 {
     let pos = &particles.position;
-    let vel = &particles.velocity;
-    assert_eq!(table.len(), neighbours.list.len(), "pair table out of date");
     // The list's partner indices are below the particle count of its build (only
     // `NeighbourList::build` writes it) and its image codes below 27: the block
     // gather and scatter read through them unchecked.
@@ -62,11 +60,16 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     let out = SharedQuads(accumulator.as_mut_ptr());
     let slabs = &neighbours.slabs;
     let shifts = domain.image_shifts().map(Quad::from);
+    let sources = PairSources {
+        pos,
+        vel: &particles.velocity,
+        radius_mass,
+        shifts: &shifts,
+    };
     let (offsets, list) = (&neighbours.offsets[..], &neighbours.list[..]);
     let avx512 = has_avx512();
     let run_slab = |range: &std::ops::Range<usize>| -> f64 {
         SCRATCH.with_borrow_mut(|scratch| {
-            scratch.reserve(BLOCK);
             let mut power = 0.0;
             let mut i0 = range.start;
             while i0 < range.end {
@@ -76,29 +79,17 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                     i1 += 1;
                 }
                 let e1 = offsets[i1] as usize;
-                scratch.reserve(e1 - e0);
                 let block = BlockRows {
                     start: i0,
                     end: i1,
                     offsets,
                     list,
                 };
-                // SAFETY: the list was built for these particles (checked above), and
-                // `scratch` holds the block's entries.
-                unsafe {
-                    gather(
-                        block,
-                        pos,
-                        vel,
-                        &shifts,
-                        &mut scratch.d,
-                        &mut scratch.v,
-                        avx512,
-                    )
-                };
-                block_forces(scratch, table, e0..e1, T::from_f64(fracture_distance));
+                // SAFETY: the list was built for these particles (checked above).
+                unsafe { gather(block, sources, scratch, avx512) };
+                block_forces::<T>(scratch, e1 - e0, law);
                 if POWER {
-                    power += damping_power(scratch, table, e0..e1);
+                    power += damping_power::<T>(scratch, e1 - e0, law);
                 }
                 // SAFETY: as above; the block's rows lie in this slab and their partners in
                 // this slab or the next one, and slabs processed concurrently are two apart,
@@ -127,116 +118,83 @@ pub fn compute_forces<T: Real, const POWER: bool>(
     power
 }
 
-/// Σ c v_N² over the block's pairs within range (gap ≤ δ_cut), from the gathered
+/// Σ c v_N² over the block's `n` pairs within range (gap ≤ δ_cut), from the gathered
 /// geometry: c·vdot²/|d|² [E·L²·√(E/ρ)], summed in list order in f64.
-fn damping_power<T: Real>(s: &Scratch, t: &PairTable<T>, e: std::ops::Range<usize>) -> f64 {
+fn damping_power<T: Real>(s: &Gathered, n: usize, law: &PairLaw) -> f64 {
     let mut sum = 0.0;
-    for (k, entry) in e.enumerate() {
+    for k in 0..n {
+        let c: PairEntry<T> = gathered_constants(s, k, law);
         let (dist2, vdot): (T, T) = pair_geometry(s.d[k], s.v[k]);
-        let gap = dist2.max(T::MIN_POSITIVE).sqrt() - t.contact[entry];
-        if gap <= t.cutoff[entry] {
-            sum += (t.damping[entry] * vdot * vdot / dist2.max(T::MIN_POSITIVE)).to_f64();
+        let gap = dist2.max(T::MIN_POSITIVE).sqrt() - c.contact;
+        if gap <= c.cutoff {
+            sum += (c.damping * vdot * vdot / dist2.max(T::MIN_POSITIVE)).to_f64();
         }
     }
     sum
 }
 
-/// Per-block scratch of the force kernel: the gathered displacements `d` and relative
-/// velocities `v`, and the forces `f` to scatter.
-#[derive(Default)]
-struct Scratch {
-    d: Vec<Quad>,
-    v: Vec<Quad>,
-    f: Vec<Quad>,
+/// The constants of the block's k-th pair, from its gathered radius and mass sums.
+#[inline(always)]
+fn gathered_constants<T: Real>(s: &Gathered, k: usize, law: &PairLaw) -> PairEntry<T> {
+    PairEntry::from_sums(law, s.d[k].0[3], s.r_eff[k], s.v[k].0[3]).cast()
 }
 
 thread_local! {
-    /// Each worker thread's scratch, kept between blocks and steps.
-    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+    /// Each worker thread's block scratch, kept between blocks and steps.
+    static SCRATCH: std::cell::RefCell<Gathered> = std::cell::RefCell::new(Gathered::default());
 }
 
-impl Scratch {
-    /// Makes room for `n` pairs. Grows only: a block uses the first n elements (each
-    /// written before it is read), so shrinking and refilling would only cost time.
-    fn reserve(&mut self, n: usize) {
-        if self.d.len() >= n {
-            return;
-        }
-        for v in [&mut self.d, &mut self.v, &mut self.f] {
-            v.resize(n, Quad::default());
-        }
-    }
-}
-
-/// Fills `scratch.f`, the force on i of each of the block's pairs (table entries
-/// `entries`, in order), with the widest vector instructions the machine has. Every variant performs the same
-/// IEEE operations, so the results are identical.
-fn block_forces<T: Real>(
-    scratch: &mut Scratch,
-    table: &PairTable<T>,
-    entries: std::ops::Range<usize>,
-    df: T,
-) {
+/// Fills `scratch.f`, the force on i of each of the block's `n` pairs, with the widest
+/// vector instructions the machine has. Every variant performs the same IEEE
+/// operations, so the results are identical.
+fn block_forces<T: Real>(scratch: &mut Gathered, n: usize, law: &PairLaw) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the feature was just detected.
-            return unsafe { block_forces_avx512(scratch, table, entries, df) };
+            return unsafe { block_forces_avx512::<T>(scratch, n, law) };
         }
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the feature was just detected.
-            return unsafe { block_forces_avx2(scratch, table, entries, df) };
+            return unsafe { block_forces_avx2::<T>(scratch, n, law) };
         }
     }
-    block_forces_portable(scratch, table, entries, df)
+    block_forces_of_law::<T>(scratch, n, law)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn block_forces_avx512<T: Real>(
-    s: &mut Scratch,
-    t: &PairTable<T>,
-    e: std::ops::Range<usize>,
-    df: T,
-) {
-    block_forces_portable(s, t, e, df)
+unsafe fn block_forces_avx512<T: Real>(s: &mut Gathered, n: usize, law: &PairLaw) {
+    block_forces_of_law::<T>(s, n, law)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn block_forces_avx2<T: Real>(
-    s: &mut Scratch,
-    t: &PairTable<T>,
-    e: std::ops::Range<usize>,
-    df: T,
-) {
-    block_forces_portable(s, t, e, df)
+unsafe fn block_forces_avx2<T: Real>(s: &mut Gathered, n: usize, law: &PairLaw) {
+    block_forces_of_law::<T>(s, n, law)
+}
+
+/// The block's forces under the law's variant (one branch-free loop per variant).
+#[inline(always)]
+fn block_forces_of_law<T: Real>(s: &mut Gathered, n: usize, law: &PairLaw) {
+    match law.variant() {
+        LawVariant::NO_COHESION => {
+            block_forces_portable::<T, { LawVariant::NO_COHESION }>(s, n, law)
+        }
+        LawVariant::STRENGTH => block_forces_portable::<T, { LawVariant::STRENGTH }>(s, n, law),
+        LawVariant::ENERGY => block_forces_portable::<T, { LawVariant::ENERGY }>(s, n, law),
+        _ => block_forces_portable::<T, { LawVariant::RANGE }>(s, n, law),
+    }
 }
 
 #[inline(always)]
-fn block_forces_portable<T: Real>(
-    s: &mut Scratch,
-    t: &PairTable<T>,
-    e: std::ops::Range<usize>,
-    df: T,
-) {
-    let n = e.len();
-    let (d, v, f) = (&s.d[..n], &s.v[..n], &mut s.f[..n]);
-    let contact = &t.contact[e.clone()];
-    let stiffness = &t.stiffness[e.clone()];
-    let elastic_limit = &t.elastic_limit[e.clone()];
-    let softening_slope = &t.softening_slope[e.clone()];
-    let cutoff = &t.cutoff[e.clone()];
-    let damping = &t.damping[e];
+fn block_forces_portable<T: Real, const V: u8>(s: &mut Gathered, n: usize, law: &PairLaw) {
+    let df = T::from_f64(law.fracture_distance);
+    let law = *law;
+    let (d, v, r_eff, f) = (&s.d[..n], &s.v[..n], &s.r_eff[..n], &mut s.f[..n]);
     for k in 0..n {
-        let c = PairEntry {
-            contact: contact[k],
-            stiffness: stiffness[k],
-            elastic_limit: elastic_limit[k],
-            softening_slope: softening_slope[k],
-            cutoff: cutoff[k],
-            damping: damping[k],
-        };
+        let (contact, inv_mass_sum) = (d[k].0[3], v[k].0[3]);
+        let c = PairEntry::from_sums_for::<V>(&law, contact, r_eff[k], inv_mass_sum).cast::<T>();
         let (dist2, vdot) = pair_geometry(d[k], v[k]);
         let scale = pair_force_scale(&c, dist2, vdot, df);
         // The force on i, s·d, each component rounded to T as the arithmetic is.

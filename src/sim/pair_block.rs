@@ -1,7 +1,8 @@
 //! One block of the force kernel's pairs, moved in and out of memory: the gather of each
-//! listed pair's displacement and relative velocity, and the scatter of its force.
+//! listed pair's displacement, relative velocity and radius and mass sums, and the
+//! scatter of its force.
 //!
-//! Each three-vector travels as one [`Quad`] (x, y, z and a zero pad, 32-byte aligned),
+//! Each three-vector travels as one [`Quad`] (x, y, z and a pad, 32-byte aligned),
 //! so that with AVX-512 a position, a velocity or a force is one vector load or store
 //! instead of three scalar ones. Without AVX-512 the same IEEE operations run lane by
 //! lane (no fused multiply-add anywhere), so both variants give the same bits.
@@ -10,7 +11,8 @@ use super::neighbours::{image, partner};
 use glam::DVec3;
 use std::ops::Range;
 
-/// A three-vector with a pad lane (always +0 on input), 32-byte aligned [any unit].
+/// A three-vector with a pad lane (+0 unless its use says otherwise: the gather puts a
+/// pair's radius and mass sums there), 32-byte aligned [any unit].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 #[repr(C, align(32))]
 pub struct Quad(pub [f64; 4]);
@@ -73,46 +75,93 @@ impl BlockRows<'_> {
     }
 }
 
+/// What the gather reads: the particles' positions [L] and velocities [√(E/ρ)], each
+/// particle's radius [L] and inverse damping mass [1/(ρL³)] side by side (one load per
+/// partner), and the 27 image shifts [L].
+#[derive(Clone, Copy)]
+pub struct PairSources<'a> {
+    /// Positions.
+    pub pos: &'a [DVec3],
+    /// Velocities.
+    pub vel: &'a [DVec3],
+    /// Radius and inverse damping mass.
+    pub radius_mass: &'a [[f64; 2]],
+    /// Image shifts, by image code.
+    pub shifts: &'a [Quad; 27],
+}
+
+/// A block's gathered pairs, entry k for the block's k-th list entry, and the forces
+/// to scatter. Kept by each worker between blocks and steps; grows only.
+#[derive(Default)]
+pub struct Gathered {
+    /// Displacements x_j − x_i + image shift [L], with the contact distance r_i + r_j
+    /// [L] in the pad lane.
+    pub d: Vec<Quad>,
+    /// Relative velocities v_j − v_i [√(E/ρ)], with the sum of the inverse damping
+    /// masses q_i + q_j [1/(ρL³)] in the pad lane.
+    pub v: Vec<Quad>,
+    /// Smaller radii min(r_i, r_j) [L].
+    pub r_eff: Vec<f64>,
+    /// The force on i of each pair [E·L²] (pad +0), filled by the kernel.
+    pub f: Vec<Quad>,
+}
+
+impl Gathered {
+    /// Makes room for `n` pairs. Grows only: a block uses the first n elements (each
+    /// written before it is read), so shrinking and refilling would only cost time.
+    pub fn reserve(&mut self, n: usize) {
+        if self.d.len() >= n {
+            return;
+        }
+        for v in [&mut self.d, &mut self.v, &mut self.f] {
+            v.resize(n, Quad::default());
+        }
+        self.r_eff.resize(n, 0.0);
+    }
+}
+
 /// Writes, for the block's k-th entry (partner j of row i, image code c),
-/// `d[k] = (x_j − x_i) + shift_c` [L] and `v[k] = v_j − v_i` [√(E/ρ)]; `pos`, `vel` are
-/// the particles' positions and velocities, `shifts` the 27 image shifts. `d` and `v`
-/// hold at least the block's entries.
+/// `d[k] = ((x_j − x_i) + shift_c, r_i + r_j)` [L], `v[k] = (v_j − v_i, q_i + q_j)`
+/// [√(E/ρ), 1/(ρL³)] and `r_eff[k] = min(r_i, r_j)` [L]: the sums and the minimum in
+/// the bits of [`crate::sim::PairEntry::new`]'s (IEEE addition and min commute).
 ///
 /// # Safety
-/// Every partner index of the block is below `pos.len()` = `vel.len()` and every image
-/// code below 27; `rows` lies within `offsets` (whose entries index `list`).
-pub unsafe fn gather(
-    block: BlockRows,
-    pos: &[DVec3],
-    vel: &[DVec3],
-    shifts: &[Quad; 27],
-    d: &mut [Quad],
-    v: &mut [Quad],
-    avx512: bool,
-) {
-    assert!(d.len() >= block.len() && v.len() >= block.len());
-    assert!(pos.len() == vel.len());
+/// Every partner index of the block is below the length of every array of `src`
+/// (which are equal) and every image code below 27; `rows` lies within `offsets`
+/// (whose entries index `list`).
+pub unsafe fn gather(block: BlockRows, src: PairSources, out: &mut Gathered, avx512: bool) {
+    out.reserve(block.len());
+    let n = src.pos.len();
+    assert!(src.vel.len() == n && src.radius_mass.len() == n);
     #[cfg(target_arch = "x86_64")]
     if avx512 {
-        return gather_avx512(block, pos, vel, shifts, d, v);
+        return gather_avx512(block, src, out);
     }
     let _ = avx512;
+    let PairSources {
+        pos,
+        vel,
+        radius_mass,
+        shifts,
+    } = src;
     for i in block.rows() {
-        let (xi, vi) = (pos[i], vel[i]);
+        let (xi, vi, [ri, qi]) = (pos[i], vel[i], radius_mass[i]);
         for (k, e) in block.row(i) {
             let (j, code) = (partner(e), image(e));
-            let (xj, vj, s) = (
+            let (xj, vj, [rj, qj], s) = (
                 *pos.get_unchecked(j),
                 *vel.get_unchecked(j),
+                *radius_mass.get_unchecked(j),
                 shifts.get_unchecked(code).0,
             );
-            *d.get_unchecked_mut(k) = Quad([
+            *out.d.get_unchecked_mut(k) = Quad([
                 (xj.x - xi.x) + s[0],
                 (xj.y - xi.y) + s[1],
                 (xj.z - xi.z) + s[2],
-                0.0,
+                ri + rj,
             ]);
-            *v.get_unchecked_mut(k) = Quad([vj.x - vi.x, vj.y - vi.y, vj.z - vi.z, 0.0]);
+            *out.v.get_unchecked_mut(k) = Quad([vj.x - vi.x, vj.y - vi.y, vj.z - vi.z, qi + qj]);
+            *out.r_eff.get_unchecked_mut(k) = ri.min(rj);
         }
     }
 }
@@ -151,31 +200,53 @@ pub unsafe fn scatter(block: BlockRows, f: &[Quad], out: SharedQuads, avx512: bo
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl")]
-unsafe fn gather_avx512(
-    block: BlockRows,
-    pos: &[DVec3],
-    vel: &[DVec3],
-    shifts: &[Quad; 27],
-    d: &mut [Quad],
-    v: &mut [Quad],
-) {
+unsafe fn gather_avx512(block: BlockRows, src: PairSources, out: &mut Gathered) {
     use std::arch::x86_64::*;
     // Three lanes of a DVec3; the masked-off fourth is neither read (so the last
     // particle's load stays inside the array) nor faulted on, and comes back +0.
     const XYZ: __mmask8 = 0b0111;
-    let (p, w) = (pos.as_ptr() as *const f64, vel.as_ptr() as *const f64);
-    let (dp, vp) = (d.as_mut_ptr() as *mut f64, v.as_mut_ptr() as *mut f64);
-    let sp = shifts.as_ptr() as *const f64;
+    // The pad lane.
+    const W: __mmask8 = 0b1000;
+    let (p, w) = (
+        src.pos.as_ptr() as *const f64,
+        src.vel.as_ptr() as *const f64,
+    );
+    let rq = src.radius_mass.as_ptr() as *const f64;
+    let (dp, vp) = (
+        out.d.as_mut_ptr() as *mut f64,
+        out.v.as_mut_ptr() as *mut f64,
+    );
+    let ep = out.r_eff.as_mut_ptr();
+    let sp = src.shifts.as_ptr() as *const f64;
     for i in block.rows() {
-        let xi = _mm256_maskz_loadu_pd(XYZ, p.add(3 * i));
-        let vi = _mm256_maskz_loadu_pd(XYZ, w.add(3 * i));
+        // Row i's position and velocity with −r_i and −q_i in the pad lane: the pad of
+        // a difference is then r_j − (−r_i) = r_i + r_j (and + 0 from the shift's pad),
+        // the same bits as the sum.
+        let rqi = _mm_loadu_pd(rq.add(2 * i));
+        let minus = _mm_sub_pd(_mm_setzero_pd(), rqi);
+        let xi = _mm256_mask_broadcastsd_pd(_mm256_maskz_loadu_pd(XYZ, p.add(3 * i)), W, minus);
+        let vi = _mm256_mask_permutex_pd(
+            _mm256_maskz_loadu_pd(XYZ, w.add(3 * i)),
+            W,
+            _mm256_castpd128_pd256(minus),
+            0b01_00_00_00,
+        );
         for (k, e) in block.row(i) {
             let (j, code) = (partner(e), image(e));
-            let xj = _mm256_maskz_loadu_pd(XYZ, p.add(3 * j));
-            let vj = _mm256_maskz_loadu_pd(XYZ, w.add(3 * j));
+            let rqj = _mm_loadu_pd(rq.add(2 * j));
+            let xj = _mm256_mask_broadcastsd_pd(_mm256_maskz_loadu_pd(XYZ, p.add(3 * j)), W, rqj);
+            let vj = _mm256_mask_permutex_pd(
+                _mm256_maskz_loadu_pd(XYZ, w.add(3 * j)),
+                W,
+                _mm256_castpd128_pd256(rqj),
+                0b01_00_00_00,
+            );
             let s = _mm256_load_pd(sp.add(4 * code));
             _mm256_store_pd(dp.add(4 * k), _mm256_add_pd(_mm256_sub_pd(xj, xi), s));
             _mm256_store_pd(vp.add(4 * k), _mm256_sub_pd(vj, vi));
+            // min(r_i, r_j): r_i when r_i < r_j, else r_j (radii are never NaN, so this
+            // is f64::min's value).
+            _mm_store_sd(ep.add(k), _mm_min_sd(rqi, rqj));
         }
     }
 }
@@ -219,12 +290,10 @@ mod tests {
     }
 
     /// The AVX-512 gather and scatter give the scalar variants' bits (checked where the
-    /// machine has AVX-512).
+    /// machine has AVX-512), and the gathered sums are those of `PairEntry::new`: r_i +
+    /// r_j, q_i + q_j (some q are 0: fixed bodies) and min(r_i, r_j), bit for bit.
     #[test]
     fn vector_and_scalar_blocks_agree() {
-        if !crate::sim::has_avx512() {
-            return;
-        }
         let mut rng = TestRng(7);
         let n = 40;
         let v3 = |rng: &mut TestRng| {
@@ -240,6 +309,13 @@ mod tests {
         for s in shifts.iter_mut() {
             *s = Quad::from(v3(&mut rng));
         }
+        let radius_mass: Vec<[f64; 2]> = (0..n)
+            .map(|k| {
+                let r = 0.004 + 0.002 * rng.uniform();
+                let q = if k % 5 == 0 { 0.0 } else { 1e5 * rng.uniform() };
+                [r, q]
+            })
+            .collect();
         let (offsets, list) = random_block(&mut rng, n);
         let block = BlockRows {
             start: 3,
@@ -247,27 +323,51 @@ mod tests {
             offsets: &offsets,
             list: &list,
         };
-        let m = list.len();
+        let sources = PairSources {
+            pos: &pos,
+            vel: &vel,
+            radius_mass: &radius_mass,
+            shifts: &shifts,
+        };
         let run = |avx512: bool| {
-            let (mut d, mut v) = (vec![Quad::default(); m], vec![Quad::default(); m]);
+            let mut g = Gathered::default();
             let mut out: Vec<Quad> = pos.iter().map(|&p| Quad::from(p * 0.1)).collect();
             // SAFETY: the block was built for n particles and 27 codes.
             unsafe {
-                gather(block, &pos, &vel, &shifts, &mut d, &mut v, avx512);
-                let f: Vec<Quad> = d
+                gather(block, sources, &mut g, avx512);
+                let m = block.len();
+                let f: Vec<Quad> = g.d[..m]
                     .iter()
-                    .zip(&v)
+                    .zip(&g.v[..m])
                     .map(|(a, b)| Quad([a.0[0] * b.0[1], a.0[1], -b.0[2], 0.0]))
                     .collect();
                 scatter(block, &f, SharedQuads(out.as_mut_ptr()), avx512);
             }
-            (d, v, out)
+            g.d.truncate(block.len());
+            g.v.truncate(block.len());
+            g.r_eff.truncate(block.len());
+            (g, out)
         };
-        let (a, b) = (run(false), run(true));
         let bits =
             |q: &[Quad]| -> Vec<u64> { q.iter().flat_map(|q| q.0.map(f64::to_bits)).collect() };
-        assert_eq!(bits(&a.0), bits(&b.0), "displacements");
-        assert_eq!(bits(&a.1), bits(&b.1), "relative velocities");
-        assert_eq!(bits(&a.2), bits(&b.2), "forces");
+        let (a, _) = run(false);
+        for i in block.rows() {
+            let [ri, qi] = radius_mass[i];
+            for (k, e) in block.row(i) {
+                let [rj, qj] = radius_mass[partner(e)];
+                assert_eq!(a.d[k].0[3].to_bits(), (ri + rj).to_bits(), "contact");
+                assert_eq!(a.v[k].0[3].to_bits(), (qi + qj).to_bits(), "mass sum");
+                assert_eq!(a.r_eff[k].to_bits(), ri.min(rj).to_bits(), "r_eff");
+            }
+        }
+        if !crate::sim::has_avx512() {
+            return;
+        }
+        let ((a, fa), (b, fb)) = (run(false), run(true));
+        assert_eq!(bits(&a.d), bits(&b.d), "displacements");
+        assert_eq!(bits(&a.v), bits(&b.v), "relative velocities");
+        let r_eff = |g: &Gathered| -> Vec<u64> { g.r_eff.iter().map(|x| x.to_bits()).collect() };
+        assert_eq!(r_eff(&a), r_eff(&b), "smaller radii");
+        assert_eq!(bits(&fa), bits(&fb), "forces");
     }
 }

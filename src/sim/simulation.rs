@@ -3,8 +3,8 @@
 
 use super::pair_block::Quad;
 use super::{
-    chunked_sum, Domain, EnergyLedger, LostParticle, NeighbourList, PairTable, Particles,
-    Precision, RigidBody, FREE,
+    chunked_sum, Domain, EnergyLedger, LostParticle, NeighbourList, Particles, Precision,
+    RigidBody, FREE,
 };
 use crate::model::PairLaw;
 use glam::DVec3;
@@ -37,8 +37,6 @@ pub struct StepTimers {
     pub neighbours: Duration,
     /// Of which: wrapping, sorting by cell and permuting the particles.
     pub neighbour_sort: Duration,
-    /// Of which: filling the pair table.
-    pub pair_table: Duration,
     /// Pair forces.
     pub forces: Duration,
     /// Integration, bodies and checks.
@@ -46,11 +44,9 @@ pub struct StepTimers {
 }
 
 impl StepTimers {
-    /// Of the neighbour stage, the list build itself: what sorting and the pair table
-    /// leave.
+    /// Of the neighbour stage, the list build itself: what sorting leaves.
     pub fn list_build(&self) -> Duration {
-        self.neighbours
-            .saturating_sub(self.neighbour_sort + self.pair_table)
+        self.neighbours.saturating_sub(self.neighbour_sort)
     }
 }
 
@@ -61,7 +57,6 @@ impl std::ops::Sub for StepTimers {
         StepTimers {
             neighbours: self.neighbours.saturating_sub(b.neighbours),
             neighbour_sort: self.neighbour_sort.saturating_sub(b.neighbour_sort),
-            pair_table: self.pair_table.saturating_sub(b.pair_table),
             forces: self.forces.saturating_sub(b.forces),
             integration: self.integration.saturating_sub(b.integration),
         }
@@ -73,7 +68,6 @@ impl std::ops::AddAssign for StepTimers {
     fn add_assign(&mut self, b: StepTimers) {
         self.neighbours += b.neighbours;
         self.neighbour_sort += b.neighbour_sort;
-        self.pair_table += b.pair_table;
         self.forces += b.forces;
         self.integration += b.integration;
     }
@@ -94,11 +88,10 @@ pub struct Simulation {
     pub bodies: Vec<RigidBody>,
     /// Neighbour list.
     pub neighbours: NeighbourList,
-    /// Constants of every listed pair (refilled at each list build; empty unless
-    /// `settings.precision` is [`Precision::Double`]).
-    pub pair_table: PairTable<f64>,
-    /// The same in f32 (used when `settings.precision` is [`Precision::Mixed`]).
-    pub pair_table_mixed: PairTable<f32>,
+    /// Each particle's radius [L] and inverse damping mass [1/(ρL³)] side by side, in
+    /// the list's particle order, for the force kernel's gather (one load per partner);
+    /// refreshed at each list build.
+    pub(super) radius_mass: Vec<[f64; 2]>,
     /// The force kernel's padded accumulator, one quad per particle (kept between steps:
     /// a step allocates only its few per-chunk and per-slab partial sums, not per
     /// particle).
@@ -192,8 +185,7 @@ impl Simulation {
             law,
             bodies,
             neighbours: NeighbourList::default(),
-            pair_table: PairTable::default(),
-            pair_table_mixed: PairTable::default(),
+            radius_mass: Vec::new(),
             force_accumulator: Vec::new(),
             accumulator_is_zero: false,
             kick: Vec::new(),
@@ -316,25 +308,19 @@ impl Simulation {
     }
 
     /// Builds the list for particles already in cell order (the last
-    /// [`NeighbourList::sort_order`]) and the pair table of the precision in use.
+    /// [`NeighbourList::sort_order`]).
     pub(super) fn build_list(&mut self, reach: f64) {
         let domain = self.domain;
         self.neighbours.build(&self.particles, &domain, reach);
-        let t0 = Instant::now();
-        match self.settings.precision {
-            Precision::Double => {
-                self.pair_table_mixed = PairTable::default();
-                self.pair_table
-                    .fill(&self.neighbours, &self.particles, &self.law);
-            }
-            Precision::Mixed => {
-                self.pair_table = PairTable::default();
-                self.pair_table_mixed
-                    .fill(&self.neighbours, &self.particles, &self.law);
-            }
-        }
+        let p = &self.particles;
+        self.radius_mass.clear();
+        self.radius_mass.extend(
+            p.radius
+                .iter()
+                .zip(&p.damping_inv_mass)
+                .map(|(&r, &q)| [r, q]),
+        );
         self.lengths_at_build = domain.lengths;
-        self.timers.pair_table += t0.elapsed();
     }
 
     /// Mean force on each body over the steps since the last call (or since the start),
@@ -401,8 +387,7 @@ impl Simulation {
             + p.body.capacity()
             + 4 * p.id.capacity()
             + self.neighbours.memory_bytes()
-            + self.pair_table.memory_bytes()
-            + self.pair_table_mixed.memory_bytes()
+            + 16 * self.radius_mass.capacity()
             + 32 * self.force_accumulator.capacity()
     }
 }

@@ -4,7 +4,7 @@
 //! What makes this exact: the particles are stored in their current (cell-sorted) order
 //! together with the positions the neighbour list was built from. On restore, the list
 //! is rebuilt from those built positions, which are already in cell order, so the sort
-//! is the identity and the grid, the slabs, the list rows and the pair table come out as
+//! is the identity and the grid, the slabs and the list rows come out as
 //! they were; the displacement since the build, which decides the next rebuild, is
 //! measured against the same positions. Forces, body masses and the body-force
 //! accumulators are stored, not recomputed (a sum in another order would differ in the

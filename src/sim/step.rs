@@ -12,28 +12,28 @@ impl Simulation {
     /// Evaluates pair forces and the bodies' total forces at the current state.
     pub fn evaluate_forces(&mut self) {
         let t0 = Instant::now();
-        let (p, acc, nl, df, domain) = (
+        let (p, acc, nl, rm, law, domain) = (
             &self.particles,
             &mut self.force_accumulator,
             &self.neighbours,
-            self.law.fracture_distance,
+            &self.radius_mass[..],
+            &self.law,
             &self.domain,
         );
         let ledger = self.energy.is_some();
         let zeroed = self.accumulator_is_zero;
-        let (double, mixed) = (&self.pair_table, &self.pair_table_mixed);
         let mut dissipation = match (self.settings.precision, ledger) {
             (Precision::Double, false) => {
-                compute_forces::<_, false>(p, acc, nl, double, df, domain, zeroed)
+                compute_forces::<f64, false>(p, acc, nl, rm, law, domain, zeroed)
             }
             (Precision::Double, true) => {
-                compute_forces::<_, true>(p, acc, nl, double, df, domain, zeroed)
+                compute_forces::<f64, true>(p, acc, nl, rm, law, domain, zeroed)
             }
             (Precision::Mixed, false) => {
-                compute_forces::<_, false>(p, acc, nl, mixed, df, domain, zeroed)
+                compute_forces::<f32, false>(p, acc, nl, rm, law, domain, zeroed)
             }
             (Precision::Mixed, true) => {
-                compute_forces::<_, true>(p, acc, nl, mixed, df, domain, zeroed)
+                compute_forces::<f32, true>(p, acc, nl, rm, law, domain, zeroed)
             }
         };
         let rate = self.settings.global_damping;
