@@ -350,7 +350,7 @@ mod tests {
         };
         let bits =
             |q: &[Quad]| -> Vec<u64> { q.iter().flat_map(|q| q.0.map(f64::to_bits)).collect() };
-        let (a, _) = run(false);
+        let (a, fa) = run(false);
         for i in block.rows() {
             let [ri, qi] = radius_mass[i];
             for (k, e) in block.row(i) {
@@ -363,7 +363,7 @@ mod tests {
         if !crate::sim::has_avx512() {
             return;
         }
-        let ((a, fa), (b, fb)) = (run(false), run(true));
+        let (b, fb) = run(true);
         assert_eq!(bits(&a.d), bits(&b.d), "displacements");
         assert_eq!(bits(&a.v), bits(&b.v), "relative velocities");
         let r_eff = |g: &Gathered| -> Vec<u64> { g.r_eff.iter().map(|x| x.to_bits()).collect() };
