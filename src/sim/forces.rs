@@ -109,6 +109,10 @@ pub fn compute_forces<T: Real, const POWER: bool>(
                 .par_iter()
                 .skip(parity)
                 .step_by(2)
+                // One slab per task: rayon's adaptive split would otherwise hand each
+                // thread runs of several slabs, whose end leaves one thread idle while
+                // the other finishes its run (the scheduling only: the same bits).
+                .with_max_len(1)
                 .map(run_slab)
                 .collect();
             power += per_slab.iter().sum::<f64>();

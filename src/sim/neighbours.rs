@@ -154,6 +154,7 @@ impl NeighbourList {
         // One task per x-column of cells; rows come out in particle order.
         let chunks: Vec<(Vec<u32>, Vec<u32>)> = (0..grid.dims[0])
             .into_par_iter()
+            .with_max_len(1)
             .map(|cx| {
                 let lo = grid.start[cx * column_cells] as usize;
                 let hi = grid.start[(cx + 1) * column_cells] as usize;
