@@ -313,7 +313,15 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
             status = "interrupted".into();
             break;
         }
-        if let Err(e) = sim.step() {
+        // Up to the next step at which anything below is due (a frame, a dump, a
+        // checkpoint, the progress bar and the wall-clock checkpoint test every 64
+        // steps, the end), in one `run`, which spares a pass per step.
+        let next_due = |every: u64| (sim.step / every + 1) * every;
+        let mut until = next_due(64).min(next_due(frame_steps)).min(run_steps);
+        for every in [dumps, checkpoint_steps].into_iter().flatten() {
+            until = until.min(next_due(every));
+        }
+        if let Err(e) = sim.run(until - sim.step) {
             status = "blew-up".into();
             failure = Some(e);
             break;

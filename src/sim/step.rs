@@ -92,6 +92,18 @@ impl Simulation {
 
     /// Advances one velocity-Verlet step.
     pub fn step(&mut self) -> Result<(), BlowUp> {
+        self.step_with(VelocityPass::Separate)
+    }
+
+    /// Advances one step. With [`VelocityPass::Deferred`] the free particles' second
+    /// half kick is left for the next step's first pass, which then applies both half
+    /// kicks in turn (the same operations in the same order, one pass over the
+    /// particles fewer); the caller must run that next step (with
+    /// [`VelocityPass::Pending`] or [`VelocityPass::PendingDeferred`]) before anything
+    /// reads the velocities.
+    fn step_with(&mut self, pass: VelocityPass) -> Result<(), BlowUp> {
+        let pending = matches!(pass, VelocityPass::Pending | VelocityPass::PendingDeferred);
+        let deferred = matches!(pass, VelocityPass::Deferred | VelocityPass::PendingDeferred);
         let t0 = Instant::now();
         let dt = self.settings.dt;
         let half = 0.5 * dt;
@@ -135,7 +147,12 @@ impl Simulation {
                         let i = lo + k;
                         let b = body[i];
                         let dx = if b == FREE {
-                            let vi = vc[k] + f[i] * kick[i];
+                            let mut vi = vc[k];
+                            if pending {
+                                // The previous step's second half kick.
+                                vi += f[i] * kick[i];
+                            }
+                            vi += f[i] * kick[i];
                             vc[k] = vi;
                             vi * dt
                         } else {
@@ -189,7 +206,7 @@ impl Simulation {
             self.body_force_sum[k] += b.force;
         }
         self.refresh_kick(half);
-        {
+        if !deferred {
             let kick = &self.kick;
             let p = &mut self.particles;
             let (v, f, body) = (&mut p.velocity, &p.force, &p.body);
@@ -226,13 +243,40 @@ impl Simulation {
         }
     }
 
-    /// Runs `n` steps, stopping at the first blow-up.
+    /// Runs `n` steps, stopping at the first blow-up: the same bits as `n` calls of
+    /// [`Simulation::step`]. Between two of its steps nothing reads the velocities, so
+    /// each step's second half kick of the free particles is done in the next step's
+    /// first pass (see [`VelocityPass`]); the last step does its own. With the energy
+    /// ledger open, which reads the velocities at the end of every step, the steps are
+    /// run one by one.
     pub fn run(&mut self, n: u64) -> Result<(), BlowUp> {
-        for _ in 0..n {
-            self.step()?;
+        let fuse = self.energy.is_none();
+        for k in 0..n {
+            let pass = match (fuse && k > 0, fuse && k + 1 < n) {
+                (false, false) => VelocityPass::Separate,
+                (false, true) => VelocityPass::Deferred,
+                (true, false) => VelocityPass::Pending,
+                (true, true) => VelocityPass::PendingDeferred,
+            };
+            self.step_with(pass)?;
         }
         Ok(())
     }
+}
+
+/// How a step treats the free particles' second half kick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum VelocityPass {
+    /// Its own pass at the end of the step (velocities complete when it returns).
+    Separate,
+    /// Left to the next step.
+    Deferred,
+    /// The previous step's is still due: done in this step's first pass, before its
+    /// own first half kick; this step's second half kick has its own pass.
+    Pending,
+    /// The previous step's is done in this step's first pass, and this step's is left
+    /// to the next step.
+    PendingDeferred,
 }
 
 #[inline(always)]
@@ -255,5 +299,98 @@ impl std::ops::Add for BodySums {
             self.0[k] += o.0[k];
         }
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{
+        state_fingerprint, Domain, Particles, Precision, RigidBody, SimulationSettings,
+    };
+    use super::*;
+    use crate::model::{LargePairRule, Material, PairLaw};
+
+    /// A sheared block: a fixed bottom row, a driven top row under pressure, free
+    /// particles between them with scattered velocities, periodic in x and z (several
+    /// slabs) and long enough for list rebuilds.
+    fn sheared_block() -> Simulation {
+        let r = 0.005;
+        let law =
+            PairLaw::new(&Material::new(0.1, 3.125e-5, 0.9, LargePairRule::Strength).unwrap());
+        let a = 1.96 * r;
+        let (nx, ny, nz) = (16, 6, 3);
+        let mut p = Particles::default();
+        let mut body = Vec::new();
+        for i in 0..nx {
+            for j in 0..ny {
+                for k in 0..nz {
+                    let x = DVec3::new(i as f64 + 0.5 * (j % 2) as f64, j as f64, k as f64) * a;
+                    let h = ((i * 7 + j * 13 + k * 29) % 17) as f64 / 17.0 - 0.5;
+                    p.push(
+                        x,
+                        DVec3::new(0.02 * h, 0.01 * h, -0.015 * h),
+                        r * (1.0 + 0.05 * h),
+                        1.0,
+                    );
+                    body.push(match j {
+                        0 => 0,
+                        j if j == ny - 1 => 1,
+                        _ => FREE,
+                    });
+                }
+            }
+        }
+        p.body = body;
+        let mut top = RigidBody::fixed("top");
+        top.kind = BodyKind::Driven {
+            velocity_x: 0.05,
+            pressure: 0.001,
+        };
+        let m = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+        let settings = SimulationSettings {
+            dt: 0.1 * (m / law.constants(r, r).stiffness).sqrt(),
+            skin: 0.2 * r,
+            reference_diameter: 2.0 * r,
+            max_step_displacement: 0.5,
+            precision: Precision::Double,
+            global_damping: 0.0,
+        };
+        let domain = Domain::new(
+            DVec3::new(nx as f64 * a, 1.0, nz as f64 * a),
+            [true, false, true],
+        );
+        Simulation::new(
+            p,
+            domain,
+            law,
+            vec![RigidBody::fixed("bottom"), top],
+            settings,
+        )
+    }
+
+    /// `run(n)` defers each second half kick to the next step's first pass: the same
+    /// bits as n single steps, list rebuilds included.
+    #[test]
+    fn a_run_gives_the_bits_of_single_steps() {
+        let (mut a, mut b) = (sheared_block(), sheared_block());
+        let builds = a.neighbours.builds;
+        for n in [1, 2, 300, 7] {
+            a.run(n).unwrap();
+            for _ in 0..n {
+                b.step().unwrap();
+            }
+            assert_eq!(
+                state_fingerprint(&a),
+                state_fingerprint(&b),
+                "after {} steps",
+                a.step
+            );
+        }
+        assert!(
+            a.neighbours.builds > builds + 2,
+            "{} builds",
+            a.neighbours.builds - builds
+        );
+        assert!(a.neighbours.slabs.len() >= 4);
     }
 }
