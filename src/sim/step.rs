@@ -92,18 +92,19 @@ impl Simulation {
 
     /// Advances one velocity-Verlet step.
     pub fn step(&mut self) -> Result<(), BlowUp> {
-        self.step_with(VelocityPass::Separate)
+        self.step_with(SecondKick {
+            pending: false,
+            deferred: false,
+        })
     }
 
-    /// Advances one step. With [`VelocityPass::Deferred`] the free particles' second
-    /// half kick is left for the next step's first pass, which then applies both half
-    /// kicks in turn (the same operations in the same order, one pass over the
-    /// particles fewer); the caller must run that next step (with
-    /// [`VelocityPass::Pending`] or [`VelocityPass::PendingDeferred`]) before anything
-    /// reads the velocities.
-    fn step_with(&mut self, pass: VelocityPass) -> Result<(), BlowUp> {
-        let pending = matches!(pass, VelocityPass::Pending | VelocityPass::PendingDeferred);
-        let deferred = matches!(pass, VelocityPass::Deferred | VelocityPass::PendingDeferred);
+    /// Advances one step. With `kick.deferred` the free particles' second half kick is
+    /// left for the next step's first pass, which then applies both half kicks in turn
+    /// (the same operations in the same order, one pass over the particles fewer); the
+    /// caller must run that next step, with `kick.pending`, before anything reads the
+    /// velocities.
+    fn step_with(&mut self, kick: SecondKick) -> Result<(), BlowUp> {
+        let SecondKick { pending, deferred } = kick;
         let t0 = Instant::now();
         let dt = self.settings.dt;
         let half = 0.5 * dt;
@@ -246,37 +247,30 @@ impl Simulation {
     /// Runs `n` steps, stopping at the first blow-up: the same bits as `n` calls of
     /// [`Simulation::step`]. Between two of its steps nothing reads the velocities, so
     /// each step's second half kick of the free particles is done in the next step's
-    /// first pass (see [`VelocityPass`]); the last step does its own. With the energy
+    /// first pass (see [`SecondKick`]); the last step does its own. With the energy
     /// ledger open, which reads the velocities at the end of every step, the steps are
     /// run one by one.
     pub fn run(&mut self, n: u64) -> Result<(), BlowUp> {
         let fuse = self.energy.is_none();
         for k in 0..n {
-            let pass = match (fuse && k > 0, fuse && k + 1 < n) {
-                (false, false) => VelocityPass::Separate,
-                (false, true) => VelocityPass::Deferred,
-                (true, false) => VelocityPass::Pending,
-                (true, true) => VelocityPass::PendingDeferred,
-            };
-            self.step_with(pass)?;
+            self.step_with(SecondKick {
+                pending: fuse && k > 0,
+                deferred: fuse && k + 1 < n,
+            })?;
         }
         Ok(())
     }
 }
 
-/// How a step treats the free particles' second half kick.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum VelocityPass {
-    /// Its own pass at the end of the step (velocities complete when it returns).
-    Separate,
-    /// Left to the next step.
-    Deferred,
-    /// The previous step's is still due: done in this step's first pass, before its
-    /// own first half kick; this step's second half kick has its own pass.
-    Pending,
-    /// The previous step's is done in this step's first pass, and this step's is left
-    /// to the next step.
-    PendingDeferred,
+/// Where a step does the free particles' second half kicks (both false: as
+/// [`Simulation::step`] does, the velocities complete when it returns).
+#[derive(Debug, Clone, Copy)]
+struct SecondKick {
+    /// The previous step's is still due: done in this step's first pass, before the
+    /// step's own first half kick.
+    pending: bool,
+    /// This step's is left to the next step's first pass.
+    deferred: bool,
 }
 
 #[inline(always)]
