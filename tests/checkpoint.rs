@@ -132,6 +132,73 @@ fn resume_is_bit_identical_to_an_uninterrupted_run() {
     );
 }
 
+/// Under the full 2022 law the state also holds the spins, their forces and every
+/// pair's tangential history: a run stopped at step 200 on two threads (with a periodic
+/// checkpoint off the frame grid) and resumed on one ends in the bytes of an
+/// uninterrupted one-thread run.
+#[test]
+fn resume_with_tangential_histories_is_bit_identical() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (full, half) = (tmp.path().join("full"), tmp.path().join("half"));
+    let (fp, hp) = (
+        full.to_str().unwrap().to_string(),
+        half.to_str().unwrap().to_string(),
+    );
+    let law = ["--set", "material.poisson_ratio=0.2"];
+    let mut a = vec![
+        "run",
+        "--steps",
+        "400",
+        "-q",
+        "--threads",
+        "1",
+        "--out",
+        &fp,
+    ];
+    a.extend(TINY);
+    a.extend(law);
+    run(&a);
+    let mut b = vec![
+        "run",
+        "--steps",
+        "200",
+        "-q",
+        "--threads",
+        "2",
+        "--checkpoint-every",
+        "70",
+        "--out",
+        &hp,
+    ];
+    b.extend(TINY);
+    b.extend(law);
+    run(&b);
+    run(&[
+        "run",
+        "--resume",
+        &hp,
+        "--steps",
+        "400",
+        "-q",
+        "--threads",
+        "1",
+    ]);
+    assert_same_outputs(&full, &half);
+    let ck = |d: &Path| std::fs::read(d.join("checkpoint.bin")).unwrap();
+    assert!(ck(&full) == ck(&half), "final checkpoints differ");
+    // The rotation is there: the checkpoint is larger than the normal-only law's by
+    // the spins, spin forces and histories.
+    let normal = tmp.path().join("normal");
+    let np = normal.to_str().unwrap().to_string();
+    let mut c = vec!["run", "--steps", "50", "-q", "--threads", "1", "--out", &np];
+    c.extend(TINY);
+    run(&c);
+    assert!(
+        ck(&full).len() > ck(&normal).len() + 370 * 48,
+        "no rotation state stored"
+    );
+}
+
 #[cfg(unix)]
 #[test]
 fn sigint_leaves_a_checkpoint_and_complete_outputs_that_resume() {

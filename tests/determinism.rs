@@ -16,11 +16,20 @@ fn state_hash(sim: &Simulation) -> u64 {
             h = h.wrapping_mul(0x100000001b3);
         }
     };
-    for i in order {
+    for &i in &order {
         for v in [p.position[i], p.velocity[i], p.force[i]] {
             eat(v.x.to_bits());
             eat(v.y.to_bits());
             eat(v.z.to_bits());
+        }
+    }
+    if p.rotates() {
+        for &i in &order {
+            for v in [p.spin[i], p.spin_force[i]] {
+                eat(v.x.to_bits());
+                eat(v.y.to_bits());
+                eat(v.z.to_bits());
+            }
         }
     }
     for b in &sim.bodies {
@@ -39,6 +48,30 @@ fn sliding_run_is_identical_with_one_and_two_threads() {
 #[test]
 fn mixed_precision_run_is_identical_with_one_and_two_threads() {
     identical_with_one_and_two_threads("mixed");
+}
+
+#[test]
+fn tangential_law_run_is_identical_with_one_and_two_threads() {
+    let text = SMALL_SLIDING.replace("[sliding]", "poisson_ratio = 0.2\n[sliding]");
+    let config = scene_config(&text);
+    let run = |threads| {
+        with_threads(threads, || {
+            let mut scene = build(&config);
+            assert!(scene.sim.particles.rotates());
+            scene.sim.run(600).unwrap();
+            let spin = scene.sim.rotational_energy();
+            (
+                state_hash(&scene.sim),
+                scene.sim.neighbours.builds,
+                spin.to_bits(),
+            )
+        })
+    };
+    let (h1, b1, s1) = run(1);
+    let (h2, b2, s2) = run(2);
+    assert!(b1 > 1, "the run must rebuild its list at least once");
+    assert!(f64::from_bits(s1) > 0.0, "the particles must turn");
+    assert_eq!((h1, b1, s1), (h2, b2, s2));
 }
 
 fn identical_with_one_and_two_threads(precision: &str) {

@@ -19,6 +19,16 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         );
         println!("  δ_e (two d0 particles)   {:.6e} L", d.elastic_limit_d0);
         println!("  δ_f = 4γ/σ_m             {:.6e} L", d.fracture_distance);
+        let m = config.material()?;
+        if m.is_tangential() {
+            let law = crate::model::PairLaw::new(&m);
+            println!(
+                "  pair law                 full 2022 law: ν = {}, A_n = {:.4} r_eff², A_t/A_n = {:.4}, σ_t,max = {} E",
+                m.poisson_ratio, law.normal_area, law.tangential_ratio, m.shear_strength
+            );
+        } else {
+            println!("  pair law                 normal only (ν = 0.25: no tangential force, no rotation)");
+        }
         println!(
             "  pairs over d_m           {:.2}% (rule: {})",
             100.0 * d.large_pair_fraction,

@@ -388,6 +388,7 @@ mod tests {
             points,
             energy: Some(EnergyBalance {
                 kinetic: 0.0,
+                rotational: 0.0,
                 body_kinetic: 0.0,
                 potential: 0.0,
                 energy_change: residual,

@@ -23,6 +23,14 @@ pub struct MaterialConfig {
     pub restitution: f64,
     /// Rule for pairs with r_i + r_j > d_m: "strength" (default), "energy" or "range".
     pub large_pair_rule: LargePairRule,
+    /// Poisson ratio ν of the full 2022 law [-], in [0, 0.25]. 0.25 (default) is the
+    /// 2023 paper's normal-only law; below it pairs also carry a tangential spring with
+    /// history, capped at A_t σ_t,max, and the particles rotate (SPEC §2).
+    pub poisson_ratio: f64,
+    /// Largest tangential stress of a pair σ_t,max [E] (ν < 0.25). Default: σ_m
+    /// (`strength`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shear_strength: Option<f64>,
 }
 
 impl Default for MaterialConfig {
@@ -33,6 +41,8 @@ impl Default for MaterialConfig {
             critical_length: None,
             restitution: 0.95,
             large_pair_rule: LargePairRule::Strength,
+            poisson_ratio: crate::model::NORMAL_ONLY_POISSON_RATIO,
+            shear_strength: None,
         }
     }
 }

@@ -37,6 +37,22 @@ impl SceneConfig {
             Bounds::closed(0.0, 1.0),
             "",
         )?;
+        c.range(
+            "material.poisson_ratio",
+            m.poisson_ratio,
+            Bounds::closed(0.0, crate::model::NORMAL_ONLY_POISSON_RATIO),
+            "(0.25: the normal-only law)",
+        )?;
+        if let Some(t) = m.shear_strength {
+            c.range("material.shear_strength", t, Bounds::open(0.0, INF), "E")?;
+        }
+        if m.poisson_ratio < crate::model::NORMAL_ONLY_POISSON_RATIO
+            && self.integration.precision == crate::sim::Precision::Mixed
+        {
+            return Err(c.conflict(
+                "integration.precision = \"mixed\" is not available with the tangential law (material.poisson_ratio < 0.25): its kernel runs in f64",
+            ));
+        }
 
         let p = &self.particles;
         c.range(
@@ -371,7 +387,7 @@ impl SceneConfig {
     /// is given).
     pub fn material(&self) -> Result<Material, crate::model::MaterialError> {
         let m = &self.material;
-        match (m.surface_energy, m.critical_length) {
+        let normal = match (m.surface_energy, m.critical_length) {
             (Some(g), _) => Material::new(m.strength, g, m.restitution, m.large_pair_rule),
             (None, d) => Material::from_critical_length(
                 m.strength,
@@ -379,6 +395,7 @@ impl SceneConfig {
                 m.restitution,
                 m.large_pair_rule,
             ),
-        }
+        }?;
+        normal.with_tangential(m.poisson_ratio, m.shear_strength.unwrap_or(m.strength))
     }
 }

@@ -17,7 +17,17 @@ pub struct Material {
     pub restitution: f64,
     /// What to keep for pairs beyond the validity limit d_m.
     pub large_pair_rule: LargePairRule,
+    /// Poisson ratio ν of the 2022 law [-], in [0, 1/4]: it sets the normal contact
+    /// area A_n = 2√3 r_eff²/(√6 (1 − 2ν)) and the tangential one A_t = A_n (1 − 4ν)/(1 + ν).
+    /// At 1/4 (the 2023 paper's model) A_t = 0: no tangential force, no rotation.
+    pub poisson_ratio: f64,
+    /// Largest tangential stress of a pair σ_t,max [E]: the tangential force is capped at
+    /// A_t σ_t,max (less beyond contact, see [`super::PairLaw`]). Unused at ν = 1/4.
+    pub shear_strength: f64,
 }
+
+/// ν of the 2023 paper's law, at which the tangential part vanishes [-].
+pub const NORMAL_ONLY_POISSON_RATIO: f64 = 0.25;
 
 /// Why a material is not valid.
 #[derive(Debug, Error, PartialEq)]
@@ -48,9 +58,40 @@ impl Material {
             surface_energy,
             restitution,
             large_pair_rule,
+            poisson_ratio: NORMAL_ONLY_POISSON_RATIO,
+            shear_strength: strength,
         };
         m.validate()?;
         Ok(m)
+    }
+
+    /// The same material under the full 2022 law: Poisson ratio ν and pair shear
+    /// strength σ_t,max [E], checking both.
+    pub fn with_tangential(
+        mut self,
+        poisson_ratio: f64,
+        shear_strength: f64,
+    ) -> Result<Self, MaterialError> {
+        self.poisson_ratio = poisson_ratio;
+        self.shear_strength = shear_strength;
+        self.validate()?;
+        Ok(self)
+    }
+
+    /// The same material under the normal-only law of the 2023 paper (ν = 1/4). Packings
+    /// are relaxed under it whatever ν: at ν < 1/4 every normal force is the same
+    /// multiple A_n(ν)/A_n(1/4) of its ν = 1/4 value and the tangential forces start from
+    /// zero history, so a packing at zero stress under one law is at zero stress under
+    /// the other.
+    pub fn normal_only(mut self) -> Self {
+        self.poisson_ratio = NORMAL_ONLY_POISSON_RATIO;
+        self.shear_strength = self.strength;
+        self
+    }
+
+    /// True when the law has a tangential part (ν < 1/4).
+    pub fn is_tangential(&self) -> bool {
+        self.poisson_ratio < NORMAL_ONLY_POISSON_RATIO
     }
 
     /// Builds a material from σ_m and the critical length d* = 32 γE/σ_m², deriving γ.
@@ -104,6 +145,18 @@ impl Material {
             (0.0..=1.0).contains(&self.restitution),
             "[0, 1]",
         )?;
+        check(
+            "poisson_ratio",
+            self.poisson_ratio,
+            (0.0..=NORMAL_ONLY_POISSON_RATIO).contains(&self.poisson_ratio),
+            "[0, 0.25]",
+        )?;
+        check(
+            "shear_strength",
+            self.shear_strength,
+            self.shear_strength > 0.0,
+            "(0, ∞) E",
+        )?;
         Ok(())
     }
 
@@ -127,8 +180,9 @@ impl Material {
         sum_radii * self.strength / self.youngs_modulus
     }
 
-    /// Shear strength τ_m ≈ 0.22 σ_m [E] reported by the paper for this model.
-    pub fn shear_strength(&self) -> f64 {
+    /// Shear strength of the solid τ_m ≈ 0.22 σ_m [E] reported by the 2023 paper for its
+    /// model (not the pair's σ_t,max, [`Material::shear_strength`]).
+    pub fn paper_shear_strength(&self) -> f64 {
         0.22 * self.strength
     }
 }

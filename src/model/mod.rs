@@ -6,7 +6,9 @@
 mod large_pair;
 mod material;
 mod pair_law;
+mod tangential_law;
 
 pub use large_pair::{large_pair_fraction, LargePairRule};
-pub use material::{Material, MaterialError};
-pub use pair_law::{LawVariant, PairConstants, PairLaw};
+pub use material::{Material, MaterialError, NORMAL_ONLY_POISSON_RATIO};
+pub use pair_law::{normal_area, tangential_ratio, LawVariant, PairConstants, PairLaw};
+pub use tangential_law::{TangentialConstants, TangentialPair};

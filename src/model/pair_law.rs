@@ -1,6 +1,7 @@
-//! The normal pair force of SPEC §2 and the per-pair constants derived from two radii.
+//! The normal pair force of SPEC §2 and the per-pair constants derived from two radii;
+//! the tangential part of the full 2022 law is in `tangential_law.rs`.
 
-use super::{LargePairRule, Material};
+use super::{LargePairRule, Material, TangentialConstants};
 
 /// Material constants pre-combined for fast evaluation of the pair law.
 ///
@@ -23,7 +24,38 @@ pub struct PairLaw {
     /// Cohesion on (the full law) or off (repulsive overlaps only, as in the first stage
     /// of packing generation).
     pub cohesive: bool,
+    /// Normal contact area over r_eff², A_n/r_eff² = 2√3/(√6 (1 − 2ν)) [-]: 2√2 at
+    /// ν = 1/4 (the 2023 paper's A_eff = 2√2 r_eff², SPEC §2), the authors' value
+    /// otherwise.
+    pub normal_area: f64,
+    /// Tangential over normal contact area A_t/A_n = (1 − 4ν)/(1 + ν) [-]; 0 at
+    /// ν = 1/4, where the law has no tangential part.
+    pub tangential_ratio: f64,
+    /// Largest tangential stress of a pair σ_t,max [E].
+    pub shear_strength: f64,
+    /// √(A_t/A_n) [-]: c_t = √(A_t/A_n) c_n (both dashpots 2(1 − η)/π √(k m_eff)).
+    pub tangential_damping_ratio: f64,
 }
+
+/// A_n/r_eff² at Poisson ratio ν (exactly 2√2 at ν = 1/4, so that the 2023 law keeps
+/// its bits) [-].
+pub fn normal_area(poisson_ratio: f64) -> f64 {
+    if poisson_ratio == super::material::NORMAL_ONLY_POISSON_RATIO {
+        2.0 * std::f64::consts::SQRT_2
+    } else {
+        2.0 * 3f64.sqrt() / (6f64.sqrt() * (1.0 - 2.0 * poisson_ratio))
+    }
+}
+
+/// A_t/A_n = (1 − 4ν)/(1 + ν) at Poisson ratio ν [-].
+pub fn tangential_ratio(poisson_ratio: f64) -> f64 {
+    ((1.0 - 4.0 * poisson_ratio) / (1.0 + poisson_ratio)).max(0.0)
+}
+
+/// How much stiffer than its normal mode a contact's tangential mode is, per unit of
+/// k_t/k_n: a sphere on a fixed partner vibrates tangentially (translation and rolling
+/// together, I = (2/5) m r²) at ω² = k_t (1/m + r²/I) = 3.5 k_t/m, normally at k_n/m.
+const TANGENTIAL_MODE_FACTOR: f64 = 3.5;
 
 /// Constants of one pair of radii (r_i, r_j).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,12 +98,61 @@ impl PairLaw {
             large_pair_rule: material.large_pair_rule,
             damping_factor: 2.0 * (1.0 - material.restitution) / std::f64::consts::PI,
             cohesive: true,
+            normal_area: normal_area(material.poisson_ratio),
+            tangential_ratio: tangential_ratio(material.poisson_ratio),
+            shear_strength: material.shear_strength,
+            tangential_damping_ratio: tangential_ratio(material.poisson_ratio).sqrt(),
         }
     }
 
-    /// The same law without cohesion: F_N = k δ for δ ≤ 0, nothing at positive gaps.
+    /// True when the law has a tangential part (ν < 1/4): tangential forces, torques,
+    /// rotation and a history per pair.
+    #[inline(always)]
+    pub fn is_tangential(&self) -> bool {
+        self.tangential_ratio > 0.0
+    }
+
+    /// The tangential constants of a pair of radii whose sum is `sum`, whose smaller is
+    /// `r_eff` [L] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
+    /// those of [`PairLaw::tangential_of`] with the pair's normal constants.
+    #[inline(always)]
+    pub fn tangential_constants(
+        &self,
+        sum: f64,
+        r_eff: f64,
+        inv_mass_sum: f64,
+    ) -> TangentialConstants {
+        let normal = self.constants_of(sum, r_eff).stiffness;
+        let damping = self.damping_of_sum(normal, inv_mass_sum);
+        self.tangential_of(normal, damping, sum)
+    }
+
+    /// The tangential constants of a pair of normal stiffness `normal_stiffness` k_n
+    /// [E·L], normal damping `normal_damping` c_n [√(Eρ)·L²] and radii summing to `sum`
+    /// [L]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
+    /// 2(1 − η)/π √(k_t m_eff), cap A_t σ_t,max = k_t (r_i + r_j) σ_t,max/E. (The
+    /// kernel derives them from the normal constants it already has.)
+    #[inline(always)]
+    pub fn tangential_of(
+        &self,
+        normal_stiffness: f64,
+        normal_damping: f64,
+        sum: f64,
+    ) -> TangentialConstants {
+        let stiffness = normal_stiffness * self.tangential_ratio;
+        TangentialConstants {
+            stiffness,
+            damping: normal_damping * self.tangential_damping_ratio,
+            cap: stiffness * sum * (self.shear_strength / self.youngs_modulus),
+        }
+    }
+
+    /// The same law without cohesion: F_N = k δ for δ ≤ 0, nothing at positive gaps, and
+    /// no tangential part (the first stage of packing generation).
     pub fn without_cohesion(mut self) -> Self {
         self.cohesive = false;
+        self.tangential_ratio = 0.0;
+        self.tangential_damping_ratio = 0.0;
         self
     }
 
@@ -120,7 +201,7 @@ impl PairLaw {
     /// down to δ_f; large ones end at the rule's δ_cut.
     #[inline(always)]
     pub fn constants_for<const V: u8>(&self, sum: f64, r_eff: f64) -> PairConstants {
-        let stiffness = 2.0 * std::f64::consts::SQRT_2 * r_eff * r_eff * self.youngs_modulus / sum;
+        let stiffness = self.normal_area * r_eff * r_eff * self.youngs_modulus / sum;
         let elastic_limit = sum * self.strain_at_strength;
         let delta_f = self.fracture_distance;
         if V == LawVariant::NO_COHESION {
@@ -189,10 +270,12 @@ impl PairLaw {
         best
     }
 
-    /// Largest stiffness of any pair with radii in [r_min, r_max]: k = √2 r_max E for two
-    /// particles of radius r_max [E·L].
+    /// Largest stiffness of any pair with radii in [r_min, r_max], as the time step sees
+    /// it: k_n = (A_n/r_eff²) r_max E/2 for two particles of radius r_max (√2 r_max E at
+    /// ν = 1/4), or 3.5 k_t when the tangential mode is the stiffer one (ν < 0.19) [E·L].
     pub fn max_stiffness(&self, r_max: f64) -> f64 {
-        std::f64::consts::SQRT_2 * r_max * self.youngs_modulus
+        let normal = 0.5 * self.normal_area * r_max * self.youngs_modulus;
+        normal * (TANGENTIAL_MODE_FACTOR * self.tangential_ratio).max(1.0)
     }
 }
 

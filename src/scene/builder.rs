@@ -121,7 +121,9 @@ pub fn size_distribution(config: &SceneConfig) -> SizeDistribution {
 
 /// The packing specifications a scene needs (none for explicit particles).
 pub fn packing_specs(config: &SceneConfig) -> Result<Vec<PackingSpec>, SceneError> {
-    let material = config.material()?;
+    // Relaxed under the normal-only law whatever ν: the same stress-free packing (see
+    // `Material::normal_only`), so one cached packing serves every ν.
+    let material = config.material()?.normal_only();
     let base = |lengths: DVec3, movable: [bool; 3], stream: u64| PackingSpec {
         lengths,
         movable,

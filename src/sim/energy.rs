@@ -9,7 +9,13 @@
 //!
 //! holds exactly for the continuous equations: W_in = ∫ −F_x v_x dt (the drive keeping
 //! the top body at v_x; F_x is the particles' force on it) − p_N A Δy (the normal load),
-//! D = ∫ Σ_pairs c v_N² dt (+ Σ m·rate·v² of a global damping). The *residual*
+//! D = ∫ Σ_pairs c v_N² dt (+ Σ m·rate·v² of a global damping).
+//!
+//! Under the full 2022 law (ν < 1/4) E also holds the rotational energy Σ ½ I ω² and the
+//! tangential springs' Σ ½ k_t |ξ|², and D, per step, the work the tangential forces
+//! take from the particles' motion less the change of the springs' energy, Σ (F_t·v_t dt
+//! − Δ½ k_t |ξ|²): the dashpot, the slip at the cap, the release of a spring whose pair
+//! leaves its range, and the O(dt²) work of the spring's own discretisation. The *residual*
 //! ΔE − W_in + D is therefore the integration error (time step, precision), which is
 //! what the speed-for-accuracy knobs trade; a fixed body does no work.
 //!
@@ -71,8 +77,10 @@ impl Simulation {
             ..EnergyLedger::default()
         };
         ledger.record_evaluation(drive, 0.0);
-        ledger.initial_energy =
-            self.kinetic_energy() + self.body_kinetic_energy() + self.potential_energy();
+        ledger.initial_energy = self.kinetic_energy()
+            + self.rotational_energy()
+            + self.body_kinetic_energy()
+            + self.potential_energy();
         self.energy = Some(ledger);
     }
 
@@ -86,13 +94,15 @@ impl Simulation {
     pub fn energy_balance(&self) -> Option<EnergyBalance> {
         let ledger = self.energy.as_ref()?;
         let kinetic = self.kinetic_energy();
+        let rotational = self.rotational_energy();
         let body_kinetic = self.body_kinetic_energy();
         let potential = self.potential_energy();
         Some(EnergyBalance {
             kinetic,
+            rotational,
             body_kinetic,
             potential,
-            energy_change: kinetic + body_kinetic + potential - ledger.initial_energy,
+            energy_change: kinetic + rotational + body_kinetic + potential - ledger.initial_energy,
             drive_work: ledger.drive_work,
             load_work: self.load_potential() - ledger.initial_load_potential,
             dissipated: ledger.dissipated,
@@ -138,9 +148,12 @@ impl Simulation {
 pub struct EnergyBalance {
     /// Kinetic energy of the free particles.
     pub kinetic: f64,
+    /// Rotational kinetic energy of the free particles Σ ½ I ω² (0 under the normal-only
+    /// law).
+    pub rotational: f64,
     /// ½ M v_y² of the driven bodies (their imposed x-motion is constant and left out).
     pub body_kinetic: f64,
-    /// Pair potential Σ U(δ).
+    /// Pair potential Σ U(δ) (and Σ ½ k_t |ξ|² of the tangential springs).
     pub potential: f64,
     /// E − E(opening).
     pub energy_change: f64,

@@ -211,7 +211,7 @@ fn block_forces_portable<T: Real, const V: u8>(s: &mut Gathered, n: usize, law: 
 /// |d|² and (v_j − v_i)·d of a gathered pair, computed in f64 in glam's order (x, then
 /// y, then z) and rounded to T.
 #[inline(always)]
-fn pair_geometry<T: Real>(d: Quad, v: Quad) -> (T, T) {
+pub(super) fn pair_geometry<T: Real>(d: Quad, v: Quad) -> (T, T) {
     let ([x, y, z, _], [vx, vy, vz, _]) = (d.0, v.0);
     (
         T::from_f64(x * x + y * y + z * z),
@@ -227,17 +227,26 @@ fn pair_geometry<T: Real>(d: Quad, v: Quad) -> (T, T) {
 /// Branch-free (selections, no jumps), one square root and one division.
 #[inline(always)]
 pub fn pair_force_scale<T: Real>(c: &PairEntry<T>, dist2: T, vdot: T, fracture_distance: T) -> T {
+    pair_force_terms(c, dist2, vdot, fracture_distance).0
+}
+
+/// [`pair_force_scale`]'s scale s, with the 1/|d| [1/L] and the gap δ [L] it computed
+/// on the way (the tangential kernel needs both).
+#[inline(always)]
+pub fn pair_force_terms<T: Real>(
+    c: &PairEntry<T>,
+    dist2: T,
+    vdot: T,
+    fracture_distance: T,
+) -> (T, T, T) {
     let inv_dist = T::ONE / dist2.max(T::MIN_POSITIVE).sqrt();
     let gap = dist2 * inv_dist - c.contact;
     let elastic = c.stiffness * gap;
     let soft = c.softening_slope * (fracture_distance - gap);
     let force = if gap > c.elastic_limit { soft } else { elastic };
     let s = (force + c.damping * vdot * inv_dist) * inv_dist;
-    if gap <= c.cutoff {
-        s
-    } else {
-        T::ZERO
-    }
+    let s = if gap <= c.cutoff { s } else { T::ZERO };
+    (s, inv_dist, gap)
 }
 
 /// Σ over every list entry of `f(gap, constants)`, the pair's current gap δ [L] and its

@@ -104,6 +104,13 @@ impl Simulation {
             }
             p.velocity[i] = DVec3::ZERO;
             p.force[i] = DVec3::ZERO;
+            if p.rotates() {
+                if let Some(ledger) = self.energy.as_mut() {
+                    ledger.dissipated += 0.2 * p.mass[i] * p.spin[i].length_squared();
+                }
+                p.spin[i] = DVec3::ZERO;
+                p.spin_force[i] = DVec3::ZERO;
+            }
         }
     }
 

@@ -18,6 +18,8 @@ mod reduce;
 mod simulation;
 mod snapshot;
 mod step;
+mod tangential_forces;
+mod tangential_history;
 
 pub use blowup::BlowUp;
 pub use bodies::{BodyKind, RigidBody};

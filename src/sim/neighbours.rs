@@ -258,6 +258,13 @@ impl NeighbourList {
         self.builds += 1;
     }
 
+    /// Frees the copy of the particle data the last build's candidate test read (it
+    /// is refilled at the next build): 44 bytes per particle fewer between builds, for
+    /// an allocation per build.
+    pub fn release_build_copy(&mut self) {
+        self.candidates = CandidateData::default();
+    }
+
     /// Partners of particle i with the displacement x_j − x_i of each entry, through the
     /// entry's periodic image [L] (`shifts`: [`Domain::image_shifts`] of the current box).
     /// A pair may appear once per image within reach.

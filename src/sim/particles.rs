@@ -28,6 +28,14 @@ pub struct Particles {
     pub body: Vec<u8>,
     /// Stable identifier: the particle's index when the scene was built.
     pub id: Vec<u32>,
+    /// Spin u = r ω: the surface velocity of each particle's rotation [√(E/ρ)] (ω the
+    /// angular velocity [√(E/ρ)/L]). Empty when the pair law has no tangential part
+    /// (ν = 1/4): particles then do not rotate.
+    pub spin: Vec<DVec3>,
+    /// Torque over radius τ/r of the last force evaluation [E·L²] (the spin changes at
+    /// the rate spin_force/((2/5) m); rigid-body particles do not rotate, theirs is not
+    /// used); empty with [`Particles::spin`].
+    pub spin_force: Vec<DVec3>,
 }
 
 impl Particles {
@@ -72,6 +80,35 @@ impl Particles {
         apply(&mut self.initial_height, order);
         apply(&mut self.body, order);
         apply(&mut self.id, order);
+        if !self.spin.is_empty() {
+            apply(&mut self.spin, order);
+            apply(&mut self.spin_force, order);
+        }
+    }
+
+    /// True when the particles carry rotation ([`Particles::spin`]).
+    pub fn rotates(&self) -> bool {
+        !self.spin.is_empty()
+    }
+
+    /// Gives every particle a spin and a spin force (zero) when `on` and they have none;
+    /// drops both when not `on`.
+    pub fn set_rotation(&mut self, on: bool) {
+        if on && self.spin.len() != self.len() {
+            self.spin = vec![DVec3::ZERO; self.len()];
+            self.spin_force = vec![DVec3::ZERO; self.len()];
+        } else if !on {
+            self.spin = Vec::new();
+            self.spin_force = Vec::new();
+        }
+    }
+
+    /// Angular velocity ω = u/r of particle `i` [√(E/ρ)/L] (zero without rotation).
+    pub fn angular_velocity(&self, i: usize) -> DVec3 {
+        match self.spin.get(i) {
+            Some(u) => *u / self.radius[i],
+            None => DVec3::ZERO,
+        }
     }
 
     /// Smallest and largest radius [L]; (0, 0) when empty.

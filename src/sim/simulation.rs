@@ -2,6 +2,7 @@
 //! Verlet (SPEC §3; the step itself is in `step.rs`).
 
 use super::pair_block::Quad;
+use super::tangential_history::{wrap_count, HistoryTransfer};
 use super::{
     chunked_sum, Domain, EnergyLedger, LostParticle, NeighbourList, Particles, Precision,
     RigidBody, FREE,
@@ -98,6 +99,10 @@ pub struct Simulation {
     pub(super) force_accumulator: Vec<Quad>,
     /// True when every quad of `force_accumulator` is zero (the copy-out left it so).
     pub(super) accumulator_is_zero: bool,
+    /// Under a tangential law: each list entry's tangential history ξ [L], in list order
+    /// (see `tangential_history.rs`); empty otherwise.
+    pub(super) tangential_history: Vec<DVec3>,
+
     /// Each particle's half-step velocity change per unit force, (dt/2)/m_i
     /// [√(E/ρ)/(E·L²)], for the `kick_half` = dt/2 it was computed with; recomputed after
     /// every list rebuild (which may reorder the particles).
@@ -162,6 +167,7 @@ impl Simulation {
                 particles.velocity[i] = b.velocity;
             }
         }
+        particles.set_rotation(law.is_tangential());
         let mut sim = Self::unbuilt(particles, domain, law, bodies, settings);
         sim.rebuild();
         sim.evaluate_forces();
@@ -188,6 +194,7 @@ impl Simulation {
             radius_mass: Vec::new(),
             force_accumulator: Vec::new(),
             accumulator_is_zero: false,
+            tangential_history: Vec::new(),
             kick: Vec::new(),
             kick_half: f64::NAN,
             settings,
@@ -235,6 +242,10 @@ impl Simulation {
     /// new interaction range and the forces re-evaluated.
     pub fn set_law(&mut self, law: PairLaw) {
         self.law = law;
+        self.particles.set_rotation(law.is_tangential());
+        if !law.is_tangential() {
+            self.tangential_history = Vec::new();
+        }
         let (r_min, r_max) = self.particles.radius_range();
         self.max_cutoff = law.max_cutoff(r_min, r_max);
         self.rebuild();
@@ -268,10 +279,31 @@ impl Simulation {
         let t0 = Instant::now();
         self.freeze_lost_particles();
         let domain = self.domain;
-        self.particles
-            .position
-            .par_iter_mut()
-            .for_each(|p| *p = domain.wrap(*p));
+        let keeps_history = self.law.is_tangential();
+        let mut transfer = HistoryTransfer::default();
+        if keeps_history {
+            let lengths = domain.lengths;
+            transfer.wraps = self
+                .particles
+                .position
+                .par_iter_mut()
+                .map(|p| {
+                    let before = *p;
+                    *p = domain.wrap(before);
+                    wrap_count(before, *p, lengths)
+                })
+                .collect();
+            if self.tangential_history.len() == self.neighbours.list.len() {
+                transfer.history = std::mem::take(&mut self.tangential_history);
+                transfer.offsets = std::mem::take(&mut self.neighbours.offsets);
+                transfer.list = std::mem::take(&mut self.neighbours.list);
+            }
+        } else {
+            self.particles
+                .position
+                .par_iter_mut()
+                .for_each(|p| *p = domain.wrap(*p));
+        }
         let reach = self.list_reach();
         let order = self.cell_order(reach);
         if order.iter().enumerate().any(|(k, &o)| o != k) {
@@ -282,6 +314,17 @@ impl Simulation {
         self.kick_half = f64::NAN;
         self.timers.neighbour_sort += t0.elapsed();
         self.build_list(reach);
+        if keeps_history {
+            let nl = &self.neighbours;
+            self.tangential_history = if transfer.list.is_empty() {
+                vec![DVec3::ZERO; nl.list.len()]
+            } else {
+                transfer.carry_over(&order, &nl.offsets, &nl.list)
+            };
+            // The histories take 24 bytes per entry; the build's copy of the particles
+            // is not kept between builds under this law.
+            self.neighbours.release_build_copy();
+        }
         self.timers.neighbours += t0.elapsed();
     }
 
@@ -366,8 +409,68 @@ impl Simulation {
     }
 
     /// Pair potential energy [E·L³].
+    /// Pair potential energy [E·L³]: the normal pair potentials and, under a tangential
+    /// law, the tangential springs' ½ k_t |ξ|².
     pub fn potential_energy(&self) -> f64 {
-        super::pair_potential_energy(&self.particles, &self.neighbours, &self.law, &self.domain)
+        let normal = super::pair_potential_energy(
+            &self.particles,
+            &self.neighbours,
+            &self.law,
+            &self.domain,
+        );
+        if self.law.is_tangential() && self.tangential_history.len() == self.neighbours.list.len() {
+            normal
+                + super::tangential_forces::tangential_energy(
+                    &self.neighbours,
+                    &self.tangential_history,
+                    &self.radius_mass,
+                    &self.law,
+                )
+        } else {
+            normal
+        }
+    }
+
+    /// The tangential history ξ of the pair of particles with ids `a` and `b` [L]: the
+    /// elastic tangential displacement of b relative to a (summed over the images of
+    /// the pair that are listed); None when the pair is not listed or the law has no
+    /// tangential part.
+    pub fn pair_history(&self, a: u32, b: u32) -> Option<DVec3> {
+        if self.tangential_history.len() != self.neighbours.list.len() {
+            return None;
+        }
+        let p = &self.particles;
+        let mut found = None;
+        for i in 0..p.len() {
+            let (lo, hi) = (self.neighbours.offsets[i], self.neighbours.offsets[i + 1]);
+            for e in lo as usize..hi as usize {
+                let j = super::neighbours::partner(self.neighbours.list[e]);
+                let h = self.tangential_history[e];
+                let sign = match (p.id[i], p.id[j]) {
+                    (x, y) if (x, y) == (a, b) => 1.0,
+                    (x, y) if (x, y) == (b, a) => -1.0,
+                    _ => continue,
+                };
+                *found.get_or_insert(DVec3::ZERO) += sign * h;
+            }
+        }
+        found
+    }
+
+    /// Rotational kinetic energy of the free particles Σ ½ I ω² = Σ (1/5) m |u|² [E·L³]
+    /// (I = (2/5) m r², u = r ω); 0 without rotation.
+    pub fn rotational_energy(&self) -> f64 {
+        let p = &self.particles;
+        if !p.rotates() {
+            return 0.0;
+        }
+        0.2 * chunked_sum(0..p.len(), 0.0, |i| {
+            if p.body[i] == FREE {
+                p.mass[i] * p.spin[i].length_squared()
+            } else {
+                0.0
+            }
+        })
     }
 
     /// Fraction of the list's entries within their pair's interaction range now [-]
@@ -389,6 +492,8 @@ impl Simulation {
             + self.neighbours.memory_bytes()
             + 16 * self.radius_mass.capacity()
             + 32 * self.force_accumulator.capacity()
+            + 24 * (p.spin.capacity() + p.spin_force.capacity())
+            + 24 * self.tangential_history.capacity()
     }
 }
 

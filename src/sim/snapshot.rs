@@ -67,6 +67,8 @@ fn get_particles(r: &mut Reader) -> Result<Particles, DecodeError> {
         initial_height,
         body,
         id,
+        spin: Vec::new(),
+        spin_force: Vec::new(),
     })
 }
 
@@ -146,6 +148,16 @@ impl Simulation {
             w.dvec3(l.velocity);
         });
         w.usize(self.lost_reported);
+        // Rotation under the full 2022 law: spins, spin forces, and the tangential
+        // history of every list entry (the list is rebuilt exactly, in the same order).
+        let p = &self.particles;
+        w.bool(p.rotates());
+        if p.rotates() {
+            for v in [&p.spin, &p.spin_force] {
+                v.iter().for_each(|x| w.dvec3(*x));
+            }
+            w.seq(&self.tangential_history, |w, x| w.dvec3(*x));
+        }
     }
 
     /// Rebuilds a simulation from [`Simulation::encode_state`] bytes and its pair law;
@@ -210,6 +222,33 @@ impl Simulation {
         } else {
             (Vec::new(), 0)
         };
+        // Rotation (absent from checkpoints written before the tangential law).
+        let mut particles = particles;
+        let mut history = Vec::new();
+        if r.remaining() > 0 && r.bool("rotation")? {
+            let vecs =
+                |r: &mut Reader, what| (0..n).map(|_| r.dvec3(what)).collect::<Result<Vec<_>, _>>();
+            particles.spin = vecs(r, "spins")?;
+            particles.spin_force = vecs(r, "spin forces")?;
+            history = r.seq("tangential histories", 24, |r| {
+                r.dvec3("tangential history")
+            })?;
+        }
+        if particles.rotates() != law.is_tangential() {
+            return Err(DecodeError::Invalid {
+                what: "rotation",
+                detail: format!(
+                    "the state {} rotation but the scene's pair law is {}",
+                    if particles.rotates() { "has" } else { "has no" },
+                    if law.is_tangential() {
+                        "tangential (ν < 0.25)"
+                    } else {
+                        "normal-only (ν = 0.25)"
+                    }
+                ),
+            }
+            .into());
+        }
         let domain = Domain::new(lengths, periodic);
         let mut sim = Simulation::unbuilt(particles, domain, law, bodies, settings);
         sim.step = step;
@@ -230,6 +269,14 @@ impl Simulation {
         sim.build_list(reach);
         sim.neighbours.builds = builds;
         sim.particles.position = current;
+        if sim.law.is_tangential() {
+            expect_len(
+                "tangential histories",
+                history.len(),
+                sim.neighbours.list.len(),
+            )?;
+            sim.tangential_history = history;
+        }
         Ok(sim)
     }
 }
@@ -241,10 +288,33 @@ pub fn state_fingerprint(sim: &Simulation) -> Vec<u8> {
     let mut order: Vec<usize> = (0..p.len()).collect();
     order.sort_by_key(|&i| p.id[i]);
     let mut w = Writer::new();
-    for i in order {
+    for &i in &order {
         w.u32(p.id[i]);
         for v in [p.position[i], p.velocity[i], p.force[i]] {
             w.dvec3(v);
+        }
+    }
+    if p.rotates() {
+        for &i in &order {
+            w.dvec3(p.spin[i]);
+            w.dvec3(p.spin_force[i]);
+        }
+        // Each entry's history by the ids of its pair (the list order follows the
+        // particles' sort, which the fingerprint leaves out).
+        let mut entries: Vec<(u32, u32, [u64; 3])> = Vec::new();
+        for i in 0..p.len() {
+            let (lo, hi) = (sim.neighbours.offsets[i], sim.neighbours.offsets[i + 1]);
+            for e in lo as usize..hi as usize {
+                let j = super::neighbours::partner(sim.neighbours.list[e]);
+                let h = sim.tangential_history[e];
+                entries.push((p.id[i], p.id[j], h.to_array().map(f64::to_bits)));
+            }
+        }
+        entries.sort_unstable();
+        for (a, b, h) in entries {
+            w.u32(a);
+            w.u32(b);
+            h.iter().for_each(|&x| w.u64(x));
         }
     }
     for b in &sim.bodies {

@@ -3,15 +3,28 @@
 //! rebuild when due, the forces, and the second half kick.
 
 use super::forces::compute_forces;
+use super::tangential_forces::{compute_tangential_forces, TangentialSources, TangentialTargets};
 use super::{chunked_sum, BlowUp, BodyKind, Precision, Simulation, CHUNK, FREE, MAX_BODIES};
 use glam::DVec3;
 use rayon::prelude::*;
 use std::time::Instant;
 
 impl Simulation {
-    /// Evaluates pair forces and the bodies' total forces at the current state.
+    /// Evaluates pair forces and the bodies' total forces at the current state. Under a
+    /// tangential law the pairs' histories are read, not advanced (as at the start of a
+    /// run: only a step advances them).
     pub fn evaluate_forces(&mut self) {
+        self.evaluate(false);
+    }
+
+    /// Pair forces (and, under a tangential law, spin forces, advancing the histories
+    /// by dt when `advance`), then the bodies' total forces.
+    fn evaluate(&mut self, advance: bool) {
         let t0 = Instant::now();
+        if self.law.is_tangential() {
+            let dissipation = self.tangential_pair_forces(advance);
+            return self.collect_forces(t0, dissipation);
+        }
         let (p, acc, nl, rm, law, domain) = (
             &self.particles,
             &mut self.force_accumulator,
@@ -22,7 +35,7 @@ impl Simulation {
         );
         let ledger = self.energy.is_some();
         let zeroed = self.accumulator_is_zero;
-        let mut dissipation = match (self.settings.precision, ledger) {
+        let dissipation = match (self.settings.precision, ledger) {
             (Precision::Double, false) => {
                 compute_forces::<f64, false>(p, acc, nl, rm, law, domain, zeroed)
             }
@@ -36,6 +49,51 @@ impl Simulation {
                 compute_forces::<f32, true>(p, acc, nl, rm, law, domain, zeroed)
             }
         };
+        self.collect_forces(t0, dissipation);
+    }
+
+    /// The tangential kernel into the force accumulator (cleared first unless known to
+    /// be zero) and the particles' spin forces (cleared first); returns its dissipated
+    /// power when the ledger is open.
+    fn tangential_pair_forces(&mut self, advance: bool) -> f64 {
+        let n = self.particles.len();
+        if !self.accumulator_is_zero {
+            self.force_accumulator.clear();
+        }
+        self.force_accumulator.resize(n, Default::default());
+        if self.tangential_history.len() != self.neighbours.list.len() {
+            self.tangential_history = vec![DVec3::ZERO; self.neighbours.list.len()];
+        }
+        let p = &mut self.particles;
+        p.spin_force
+            .par_chunks_mut(CHUNK)
+            .for_each(|c| c.fill(DVec3::ZERO));
+        let sources = TangentialSources {
+            position: &p.position,
+            velocity: &p.velocity,
+            spin: &p.spin,
+            radius_mass: &self.radius_mass,
+        };
+        let targets = TangentialTargets {
+            forces: &mut self.force_accumulator,
+            spin_forces: &mut p.spin_force,
+            history: &mut self.tangential_history,
+        };
+        let (nl, law, domain, dt) = (&self.neighbours, &self.law, &self.domain, self.settings.dt);
+        use compute_tangential_forces as kernel;
+        match (self.energy.is_some(), advance) {
+            (false, false) => kernel::<false, false>(sources, targets, nl, law, domain, dt),
+            (false, true) => kernel::<false, true>(sources, targets, nl, law, domain, dt),
+            (true, false) => kernel::<true, false>(sources, targets, nl, law, domain, dt),
+            (true, true) => kernel::<true, true>(sources, targets, nl, law, domain, dt),
+        }
+    }
+
+    /// Copies the accumulated pair forces (and spin forces) out to the particles, adds
+    /// the global drag, sums each body's force, and records the evaluation in the
+    /// energy ledger; `t0` started the evaluation's timer.
+    fn collect_forces(&mut self, t0: Instant, mut dissipation: f64) {
+        let ledger = self.energy.is_some();
         let rate = self.settings.global_damping;
         if rate > 0.0 && ledger {
             let p = &self.particles;
@@ -168,9 +226,15 @@ impl Simulation {
                 })
                 .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
         };
+        // Spins: the same half kicks (no drift: a sphere's orientation does not matter).
+        let spin2 = match self.particles.rotates() {
+            true => self.kick_spins(if pending { 2 } else { 1 }),
+            false => 0.0,
+        };
         // 3. Blow-up checks.
         let d0 = self.settings.reference_diameter;
         if !step2.is_finite()
+            || !spin2.is_finite()
             || !since2.is_finite()
             || self.bodies.iter().any(|b| !b.velocity.is_finite())
         {
@@ -195,8 +259,9 @@ impl Simulation {
         if since2.sqrt() > 0.5 * self.effective_skin() {
             self.rebuild();
         }
-        // 5. Forces at the new positions (damping with the half-step velocities).
-        self.evaluate_forces();
+        // 5. Forces at the new positions (damping with the half-step velocities), the
+        //    tangential histories advanced by dt.
+        self.evaluate(true);
         // 6. Second half kick.
         let t1 = Instant::now();
         for (k, b) in self.bodies.iter_mut().enumerate() {
@@ -207,6 +272,9 @@ impl Simulation {
             self.body_force_sum[k] += b.force;
         }
         self.refresh_kick(half);
+        if !deferred && self.particles.rotates() {
+            self.kick_spins(1);
+        }
         if !deferred {
             let kick = &self.kick;
             let p = &mut self.particles;
@@ -232,6 +300,33 @@ impl Simulation {
         self.time += dt;
         self.timers.integration += t1.elapsed();
         Ok(())
+    }
+
+    /// `halves` half kicks of the free particles' spins by their spin forces:
+    /// u += G (dt/2)/((2/5) m), each half kick rounded on its own (the bits of separate
+    /// kicks); returns the largest |u|² (NaN when any is not finite).
+    fn kick_spins(&mut self, halves: u32) -> f64 {
+        let kick = &self.kick;
+        let p = &mut self.particles;
+        let (u, g, body) = (&mut p.spin, &p.spin_force, &p.body);
+        u.par_chunks_mut(CHUNK)
+            .enumerate()
+            .map(|(c, uc)| {
+                let mut largest: f64 = 0.0;
+                for (k, uk) in uc.iter_mut().enumerate() {
+                    let i = c * CHUNK + k;
+                    if body[i] != FREE {
+                        continue;
+                    }
+                    let factor = kick[i] * SPIN_KICK;
+                    for _ in 0..halves {
+                        *uk += g[i] * factor;
+                    }
+                    largest = nan_max(largest, uk.length_squared());
+                }
+                largest
+            })
+            .reduce(|| 0.0, nan_max)
     }
 
     /// Makes `kick` hold (dt/2)/m_i for `half` = dt/2 and the current particle order.
@@ -272,6 +367,9 @@ struct SecondKick {
     /// This step's is left to the next step's first pass.
     deferred: bool,
 }
+
+/// m/I · r² = 5/2: a spin u = r ω changes at G/((2/5) m) = 2.5 G/m.
+const SPIN_KICK: f64 = 2.5;
 
 #[inline(always)]
 fn nan_max(a: f64, b: f64) -> f64 {
