@@ -7,9 +7,6 @@ use crate::model::Material;
 use crate::output::{timestamp, Chart, ChartSeries as Series, Style};
 use crate::scene::{Scene, StrainSample};
 
-/// Target Poisson ratio of the model (no tangential forces) [-].
-pub const TARGET_POISSON_RATIO: f64 = 0.25;
-
 /// The paper's shear strength τ_m/σ_m [-].
 pub const TARGET_SHEAR_RATIO: f64 = 0.22;
 
@@ -56,9 +53,10 @@ impl Comparison {
             Self::row(
                 "Poisson's ratio ν",
                 Some(t.poisson_ratio),
-                Some(TARGET_POISSON_RATIO),
+                Some(m.poisson_ratio),
                 "",
             ),
+            Self::row("affine (Voigt) ν_aff", Some(a.poisson_ratio), None, ""),
             Self::row(
                 "apparent dσ_xx/dε_xx",
                 Some(t.apparent_modulus),
@@ -68,7 +66,7 @@ impl Comparison {
             Self::row(
                 "apparent −dε_lat/dε_xx",
                 Some(t.apparent_poisson_ratio),
-                Some(TARGET_POISSON_RATIO),
+                Some(m.poisson_ratio),
                 "",
             ),
             Self::row(
@@ -96,7 +94,7 @@ impl Comparison {
 
     /// Rows of a shear test.
     pub fn shear(s: &ShearProperties, m: &Material, a: &AffineModuli) -> Vec<Comparison> {
-        let g_target = m.youngs_modulus / (2.0 * (1.0 + TARGET_POISSON_RATIO));
+        let g_target = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
         vec![
             Self::row(
                 "shear modulus G",
@@ -104,13 +102,7 @@ impl Comparison {
                 Some(g_target),
                 "E",
             ),
-            // Isotropic affine estimate: μ = Σ k ℓ²/(15 V) = 0.4 E_aff.
-            Self::row(
-                "affine (Voigt) G_aff",
-                Some(0.4 * a.youngs_modulus),
-                None,
-                "E",
-            ),
+            Self::row("affine (Voigt) G_aff", Some(a.shear_modulus), None, "E"),
             Self::row(
                 "shear strength τ_m (peak)",
                 Some(s.peak_shear_stress),
@@ -216,6 +208,8 @@ impl RunInfo {
                 "critical_length": m.map(|m| m.critical_length()),
                 "max_pair_diameter": m.map(|m| m.max_pair_diameter()),
                 "restitution": config.material.restitution,
+                "poisson_ratio": m.map(|m| m.poisson_ratio),
+                "shear_strength": m.map(|m| m.shear_strength),
                 "large_pair_rule": config.material.large_pair_rule.as_str(),
                 "large_pair_fraction": scene.large_pair_fraction,
             },
@@ -291,7 +285,7 @@ pub fn tension_charts(
                 "E = {:.3} E (target {:.3})",
                 t.youngs_modulus, m.youngs_modulus
             ),
-            format!("ν = {:.3} (target {TARGET_POISSON_RATIO})", t.poisson_ratio),
+            format!("ν = {:.3} (target {})", t.poisson_ratio, m.poisson_ratio),
             format!("moduli fitted over ε_xx ≤ {:.4}", t.fit_strain),
             format!("peak = {:.4} E (σ_m = {:.4} E)", t.peak_stress, m.strength),
             match t.work_of_fracture {
@@ -322,9 +316,9 @@ pub fn tension_charts(
                 Style::Dashed,
             ),
             series(
-                "target ν = 0.25",
+                &format!("target ν = {}", m.poisson_ratio),
                 GREEN,
-                vec![(0.0, 0.0), (reach, TARGET_POISSON_RATIO * reach)],
+                vec![(0.0, 0.0), (reach, m.poisson_ratio * reach)],
                 Style::Dashed,
             ),
         ],
@@ -367,7 +361,7 @@ pub fn shear_charts(
         })
         .collect();
     let target_tau = TARGET_SHEAR_RATIO * m.strength;
-    let g_target = m.youngs_modulus / (2.0 * (1.0 + TARGET_POISSON_RATIO));
+    let g_target = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
     let reach = (1.5 * s.strain_at_peak).min(g_max);
     let chart = Chart {
         title: format!("{name}: pure shear (ε_xx = −ε_yy)"),

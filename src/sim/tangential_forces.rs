@@ -12,7 +12,7 @@
 
 use super::forces::{pair_force_terms, pair_geometry};
 use super::neighbours::partner;
-use super::pair_block::{gather, scatter, BlockRows, Gathered, PairSources, Quad, SharedQuads};
+use super::pair_block::{gather, BlockRows, Gathered, PairSources, Quad, SharedQuads};
 use super::{has_avx512, Domain, NeighbourList, PairEntry};
 use crate::model::{LawVariant, PairLaw, TangentialPair};
 use glam::DVec3;
@@ -166,10 +166,7 @@ pub fn compute_tangential_forces<const POWER: bool, const ADVANCE: bool>(
                 // SAFETY: as the normal kernel's scatter: the block's rows lie in this
                 // slab and their partners in this slab or the next, and slabs processed
                 // concurrently are two apart.
-                unsafe {
-                    scatter(block, &s.normal.f, out_f, avx512);
-                    scatter_spin_forces(block, &s.spin_force, out_g);
-                }
+                unsafe { scatter_both(block, &s.normal.f, &s.spin_force, out_f, out_g) };
                 i0 = i1;
             }
             power
@@ -300,23 +297,45 @@ fn block_tangential_portable<const POWER: bool, const ADVANCE: bool, const V: u8
     power
 }
 
-/// Adds each entry's spin force `g[k]` to both particles of the pair, in list order:
-/// the row's are summed from zero and added to row i's total after its partners'.
+/// Adds each entry's force `f[k]` (on i; its opposite on j) into `forces` and its spin
+/// force `g[k]` (the same on both) into `spin_forces`, in list order: the row's sums
+/// start from zero, entry by entry, and are added to row i's totals after the row's
+/// partners have been updated (the order of the normal kernel's `scatter`, whose
+/// bits the forces keep).
 ///
 /// # Safety
-/// As [`scatter`]: `out` has a quad per particle, no other thread touches the block's
-/// rows or partners meanwhile.
-unsafe fn scatter_spin_forces(block: BlockRows, g: &[DVec3], out: SharedHistory) {
-    let out = out.0;
+/// As the normal kernel's `scatter`: `forces` and `spin_forces` have an element per particle, no other
+/// thread touches the block's rows or partners meanwhile.
+unsafe fn scatter_both(
+    block: BlockRows,
+    f: &[Quad],
+    g: &[DVec3],
+    forces: SharedQuads,
+    spin_forces: SharedHistory,
+) {
+    let (out_f, out_g) = (forces.0, spin_forces.0);
     let first = block.offsets[block.start] as usize;
     for i in block.start..block.end {
+        let mut fi = [0.0f64; 4];
         let mut gi = DVec3::ZERO;
         for e in block.offsets[i] as usize..block.offsets[i + 1] as usize {
-            let gk = *g.get_unchecked(e - first);
+            let k = e - first;
+            let j = partner(block.list[e]);
+            let fk = f.get_unchecked(k).0;
+            let oj = &mut (*out_f.add(j)).0;
+            for c in 0..4 {
+                fi[c] += fk[c];
+                oj[c] -= fk[c];
+            }
+            let gk = *g.get_unchecked(k);
             gi += gk;
-            *out.add(partner(block.list[e])) += gk;
+            *out_g.add(j) += gk;
         }
-        *out.add(i) += gi;
+        let oi = &mut (*out_f.add(i)).0;
+        for c in 0..4 {
+            oi[c] += fi[c];
+        }
+        *out_g.add(i) += gi;
     }
 }
 
