@@ -10,6 +10,10 @@ use rand::SeedableRng;
 /// threads, see the README).
 pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 1.0e7;
 
+/// A step under the full 2022 law (ν < 0.25) over one under the normal-only law, on
+/// the paper's system (docs/performance figures of the tangential kernel) [-].
+pub const TANGENTIAL_COST: f64 = 2.0;
+
 /// Derived quantities of a scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Derived {
@@ -79,7 +83,12 @@ impl Derived {
             particles,
             steps,
             frame_steps,
-            estimated_seconds: particles as f64 * steps as f64 / NOMINAL_PARTICLE_STEPS_PER_SECOND,
+            estimated_seconds: particles as f64 * steps as f64 / NOMINAL_PARTICLE_STEPS_PER_SECOND
+                * if material.is_tangential() {
+                    TANGENTIAL_COST
+                } else {
+                    1.0
+                },
         })
     }
 }
