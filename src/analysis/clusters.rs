@@ -16,6 +16,8 @@
 //! either way). A lone free particle is a wear particle of size 1; use
 //! [`ClusterReport::wear_particles_min`] to require a minimum size.
 
+use super::union_find::UnionFind;
+
 /// Which rigid body a particle belongs to, if any.
 #[repr(u8)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -94,50 +96,6 @@ impl ClusterReport {
             .map(|&c| &self.clusters[c])
             .find(|c| c.particles >= min_particles)
             .map(|c| c.equivalent_diameter)
-    }
-}
-
-/// Disjoint-set forest over `0..n` (path compression, union by size).
-struct UnionFind {
-    parent: Vec<u32>,
-    size: Vec<u32>,
-}
-
-impl UnionFind {
-    fn new(n: usize) -> Self {
-        UnionFind {
-            parent: (0..n as u32).collect(),
-            size: vec![1; n],
-        }
-    }
-
-    fn find(&mut self, i: u32) -> u32 {
-        let mut root = i;
-        while self.parent[root as usize] != root {
-            root = self.parent[root as usize];
-        }
-        let mut j = i;
-        while self.parent[j as usize] != root {
-            let next = self.parent[j as usize];
-            self.parent[j as usize] = root;
-            j = next;
-        }
-        root
-    }
-
-    fn union(&mut self, a: u32, b: u32) {
-        let (ra, rb) = (self.find(a), self.find(b));
-        if ra == rb {
-            return;
-        }
-        // Larger tree absorbs the smaller; ties go to the smaller root index.
-        let (big, small) = match self.size[ra as usize].cmp(&self.size[rb as usize]) {
-            std::cmp::Ordering::Greater => (ra, rb),
-            std::cmp::Ordering::Less => (rb, ra),
-            std::cmp::Ordering::Equal => (ra.min(rb), ra.max(rb)),
-        };
-        self.parent[small as usize] = big;
-        self.size[big as usize] += self.size[small as usize];
     }
 }
 

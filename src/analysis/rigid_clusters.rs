@@ -1,0 +1,250 @@
+//! Rigid clusters (SPEC §6, wear particles): regions that move as one body over a short
+//! window of sliding, found from the particles' window displacements.
+//!
+//! 1. **Patch fits.** For every free particle, the rigid motion (exact finite rotation,
+//!    [`fit_rigid_motion`]) that best takes its *patch* (itself and its interacting
+//!    neighbours, positions relative to it) from where it was at the start of the
+//!    window to where it is at the end. Its residual is the rms misfit over the
+//!    sliding displacement s = v0·Δt of the window: small inside a region that moves as
+//!    one body, large in a flowing band. A patch of fewer than [`MIN_PATCH`] points has
+//!    no fit (its residual cannot tell rigid from flowing). A rigid layer's particle
+//!    moves with its layer: its motion is the layer's translation, residual 0.
+//! 2. **Links.** Two interacting particles are linked when both residuals are below
+//!    [`RigidThresholds::residual`] and their motions agree: each particle's motion
+//!    predicts the other's displacement within [`RigidThresholds::agreement`]·s. So a
+//!    free particle links to a rigid layer's particle only when it moves with that
+//!    layer; a patch straddling a contact, whose fit is a compromise between the two
+//!    sides, cannot carry a link into the layer.
+//! 3. **Cores.** Connected components of the links, of at least
+//!    [`RigidThresholds::min_particles`] particles. A smaller group (a particle whose
+//!    patch happens to fit, a pair straddling a rolling contact, a clump of a dense
+//!    band) is no region: its particles stay free to join a neighbouring cluster's rim.
+//! 4. **Rim.** The particles at a cluster's surface touch something that moves
+//!    otherwise (the bodies, the flowing band), so their own patch fits badly: up to two
+//!    rings of them are added ([`super::rim`]), each particle when the motion of the
+//!    cluster's particle next to it predicts its displacement within the agreement
+//!    tolerance and better than either body's motion does.
+//!
+//! Everything is a function of the input arrays in id order: no dependence on pair
+//! order or thread count.
+
+use super::adjacency::Adjacency;
+use super::clusters::BodyTag;
+use super::rigid_motion::{fit_rigid_motion, RigidMotion};
+use super::rim::grow_rim;
+use super::union_find::UnionFind;
+use glam::DVec3;
+
+/// Fewest points (the particle and its neighbours) a patch fit needs. Three points
+/// determine a rigid motion (6 unknowns, 9 data); a fourth gives a residual that
+/// measures misfit rather than noise.
+pub const MIN_PATCH: usize = 4;
+
+/// Marks a particle that is in no rigid cluster.
+pub const NO_CLUSTER: u32 = u32::MAX;
+
+/// The motion of every particle over the window, by id.
+#[derive(Clone, Copy, Debug)]
+pub struct WindowMotion<'a> {
+    /// Centres at the end of the window [L] (wrapped in the periodic box).
+    pub position: &'a [DVec3],
+    /// Displacements over the window, minimum images [L].
+    pub displacement: &'a [DVec3],
+    /// Rigid body of each particle (missing entries: free).
+    pub body: &'a [BodyTag],
+    /// Periodic length per axis, 0 for a non-periodic axis [L].
+    pub period: DVec3,
+    /// Displacement of the bottom body over the window [L] (zero when it is fixed).
+    pub bottom: DVec3,
+    /// Displacement of the top body over the window [L].
+    pub top: DVec3,
+    /// The scale of the thresholds: the sliding displacement v0·Δt of the window [L].
+    pub scale: f64,
+    /// Duration Δt of the window [L/√(E/ρ)].
+    pub duration: f64,
+}
+
+impl WindowMotion<'_> {
+    /// Minimum image of a separation `d` [L].
+    pub fn minimum_image(&self, mut d: DVec3) -> DVec3 {
+        for a in 0..3 {
+            let p = self.period[a];
+            if p > 0.0 {
+                d[a] -= p * (d[a] / p).round();
+            }
+        }
+        d
+    }
+
+    /// Offset of particle `k` from particle `i` at the start of the window [L].
+    pub fn start_offset(&self, i: usize, k: usize) -> DVec3 {
+        let now = self.minimum_image(self.position[k] - self.position[i]);
+        now - (self.displacement[k] - self.displacement[i])
+    }
+
+    fn tag(&self, i: usize) -> BodyTag {
+        self.body.get(i).copied().unwrap_or_default()
+    }
+}
+
+/// Thresholds of the rigid-cluster rule, relative to the window's sliding displacement
+/// s = v0·Δt (dimensionless), and the smallest cluster.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidThresholds {
+    /// Largest patch residual (rms misfit / s) of a rigidly moving particle [-].
+    pub residual: f64,
+    /// Largest difference between a neighbour's displacement and the one a particle's
+    /// fitted motion predicts for it, over s [-].
+    pub agreement: f64,
+    /// Fewest linked particles of a rigid cluster's core (its rim comes on top) [-].
+    pub min_particles: u32,
+}
+
+/// One particle's patch fit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatchFit {
+    /// The motion about the particle's position at the start of the window.
+    pub motion: RigidMotion,
+    /// Residual: rms misfit over s [-].
+    pub residual: f64,
+}
+
+/// A rigid cluster.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RigidCluster {
+    /// Its particles, ascending ids (core and rim).
+    pub members: Vec<u32>,
+    /// How many of them are core particles (linked, small residual); the rest is rim.
+    pub core: u32,
+}
+
+/// Result of [`rigid_clusters`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RigidClusters {
+    /// Patch fit of each particle (None: too few neighbours, or bad input).
+    pub fits: Vec<Option<PatchFit>>,
+    /// Cluster of each particle (index into `clusters`), or [`NO_CLUSTER`].
+    pub cluster_of: Vec<u32>,
+    /// The clusters, numbered in order of their smallest core particle.
+    pub clusters: Vec<RigidCluster>,
+}
+
+impl RigidClusters {
+    /// Whether particle `i`'s patch moves rigidly by `th`.
+    pub fn is_rigid(&self, i: usize, th: &RigidThresholds) -> bool {
+        self.fits[i].is_some_and(|f| f.residual < th.residual)
+    }
+}
+
+/// Fits every particle's patch (see the module documentation).
+pub fn patch_fits(m: &WindowMotion, adj: &Adjacency) -> Vec<Option<PatchFit>> {
+    let mut start = Vec::new();
+    let mut disp = Vec::new();
+    (0..adj.len())
+        .map(|i| {
+            if m.scale.is_nan() || m.scale <= 0.0 {
+                return None;
+            }
+            // A rigid layer's particle moves with its layer: no fit needed.
+            let body = match m.tag(i) {
+                BodyTag::Bottom => Some(m.bottom),
+                BodyTag::Top => Some(m.top),
+                BodyTag::Free => None,
+            };
+            if let Some(t) = body {
+                return Some(PatchFit {
+                    motion: RigidMotion::translation(t),
+                    residual: 0.0,
+                });
+            }
+            let partners = adj.of(i);
+            if partners.len() + 1 < MIN_PATCH {
+                return None;
+            }
+            start.clear();
+            disp.clear();
+            start.push(DVec3::ZERO);
+            disp.push(*m.displacement.get(i)?);
+            for &k in partners {
+                start.push(m.start_offset(i, k as usize));
+                disp.push(m.displacement[k as usize]);
+            }
+            let fit = fit_rigid_motion(&start, &disp)?;
+            Some(PatchFit {
+                motion: fit.motion,
+                residual: fit.rms / m.scale,
+            })
+        })
+        .collect()
+}
+
+/// The rigid clusters of the particles of `m` linked by `adj` (see the module
+/// documentation). `m`'s arrays must hold `adj.len()` particles.
+pub fn rigid_clusters(m: &WindowMotion, adj: &Adjacency, th: &RigidThresholds) -> RigidClusters {
+    let n = adj.len();
+    let fits = patch_fits(m, adj);
+    let tol = th.agreement * m.scale;
+    let rigid = |i: usize| fits[i].is_some_and(|f| f.residual < th.residual);
+    let mut uf = UnionFind::new(n);
+    for i in 0..n {
+        let Some(fi) = fits[i].filter(|_| rigid(i)) else {
+            continue;
+        };
+        for &j in adj.of(i).iter().filter(|&&j| j as usize > i) {
+            let j = j as usize;
+            let Some(fj) = fits[j].filter(|_| rigid(j)) else {
+                continue;
+            };
+            let r = m.start_offset(i, j);
+            let agree = (fi.motion.displacement_at(r) - fj.motion.translation).length() <= tol
+                && (fj.motion.displacement_at(-r) - fi.motion.translation).length() <= tol;
+            if agree {
+                uf.union(i as u32, j as u32);
+            }
+        }
+    }
+    // Cores of at least min_particles particles, numbered by their smallest particle.
+    let mut size = vec![0u32; n];
+    for i in (0..n).filter(|&i| rigid(i)) {
+        size[uf.find(i as u32) as usize] += 1;
+    }
+    let mut core_of = vec![NO_CLUSTER; n];
+    let mut id_of_root = vec![NO_CLUSTER; n];
+    let mut cores: Vec<Vec<u32>> = Vec::new();
+    for i in (0..n).filter(|&i| rigid(i)) {
+        let root = uf.find(i as u32) as usize;
+        if size[root] < th.min_particles {
+            continue;
+        }
+        if id_of_root[root] == NO_CLUSTER {
+            id_of_root[root] = cores.len() as u32;
+            cores.push(Vec::new());
+        }
+        core_of[i] = id_of_root[root];
+        cores[core_of[i] as usize].push(i as u32);
+    }
+    let mut member_of = core_of;
+    grow_rim(m, adj, &fits, &mut member_of, tol);
+    let mut members: Vec<Vec<u32>> = cores.iter().map(|_| Vec::new()).collect();
+    for (k, &c) in member_of.iter().enumerate() {
+        if c != NO_CLUSTER {
+            members[c as usize].push(k as u32);
+        }
+    }
+    let mut cluster_of = vec![NO_CLUSTER; n];
+    let mut clusters = Vec::new();
+    for (core, list) in cores.iter().zip(members) {
+        for &k in &list {
+            cluster_of[k as usize] = clusters.len() as u32;
+        }
+        clusters.push(RigidCluster {
+            members: list,
+            core: core.len() as u32,
+        });
+    }
+    RigidClusters {
+        fits,
+        cluster_of,
+        clusters,
+    }
+}
