@@ -104,6 +104,9 @@ pub struct Frame {
     pub particles: Option<FrameParticles>,
     /// Interacting pairs by particle id, each once (i < j), when requested.
     pub pairs: Option<Vec<(u32, u32)>>,
+    /// Each particle's displacement over the wear window before the frame, when the run
+    /// loop captured its start ([`crate::window_capture::WindowCapture`]).
+    pub window: Option<crate::window_capture::WindowDisplacements>,
 }
 
 impl Frame {
@@ -159,6 +162,7 @@ impl Frame {
             sliding,
             particles,
             pairs,
+            window: None,
         }
     }
 }

@@ -19,3 +19,4 @@ pub mod model;
 pub mod output;
 pub mod scene;
 pub mod sim;
+pub mod window_capture;

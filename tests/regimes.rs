@@ -11,8 +11,9 @@ use thirdbody::analysis::Regime;
 use thirdbody::config::SceneConfig;
 use thirdbody::frame::{Frame, FrameContent};
 use thirdbody::measure::{
-    Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary, SummaryPoint,
+    Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary, SummaryPoint, WearSettings,
 };
+use thirdbody::window_capture::{window_steps, WindowCapture};
 
 fn regime_scene(name: &str, overrides: &[&str]) -> SceneConfig {
     let path = format!("{}/configs/regimes/{name}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -21,23 +22,37 @@ fn regime_scene(name: &str, overrides: &[&str]) -> SceneConfig {
     SceneConfig::parse(&text, &path, &overrides).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// Runs the scene to its distance, measuring every frame.
+/// Runs the scene to its distance, measuring every frame as `run` does (each frame's
+/// wear window captured before it).
 fn measured_run(config: &SceneConfig) -> Vec<Observation> {
     let mut scene = build(config);
     let m = &config.measurements;
+    let wear = WearSettings::from(m);
     let mut analyzer = Analyzer::new(AnalyzerSettings::from(m));
     let content = FrameContent {
         particles: true,
         pairs: true,
     };
+    let steps = window_steps(
+        config,
+        &scene.kind,
+        scene.sim.settings.dt,
+        scene.frame_steps,
+    );
+    let mut window = WindowCapture::new(steps);
+    let (every, end) = (scene.frame_steps, scene.run_steps);
+    let next_frame = |s: u64| ((s / every + 1) * every).min(end);
     let mut observations = Vec::new();
-    let mut done = 0;
-    while done < scene.run_steps {
-        let n = scene.frame_steps.min(scene.run_steps - done);
-        scene.sim.run(n).unwrap();
-        done += n;
-        let frame = Frame::capture(&mut scene.sim, &scene.kind, content);
-        let raw = RawMeasurement::from_frame(&frame, m.bins, m.min_wear_particles).unwrap();
+    while scene.sim.step < end {
+        let frame_step = next_frame(scene.sim.step);
+        if let Some(c) = window.prepare(&scene.sim, frame_step) {
+            scene.sim.run(c - scene.sim.step).unwrap();
+            window.prepare(&scene.sim, frame_step);
+        }
+        scene.sim.run(frame_step - scene.sim.step).unwrap();
+        let mut frame = Frame::capture(&mut scene.sim, &scene.kind, content);
+        window.attach(&mut frame, &scene.sim);
+        let raw = RawMeasurement::from_frame(&frame, m.bins, &wear).unwrap();
         observations.push(analyzer.push(raw));
     }
     observations

@@ -8,7 +8,8 @@ use std::str::FromStr;
 /// Sliding regime of the interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Regime {
-    /// Bodies fully connected, no gap: shear localised in a band.
+    /// No wear particle (or none that opens the layer), bodies connected: shear
+    /// localised in a band.
     ShearBand,
     /// Wear particles / gaps in a granular third body.
     Mixed,
@@ -103,7 +104,7 @@ impl Default for RegimeThresholds {
 pub struct RegimeInput {
     /// A particle path joins the bottom and top bodies.
     pub bodies_connected: bool,
-    /// Number of wear particles (informational; not used by the rule).
+    /// Number of wear particles (by the run's wear rule, at least the minimum size).
     pub wear_particle_count: usize,
     /// Equivalent diameter of the largest wear particle (L), if any.
     pub largest_wear_diameter: Option<f64>,
@@ -115,8 +116,8 @@ pub struct RegimeInput {
 }
 
 impl RegimeInput {
-    /// Input from a cluster report, counting only wear particles with at
-    /// least `th.min_wear_particles` particles.
+    /// Input from a cluster report (the connectivity rule), counting only wear
+    /// particles with at least `th.min_wear_particles` particles.
     pub fn from_clusters(
         report: &ClusterReport,
         th: &RegimeThresholds,
@@ -133,28 +134,29 @@ impl RegimeInput {
     }
 }
 
-/// Regime of one frame. Rule, in order:
+/// Regime of one frame (SPEC §6). Rule, in order:
 /// 1. if `largest_wear_diameter > large_particle_fraction · height` →
 ///    [`Regime::LargeParticles`];
-/// 2. else if `bodies_connected` and (`density_ratio_min` is `None` or
-///    `≥ gap_density`) → [`Regime::ShearBand`];
-/// 3. else → [`Regime::Mixed`].
+/// 2. else if a wear particle is present (`wear_particle_count > 0`) and the layer
+///    shows a density dip (`density_ratio_min < gap_density`) → [`Regime::Mixed`];
+/// 3. else if the bodies are not connected (a gap all across the interface, with or
+///    without debris) → [`Regime::Mixed`];
+/// 4. else → [`Regime::ShearBand`]: no wear particle, or debris that leaves the layer
+///    as dense as the bulk.
 ///
-/// `wear_particle_count` is not used (wear particles are filtered by size
-/// when the input is built, see [`RegimeInput::from_clusters`]). NaN
-/// comparisons are false: a NaN diameter never triggers rule 1 and a NaN
-/// density ratio fails rule 2.
+/// NaN comparisons are false: a NaN diameter never triggers rule 1 and a NaN density
+/// ratio is no dip.
 pub fn classify(input: &RegimeInput, th: &RegimeThresholds) -> Regime {
     let large = input
         .largest_wear_diameter
         .is_some_and(|d| d > th.large_particle_fraction * input.height);
+    let dip = input.density_ratio_min.is_some_and(|r| r < th.gap_density);
     if large {
         Regime::LargeParticles
-    } else if input.bodies_connected && input.density_ratio_min.is_none_or(|r| r >= th.gap_density)
-    {
-        Regime::ShearBand
-    } else {
+    } else if (input.wear_particle_count > 0 && dip) || !input.bodies_connected {
         Regime::Mixed
+    } else {
+        Regime::ShearBand
     }
 }
 
@@ -303,21 +305,29 @@ mod tests {
             classify(&input(true, Some(0.3), None), &th),
             Regime::ShearBand
         );
-        // Rule 2: connected, no dip or dense enough.
+        // Rule 2: wear particles in a layer less dense than the bulk.
+        assert_eq!(
+            classify(&input(true, Some(0.05), Some(0.89)), &th),
+            Regime::Mixed
+        );
+        // Rule 3: no path between the bodies.
+        assert_eq!(classify(&input(false, None, None), &th), Regime::Mixed);
+        // Rule 4: no wear particle (dip or not), or wear particles in a dense layer.
         assert_eq!(
             classify(&input(true, Some(0.05), None), &th),
             Regime::ShearBand
         );
         assert_eq!(
-            classify(&input(true, None, Some(0.9)), &th),
+            classify(&input(true, Some(0.05), Some(0.9)), &th),
             Regime::ShearBand
         );
-        // Rule 3: connected with a gap, or not connected.
-        assert_eq!(classify(&input(true, None, Some(0.89)), &th), Regime::Mixed);
-        assert_eq!(classify(&input(false, None, None), &th), Regime::Mixed);
         assert_eq!(
-            classify(&input(true, None, Some(f64::NAN)), &th),
-            Regime::Mixed
+            classify(&input(true, None, Some(0.5)), &th),
+            Regime::ShearBand
+        );
+        assert_eq!(
+            classify(&input(true, Some(0.05), Some(f64::NAN)), &th),
+            Regime::ShearBand
         );
     }
 

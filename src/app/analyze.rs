@@ -109,6 +109,9 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     );
     // Optional: runs written before session 15 have no fluctuation column.
     let p_fluct = column(&ph, "v_fluctuation_over_v0", "profiles.csv").ok();
+    // Optional: runs written before the motion wear rule have no window columns.
+    let c_window = column(&sh, "wear_window", "series.csv").ok();
+    let c_flowing = column(&sh, "flowing_fraction", "series.csv").ok();
     let bins = config.measurements.bins;
     let num = |s: &str| -> anyhow::Result<f64> {
         s.parse::<f64>()
@@ -144,6 +147,12 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     let rigid = sliding.rigid_layer * d0 + d0;
     let mut analyzer = Analyzer::new(AnalyzerSettings::from(&config.measurements));
     let mut observations = Vec::new();
+    let opt_num = |row: &[String], c: Option<usize>| -> anyhow::Result<Option<f64>> {
+        match c.map(|c| row[c].as_str()) {
+            None | Some("") => Ok(None),
+            Some(v) => Ok(Some(num(v)?)),
+        }
+    };
     for row in &series {
         let step: u64 = row[c_step].parse()?;
         let Some((vsum, vcount, density, fluctuation)) = per_step.remove(&step) else {
@@ -172,8 +181,10 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
                 Some(num(&row[c_lwd])?)
             },
             bodies_connected: row[c_conn] == "1",
-            wear_particle_sizes: Vec::new(),
+            wear_particle_list: Vec::new(),
             wear_particle_members: Vec::new(),
+            wear_window: opt_num(row, c_window)?,
+            flowing_fraction: opt_num(row, c_flowing)?,
             rigid_fraction: rigid / height,
         };
         observations.push(SummaryPoint::from(&analyzer.push(raw)));

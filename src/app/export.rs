@@ -6,7 +6,7 @@ use super::cli::ExportArgs;
 use super::resume::restore_checkpoint;
 use super::{load_scene, PackingCache};
 use crate::frame::ParticleDump;
-use crate::output::{write_lammps_data, write_xyz};
+use crate::output::{write_lammps_data, write_xyz, DumpWear};
 use crate::scene::build_scene;
 use anyhow::Context;
 use std::io::Write;
@@ -49,7 +49,11 @@ pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
     if xyz {
-        write_xyz(&mut w, &dump, config.measurements.min_wear_particles)
+        // No frame, no wear window: the detached clusters (docs/wear-rule.md).
+        let wear = DumpWear::Connectivity {
+            min_particles: config.measurements.min_wear_particles,
+        };
+        write_xyz(&mut w, &dump, wear)
     } else {
         write_lammps_data(&mut w, &dump, config.particles.density, &title)
     }

@@ -6,23 +6,21 @@
 //! A checkpoint request travels through the same channel as the frames, so when the
 //! recorder handles it, every earlier frame is written and measured: the checkpoint
 //! holds the simulation state of that step with the analyzer windows and the output
-//! file lengths that belong to it.
+//! file lengths that belong to it, and the run loop's own state (its pending wear-window
+//! capture, [`crate::window_capture`]), which a resumed run gets back.
 
 use super::checkpoint_file::write_checkpoint;
-use crate::checkpoint::{Checkpoint, DecodeError, Reader, Writer};
+use super::recorder_state::State;
+use crate::checkpoint::Checkpoint;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, ParticleDump};
-use crate::measure::{
-    Analyzer, AnalyzerSettings, Observation, RawMeasurement, Summary, SummaryPoint,
-};
+use crate::measure::{Summary, SummaryPoint};
 use crate::output::{
-    dump_file_name, profile_rows, series_columns, series_row, write_xyz, FrameSink, MeasuredFrame,
-    RunDir, SeriesWriter, SinkReport, PROFILE_COLUMNS,
+    dump_file_name, write_xyz, DumpWear, FrameSink, MeasuredFrame, RunDir, SinkReport,
 };
 use crate::scene::SceneKind;
 use anyhow::Context;
 use indicatif::ProgressBar;
-use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, SyncSender};
 use std::sync::Arc;
 use std::thread::JoinHandle;
@@ -31,23 +29,21 @@ use std::thread::JoinHandle;
 /// frames: when the recorder falls behind, the simulation waits.
 const CHANNEL_FRAMES: usize = 8;
 
-const WEAR_COLUMNS: [&str; 5] = [
-    "step",
-    "distance",
-    "rank",
-    "particles",
-    "equivalent_diameter",
-];
-const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "to"];
-
 /// What the recorder is sent.
 pub enum Record {
     /// A frame: a row of every table.
     Frame(Box<Frame>),
     /// A particle dump.
     Dump(Box<ParticleDump>),
-    /// Write a checkpoint with this simulation state (from `Simulation::encode_state`).
-    Checkpoint(Vec<u8>),
+    /// Write a checkpoint with this simulation state (from `Simulation::encode_state`)
+    /// and the run loop's own state (its pending wear-window capture), which the
+    /// recorder keeps with its own and hands back on resume.
+    Checkpoint {
+        /// Simulation state bytes.
+        simulation: Vec<u8>,
+        /// Run-loop state bytes ([`crate::window_capture::WindowCapture::encode_state`]).
+        run: Vec<u8>,
+    },
     /// The run's parameters changed (the panel): later checkpoints carry this context.
     Context(Box<CheckpointContext>),
 }
@@ -85,84 +81,6 @@ pub struct Recording {
     pub sinks: Vec<SinkReport>,
 }
 
-/// The recorder's own state, all of it in the checkpoint.
-struct State {
-    series: SeriesWriter,
-    profiles: Option<SeriesWriter>,
-    wear: Option<SeriesWriter>,
-    events: Option<SeriesWriter>,
-    analyzer: Option<Analyzer>,
-    observations: Vec<SummaryPoint>,
-    frames: u64,
-}
-
-fn put_writer(w: &mut Writer, s: Option<&SeriesWriter>) {
-    w.bool(s.is_some());
-    if let Some(s) = s {
-        w.usize(s.columns());
-        w.u64(s.len());
-    }
-}
-
-fn get_writer(r: &mut Reader, path: PathBuf) -> anyhow::Result<Option<SeriesWriter>> {
-    if !r.bool("output file flag")? {
-        return Ok(None);
-    }
-    let columns = r.usize("output columns")?;
-    let len = r.u64("output length")?;
-    let w = SeriesWriter::resume(&path, columns, len)
-        .with_context(|| format!("cannot resume {}", path.display()))?;
-    Ok(Some(w))
-}
-
-impl State {
-    fn encode(&self) -> Vec<u8> {
-        let mut w = Writer::new();
-        w.u64(self.frames);
-        w.seq(&self.observations, |w, o| o.encode(w));
-        put_writer(&mut w, Some(&self.series));
-        put_writer(&mut w, self.profiles.as_ref());
-        put_writer(&mut w, self.wear.as_ref());
-        put_writer(&mut w, self.events.as_ref());
-        w.bool(self.analyzer.is_some());
-        if let Some(a) = &self.analyzer {
-            a.encode_state(&mut w);
-        }
-        w.bytes
-    }
-
-    fn decode(bytes: &[u8], config: &SceneConfig, dir: &RunDir) -> anyhow::Result<State> {
-        let mut r = Reader::new(bytes);
-        let frames = r.u64("frames")?;
-        let observations = r.seq("observations", 8, SummaryPoint::decode)?;
-        let series =
-            get_writer(&mut r, dir.file("series.csv"))?.ok_or_else(|| DecodeError::Invalid {
-                what: "recorder state",
-                detail: "no series.csv".into(),
-            })?;
-        let profiles = get_writer(&mut r, dir.file("profiles.csv"))?;
-        let wear = get_writer(&mut r, dir.file("wear_particles.csv"))?;
-        let events = get_writer(&mut r, dir.file("events.csv"))?;
-        let analyzer = if r.bool("analyzer flag")? {
-            let mut a = Analyzer::new(AnalyzerSettings::from(&config.measurements));
-            a.decode_state(&mut r)?;
-            Some(a)
-        } else {
-            None
-        };
-        r.finish("recorder state")?;
-        Ok(State {
-            series,
-            profiles,
-            wear,
-            events,
-            analyzer,
-            observations,
-            frames,
-        })
-    }
-}
-
 /// A running recorder.
 pub struct Recorder {
     sender: Option<SyncSender<Record>>,
@@ -181,28 +99,7 @@ impl Recorder {
         bar: ProgressBar,
         sinks: Vec<FrameSink>,
     ) -> anyhow::Result<Self> {
-        let measured =
-            first.sliding.is_some() && first.particles.is_some() && first.pairs.is_some();
-        let table = |name: &str, columns: &[&str]| -> anyhow::Result<SeriesWriter> {
-            let path = dir.file(name);
-            SeriesWriter::create(&path, columns)
-                .with_context(|| format!("cannot create {}", path.display()))
-        };
-        let state = State {
-            series: table("series.csv", &series_columns(first, measured))?,
-            profiles: (measured && config.measurements.profiles)
-                .then(|| table("profiles.csv", &PROFILE_COLUMNS))
-                .transpose()?,
-            wear: measured
-                .then(|| table("wear_particles.csv", &WEAR_COLUMNS))
-                .transpose()?,
-            events: measured
-                .then(|| table("events.csv", &EVENT_COLUMNS))
-                .transpose()?,
-            analyzer: measured.then(|| Analyzer::new(AnalyzerSettings::from(&config.measurements))),
-            observations: Vec::new(),
-            frames: 0,
-        };
+        let state = State::create(config, dir, first)?;
         let recorder = Self::spawn(config, dir, state, context, bar, sinks)?;
         recorder.send(Record::Frame(Box::new(first.clone())))?;
         Ok(recorder)
@@ -210,6 +107,8 @@ impl Recorder {
 
     /// Starts the recorder of a resumed run from the recorder state of its checkpoint:
     /// the tables are cut back to their length at the checkpoint and appended to.
+    /// Returns it with the run loop's state of the checkpoint (empty for a checkpoint
+    /// written without one).
     pub fn resume(
         config: &SceneConfig,
         dir: &RunDir,
@@ -217,9 +116,13 @@ impl Recorder {
         context: CheckpointContext,
         bar: ProgressBar,
         sinks: Vec<FrameSink>,
-    ) -> anyhow::Result<Self> {
+    ) -> anyhow::Result<(Self, Vec<u8>)> {
         let state = State::decode(state, config, dir)?;
-        Self::spawn(config, dir, state, context, bar, sinks)
+        let run_state = state.run_state.clone();
+        Ok((
+            Self::spawn(config, dir, state, context, bar, sinks)?,
+            run_state,
+        ))
     }
 
     fn spawn(
@@ -272,14 +175,26 @@ impl Recorder {
                             let file = std::fs::File::create(&path)
                                 .with_context(|| format!("cannot create {}", path.display()))?;
                             let mut w = std::io::BufWriter::new(file);
-                            write_xyz(&mut w, &dump, m.min_wear_particles)
+                            // A dump at a frame's step flags that frame's wear particles
+                            // (the configured rule); any other, the detached clusters.
+                            let wear = match &state.last_wear {
+                                Some((step, members)) if *step == dump.step => DumpWear::Frame {
+                                    rule: m.wear_rule.as_str(),
+                                    members,
+                                },
+                                _ => DumpWear::Connectivity {
+                                    min_particles: m.min_wear_particles,
+                                },
+                            };
+                            write_xyz(&mut w, &dump, wear)
                                 .and_then(|_| std::io::Write::flush(&mut w))
                                 .with_context(|| format!("cannot write {}", path.display()))?;
                             out.dumps += 1;
                             out.write_seconds += t0.elapsed().as_secs_f64();
                         }
-                        Record::Checkpoint(simulation) => {
+                        Record::Checkpoint { simulation, run } => {
                             let t0 = std::time::Instant::now();
+                            state.run_state = run;
                             let c = Checkpoint {
                                 program_version: env!("CARGO_PKG_VERSION").to_string(),
                                 config_toml: context.config_toml.clone(),
@@ -329,96 +244,6 @@ impl Recorder {
                 .map_err(|_| anyhow::anyhow!("the recorder thread panicked"))?,
             None => anyhow::bail!("the recorder was already finished"),
         }
-    }
-}
-
-impl State {
-    /// Measures one frame and writes its rows; returns the observation (sliding scenes).
-    fn record(
-        &mut self,
-        frame: &Frame,
-        m: &crate::config::MeasurementsConfig,
-        bar: &ProgressBar,
-        out: &mut Recording,
-    ) -> anyhow::Result<Option<Observation>> {
-        let t0 = std::time::Instant::now();
-        let observation = self.analyzer.as_mut().and_then(|a| {
-            RawMeasurement::from_frame(frame, m.bins, m.min_wear_particles).map(|raw| a.push(raw))
-        });
-        let t1 = std::time::Instant::now();
-        out.measure_seconds += (t1 - t0).as_secs_f64();
-        self.series
-            .write(&series_row(frame, observation.as_ref()))?;
-        for l in &frame.newly_lost {
-            let distance = frame.sliding.map_or(0.0, |s| s.distance);
-            if let Some(e) = self.events.as_mut() {
-                e.write(&[
-                    l.step.to_string(),
-                    format!("{:.9e}", l.time),
-                    format!("{distance:.9e}"),
-                    "lost particle".into(),
-                    format!("id {}", l.id),
-                    format!(
-                        "frozen at y = {:.6e} L; v = ({:.3e} {:.3e} {:.3e})",
-                        l.position.y, l.velocity.x, l.velocity.y, l.velocity.z
-                    ),
-                ])?;
-            }
-            let warning = format!(
-                "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
-                l.id, l.step, l.position.y, l.velocity.y
-            );
-            // A warning is printed even without a progress bar (-q, or no terminal).
-            if bar.is_hidden() {
-                eprintln!("{warning}");
-            } else {
-                bar.println(warning);
-            }
-        }
-        if let Some(o) = &observation {
-            if let Some(w) = self.wear.as_mut() {
-                let rows: Vec<Vec<String>> = o
-                    .raw
-                    .wear_particle_sizes
-                    .iter()
-                    .enumerate()
-                    .map(|(k, (n, d))| {
-                        vec![
-                            o.raw.step.to_string(),
-                            format!("{:.9e}", o.raw.distance),
-                            k.to_string(),
-                            n.to_string(),
-                            format!("{d:.6e}"),
-                        ]
-                    })
-                    .collect();
-                w.write_many(&rows)?;
-            }
-            if let Some(p) = self.profiles.as_mut() {
-                p.write_many(&profile_rows(o))?;
-            }
-            if let (Some((from, to)), Some(e)) = (o.regime_change, self.events.as_mut()) {
-                e.write(&[
-                    o.raw.step.to_string(),
-                    format!("{:.9e}", o.raw.time),
-                    format!("{:.9e}", o.raw.distance),
-                    "regime".into(),
-                    from.as_str().into(),
-                    to.as_str().into(),
-                ])?;
-                bar.println(format!(
-                    "regime: {} → {} at step {} (distance {:.3} L)",
-                    from.as_str(),
-                    to.as_str(),
-                    o.raw.step,
-                    o.raw.distance
-                ));
-            }
-            self.observations.push(SummaryPoint::from(o));
-        }
-        out.write_seconds += t1.elapsed().as_secs_f64();
-        self.frames += 1;
-        Ok(observation)
     }
 }
 

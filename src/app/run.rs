@@ -5,14 +5,14 @@ use super::check::human_duration;
 use super::cli::RunArgs;
 use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
 use super::resume::prepare_resume;
-use super::run_metadata::run_metadata;
 use super::schedule::Every;
-use super::{load_scene, set_threads, PackingCache};
+use super::set_threads;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, FrameContent, ParticleDump};
 use crate::output::{timestamp, RunDir};
-use crate::scene::{build_scene, dump_steps, PackingProgress, SceneKind};
+use crate::scene::{dump_steps, SceneKind};
 use crate::sim::Simulation;
+use crate::window_capture::{window_steps, WindowCapture};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -83,136 +83,9 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
                 })
             }
         },
-        None => prepare_new(args, command_line, threads)?,
+        None => super::run_new::prepare_new(args, command_line, threads)?,
     };
     drive(prepared, args)
-}
-
-fn prepare_new(args: &RunArgs, command_line: &str, threads: usize) -> anyhow::Result<Prepared> {
-    let mut overrides = args.scene.set.clone();
-    if let Some(d) = args.distance {
-        overrides.push(format!("run = {{ distance = {d:?} }}"));
-    }
-    if let Some(s) = args.steps {
-        overrides.push(format!("run = {{ steps = {s} }}"));
-    }
-    let (config, source) = load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
-    if let Some(s) = &config.strain {
-        anyhow::bail!(
-            "{source}: a material test ([strain]) deforms its box as it runs: use `thirdbody calibrate {}`",
-            s.test.as_str()
-        );
-    }
-    let quiet = args.quiet;
-    let say = |s: String| {
-        if !quiet {
-            eprintln!("{s}");
-        }
-    };
-    say(format!(
-        "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
-        env!("CARGO_PKG_VERSION"),
-        config.name,
-        config.seed
-    ));
-    let mut cache = PackingCache::default_location();
-    let spinner = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new_spinner()
-    };
-    let trace = std::env::var_os("THIRDBODY_TRACE_PACKING").is_some();
-    let mut on_packing = |p: PackingProgress| {
-        if trace {
-            eprintln!(
-                "packing stage {} step {} fraction {:.4} KE {:.3e} stress diag {:+.2e} {:+.2e} {:+.2e}",
-                p.stage, p.steps, p.fraction, p.kinetic_energy,
-                p.stress_diagonal[0], p.stress_diagonal[1], p.stress_diagonal[2]
-            );
-        }
-        spinner.set_message(format!(
-            "generating packing: stage {} step {} mean stress {:+.2e} E",
-            p.stage, p.steps, p.mean_stress
-        ));
-        spinner.tick();
-    };
-    let t_build = Instant::now();
-    let scene = build_scene(&config, &mut cache, &mut on_packing)?;
-    spinner.finish_and_clear();
-    for (k, r) in scene.packings.iter().enumerate() {
-        say(format!(
-            "packing {k}: {} steps{}, solid fraction {:.4}, coordination {:.2} (contacts {:.2}), mean stress {:+.2e} E",
-            r.steps,
-            if cache.hits > 0 { " (cached)" } else { "" },
-            r.fraction,
-            r.coordination,
-            r.contact_coordination,
-            r.mean_stress
-        ));
-        say(format!(
-            "  stress tensor [E]: [{:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}]",
-            r.stress[0][0], r.stress[0][1], r.stress[0][2],
-            r.stress[1][0], r.stress[1][1], r.stress[1][2],
-            r.stress[2][0], r.stress[2][1], r.stress[2][2]
-        ));
-        if !r.converged {
-            eprintln!(
-                "warning: packing {k} did not reach the stress tolerance {:.1e} E within {} steps (mean stress {:+.2e} E)",
-                config.packing.stress_tolerance, config.packing.max_steps, r.mean_stress
-            );
-        }
-    }
-    if scene.large_pair_fraction > 0.0 {
-        eprintln!(
-            "warning: {:.1}% of size pairs exceed d_m = {:.3e} L; large-pair rule `{}` applies",
-            100.0 * scene.large_pair_fraction,
-            config.material()?.max_pair_diameter(),
-            config.material.large_pair_rule.as_str()
-        );
-    }
-    let dir = RunDir::create(args.out.as_deref(), &config.name)?;
-    dir.write("config.toml", &config.to_toml())?;
-    let mut meta = run_metadata(command_line, &source, &config, &scene, threads);
-    meta.insert(
-        "setup_seconds".into(),
-        t_build.elapsed().as_secs_f64().into(),
-    );
-    meta.insert(
-        "packings".into(),
-        scene
-            .packings
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "steps": r.steps, "fraction": r.fraction, "coordination": r.coordination,
-                    "contact_coordination": r.contact_coordination, "mean_stress": r.mean_stress,
-                    "stress": r.stress, "converged": r.converged,
-                })
-            })
-            .collect::<Vec<_>>()
-            .into(),
-    );
-    dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
-    // A folder reused for a new run: an old checkpoint must not be resumed by mistake.
-    let _ = std::fs::remove_file(dir.file(super::checkpoint_file::CHECKPOINT_FILE));
-    say(format!(
-        "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
-        scene.sim.len(),
-        scene.sim.settings.dt,
-        scene.run_steps,
-        scene.frame_steps,
-        dir.path.display()
-    ));
-    Ok(Prepared {
-        config,
-        sim: scene.sim,
-        kind: scene.kind,
-        run_steps: scene.run_steps,
-        frame_steps: scene.frame_steps,
-        dir,
-        recorder_state: None,
-        checkpoint_every: args.checkpoint_every,
-    })
 }
 
 /// Steps a prepared run to its end (or an interruption), with frames every
@@ -290,18 +163,35 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         sinks.push(v.sink);
         v.stats
     });
-    let recorder = match &recorder_state {
+    // The wear window of each frame starts this many steps before it (sliding scenes).
+    let steps = window_steps(&config, &kind, dt, frame_steps);
+    let (recorder, mut window) = match &recorder_state {
         None => {
             let first = Frame::capture(&mut sim, &kind, content);
             let r = Recorder::start(&config, &dir, &first, context, bar.clone(), sinks)?;
             if dumps.is_some() {
                 r.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
             }
-            r
+            (r, WindowCapture::new(steps))
         }
-        Some(state) => Recorder::resume(&config, &dir, state, context, bar.clone(), sinks)?,
+        Some(state) => {
+            let (r, run_state) =
+                Recorder::resume(&config, &dir, state, context, bar.clone(), sinks)?;
+            let window = if run_state.is_empty() {
+                WindowCapture::new(steps)
+            } else {
+                let mut reader = crate::checkpoint::Reader::new(&run_state);
+                let w = WindowCapture::decode_state(&mut reader, steps)?;
+                reader.finish("run state")?;
+                w
+            };
+            (r, window)
+        }
     };
     drop(recorder_state);
+    // Frames at the multiples of the interval and at the end.
+    let next_frame = |s: u64| ((s / frame_steps + 1) * frame_steps).min(run_steps);
+    let mut capture_at = window.prepare(&sim, next_frame(sim.step));
     let t0 = Instant::now();
     let start_step = sim.step;
     let mut last_checkpoint = Instant::now();
@@ -321,6 +211,9 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         for every in [dumps, checkpoint_steps].into_iter().flatten() {
             until = until.min(next_due(every));
         }
+        if let Some(c) = capture_at {
+            until = until.min(c);
+        }
         if let Err(e) = sim.run(until - sim.step) {
             status = "blew-up".into();
             failure = Some(e);
@@ -329,22 +222,24 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         let s = sim.step;
         if s % frame_steps == 0 || s == run_steps {
             let tc = Instant::now();
-            let frame = Frame::capture(&mut sim, &kind, content);
+            let mut frame = Frame::capture(&mut sim, &kind, content);
+            window.attach(&mut frame, &sim);
             capture_seconds += tc.elapsed().as_secs_f64();
             if let Some(f) = &frame.sliding {
                 bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", f.distance, f.p_t_top));
             }
             recorder.send(Record::Frame(Box::new(frame)))?;
         }
+        // After the frame, before a checkpoint of this step: a capture taken here is
+        // in the checkpoint.
+        capture_at = window.prepare(&sim, next_frame(s));
         if dumps.is_some_and(|d| s % d == 0) {
             recorder.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
         }
         let periodic = checkpoint_steps.is_some_and(|c| s % c == 0)
             || (s % 64 == 0 && checkpoint_wall.is_some_and(|w| last_checkpoint.elapsed() >= w));
         if periodic && s < run_steps {
-            let mut w = crate::checkpoint::Writer::new();
-            sim.encode_state(&mut w);
-            recorder.send(Record::Checkpoint(w.bytes))?;
+            recorder.send(checkpoint_record(&sim, &window))?;
             last_checkpoint = Instant::now();
         }
         if s % 64 == 0 {
@@ -353,9 +248,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
     }
     // The final checkpoint: the run can be resumed (interrupted) or extended (completed).
     if failure.is_none() {
-        let mut w = crate::checkpoint::Writer::new();
-        sim.encode_state(&mut w);
-        recorder.send(Record::Checkpoint(w.bytes))?;
+        recorder.send(checkpoint_record(&sim, &window))?;
     }
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
@@ -434,6 +327,19 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         status,
         steps,
     })
+}
+
+/// The checkpoint of a run at its current step: the simulation state and the run
+/// loop's (the pending wear-window capture).
+pub(super) fn checkpoint_record(sim: &Simulation, window: &WindowCapture) -> Record {
+    let mut w = crate::checkpoint::Writer::new();
+    sim.encode_state(&mut w);
+    let mut run = crate::checkpoint::Writer::new();
+    window.encode_state(&mut run);
+    Record::Checkpoint {
+        simulation: w.bytes,
+        run: run.bytes,
+    }
 }
 
 /// One line per view sink: frames written and dropped, and any error (always shown).

@@ -192,9 +192,10 @@ impl Driver {
         };
         seg.dir.write("config.toml", &context.config_toml)?;
         seg.recorder.send(Record::Context(Box::new(context)))?;
-        let mut w = crate::checkpoint::Writer::new();
-        self.live.simulation().encode_state(&mut w);
-        seg.recorder.send(Record::Checkpoint(w.bytes))?;
+        seg.recorder.send(super::run::checkpoint_record(
+            self.live.simulation(),
+            self.live.window(),
+        ))?;
         self.emit(Event::CheckpointSaved {
             path: seg.dir.file(CHECKPOINT_FILE),
             step: self.live.simulation().step,

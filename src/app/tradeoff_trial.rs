@@ -5,10 +5,11 @@
 use super::PackingCache;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, FrameContent};
-use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint};
+use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint, WearSettings};
 use crate::output::process_cpu_seconds;
 use crate::scene::{build_scene, SceneKind};
 use crate::sim::EnergyBalance;
+use crate::window_capture::{window_steps, WindowCapture};
 use std::time::Instant;
 
 /// What a variant's run gave.
@@ -63,22 +64,29 @@ pub fn run_trial(
     sim.open_energy_ledger();
     let mut analyzer = Analyzer::new(AnalyzerSettings::from(&config.measurements));
     let m = &config.measurements;
+    let wear = WearSettings::from(m);
+    let mut window = WindowCapture::new(window_steps(config, &kind, sim.settings.dt, frame_steps));
     let content = FrameContent {
         particles: true,
         pairs: true,
     };
     let mut points = Vec::new();
-    let mut measure = |sim: &mut crate::sim::Simulation| {
-        let frame = Frame::capture(sim, &kind, content);
-        if let Some(raw) = RawMeasurement::from_frame(&frame, m.bins, m.min_wear_particles) {
+    let next_frame = |s: u64| ((s / frame_steps + 1) * frame_steps).min(run_steps);
+    let mut measure = |sim: &mut crate::sim::Simulation, window: &mut WindowCapture| {
+        let mut frame = Frame::capture(sim, &kind, content);
+        window.attach(&mut frame, sim);
+        if let Some(raw) = RawMeasurement::from_frame(&frame, m.bins, &wear) {
             points.push(SummaryPoint::from(&analyzer.push(raw)));
         }
     };
-    measure(&mut sim);
+    measure(&mut sim, &mut window);
+    let mut capture_at = window.prepare(&sim, next_frame(sim.step));
     let (mut cpu, mut wall) = (Some(0.0), 0.0);
     let mut failure = None;
     while sim.step < run_steps {
-        let n = (frame_steps - sim.step % frame_steps).min(run_steps - sim.step);
+        // Up to the next frame, or to the capture of its wear window.
+        let until = capture_at.unwrap_or(u64::MAX).min(next_frame(sim.step));
+        let n = until - sim.step;
         let (c0, t0) = (process_cpu_seconds(), Instant::now());
         let result = sim.run(n);
         wall += t0.elapsed().as_secs_f64();
@@ -90,7 +98,10 @@ pub fn run_trial(
             failure = Some(e.to_string());
             break;
         }
-        measure(&mut sim);
+        if sim.step == next_frame(sim.step - 1) {
+            measure(&mut sim, &mut window);
+        }
+        capture_at = window.prepare(&sim, next_frame(sim.step));
     }
     Ok(Trial {
         particles: sim.len(),

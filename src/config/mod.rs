@@ -5,16 +5,19 @@
 
 mod calibration;
 mod error;
+mod measurements;
 mod overrides;
 mod scene;
 mod sections;
 mod sweep;
 mod validate;
 mod validate_calibration;
+mod validate_measurements;
 mod video;
 
 pub use calibration::*;
 pub use error::ConfigError;
+pub use measurements::{MeasurementsConfig, WearRule};
 pub use overrides::apply_override;
 pub use scene::*;
 pub use sections::*;

@@ -1,6 +1,7 @@
 //! The scene file: top level and the geometry parts a scene may declare.
 
 use super::calibration::{JunctionConfig, StrainConfig};
+use super::measurements::MeasurementsConfig;
 use super::sections::*;
 use serde::{Deserialize, Serialize};
 

@@ -154,44 +154,7 @@ impl SceneConfig {
 
         self.video.validate(&c)?;
 
-        let q = &self.measurements;
-        c.at_least("measurements.bins", q.bins as u64, 8)?;
-        c.at_least("measurements.velocity_window", q.velocity_window as u64, 1)?;
-        c.at_least(
-            "measurements.thickness_window",
-            q.thickness_window as u64,
-            1,
-        )?;
-        c.range(
-            "measurements.lower_threshold",
-            q.lower_threshold,
-            Bounds::open(0.0, q.upper_threshold),
-            "(below upper_threshold)",
-        )?;
-        c.range(
-            "measurements.upper_threshold",
-            q.upper_threshold,
-            Bounds::open(q.lower_threshold, 1.0),
-            "(above lower_threshold)",
-        )?;
-        c.range(
-            "measurements.large_particle_fraction",
-            q.large_particle_fraction,
-            Bounds::open_closed(0.0, 1.0),
-            "× H",
-        )?;
-        c.range(
-            "measurements.gap_density",
-            q.gap_density,
-            Bounds::open_closed(0.0, 1.0),
-            "× ρ0",
-        )?;
-        c.range(
-            "measurements.transient_fraction",
-            q.transient_fraction,
-            Bounds::closed_open(0.0, 1.0),
-            "",
-        )?;
+        self.validate_measurements(&c)?;
 
         let parts = [
             self.sliding.is_some(),

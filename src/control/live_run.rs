@@ -7,6 +7,7 @@ use crate::config::{ConfigError, SceneConfig};
 use crate::frame::{Frame, FrameContent};
 use crate::scene::{run_and_frame_steps, Scene, SceneKind};
 use crate::sim::{BlowUp, Simulation};
+use crate::window_capture::{window_steps, WindowCapture};
 
 /// Name of the panel in validation messages.
 pub const PANEL_SOURCE: &str = "<panel>";
@@ -33,6 +34,7 @@ pub struct LiveRun {
     finished: bool,
     blown: Option<String>,
     changes: Vec<ChangeRecord>,
+    window: WindowCapture,
 }
 
 impl LiveRun {
@@ -41,7 +43,11 @@ impl LiveRun {
     /// measured), as in `run`.
     pub fn new(config: SceneConfig, scene: Scene, paused: bool) -> Self {
         let sliding = matches!(scene.kind, SceneKind::Sliding { .. });
+        let mut window = WindowCapture::new(scene_window_steps(&config, &scene));
+        let next = next_frame(&scene);
+        window.prepare(&scene.sim, next);
         LiveRun {
+            window,
             end_step: scene.run_steps,
             config,
             scene,
@@ -100,9 +106,17 @@ impl LiveRun {
         self.blown.as_deref()
     }
 
-    /// The frame of the current state (as at the start of a run).
+    /// The pending wear-window capture (a checkpoint's run state).
+    pub fn window(&self) -> &WindowCapture {
+        &self.window
+    }
+
+    /// The frame of the current state (as at the start of a run), with its wear window
+    /// when one was captured before it.
     pub fn capture(&mut self) -> Frame {
-        Frame::capture(&mut self.scene.sim, &self.scene.kind, self.content)
+        let mut frame = Frame::capture(&mut self.scene.sim, &self.scene.kind, self.content);
+        self.window.attach(&mut frame, &self.scene.sim);
+        frame
     }
 
     /// True while steps are to be done.
@@ -178,6 +192,8 @@ impl LiveRun {
         }
         self.config = new;
         self.changes.push(record);
+        self.window
+            .set_window_steps(scene_window_steps(&self.config, &self.scene));
         Event::Applied {
             change,
             step: self.scene.sim.step,
@@ -222,6 +238,9 @@ impl LiveRun {
         if due {
             out.frame = Some(self.capture());
         }
+        // The capture of the next regular frame's window, when its step is reached.
+        let next = next_frame(&self.scene);
+        self.window.prepare(&self.scene.sim, next);
         Ok(out)
     }
 
@@ -229,6 +248,9 @@ impl LiveRun {
     /// no change recorded, the mode kept.
     pub fn restart(&mut self, scene: Scene) {
         self.end_step = scene.run_steps;
+        self.window = WindowCapture::new(scene_window_steps(&self.config, &scene));
+        let next = next_frame(&scene);
+        self.window.prepare(&scene.sim, next);
         self.scene = scene;
         self.finished = false;
         self.blown = None;
@@ -237,6 +259,22 @@ impl LiveRun {
             self.mode = Mode::Paused;
         }
     }
+}
+
+/// The wear window in steps of `scene` configured by `config` (0: not measured).
+fn scene_window_steps(config: &SceneConfig, scene: &Scene) -> u64 {
+    window_steps(
+        config,
+        &scene.kind,
+        scene.sim.settings.dt,
+        scene.frame_steps,
+    )
+}
+
+/// The next regular frame of `scene` (the multiples of the interval from step 0).
+fn next_frame(scene: &Scene) -> u64 {
+    let every = scene.frame_steps.max(1);
+    (scene.sim.step / every + 1) * every
 }
 
 /// The sliding distance of a sliding scene [L].

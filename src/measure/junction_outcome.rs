@@ -263,6 +263,7 @@ mod tests {
                 body: vec![0, 0, 1, 1, FREE, FREE, FREE, FREE],
             }),
             pairs: Some(vec![(0, 1), (2, 3), (4, 5), (5, 6)]),
+            window: None,
         };
         let (connected, count, side) = check_frame(&frame, 0.03, 0.6, 2).unwrap();
         assert!(!connected);

@@ -2,7 +2,7 @@
 //!
 //! Two stages: [`RawMeasurement`] takes what does not depend on averaging windows or
 //! thresholds from one frame (per-bin velocity sums and counts, the exact solid-fraction
-//! profile, the clusters of interacting particles, the stresses); [`Analyzer`] turns a
+//! profile, the wear particles by the configured rule, the stresses); [`Analyzer`] turns a
 //! sequence of raw measurements into observations (time-averaged velocity profile, TBL
 //! bounds and thickness with their moving average, the Gaussian fit giving ρ_TBL, the
 //! regime label). [`SteadyState`] gives steady-state means with their block-average
@@ -23,6 +23,7 @@ mod raw;
 mod steady_state;
 mod stress_strain;
 mod summary;
+mod wear;
 
 pub use affine::{affine_moduli, AffineModuli};
 pub use analyzer::{Analyzer, AnalyzerSettings, Observation};
@@ -40,3 +41,4 @@ pub use stress_strain::{
     LOCALISED_FRACTION,
 };
 pub use summary::{Summary, SummaryPoint, SUMMARY_RULE};
+pub use wear::{frame_wear, WearSettings};

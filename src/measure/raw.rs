@@ -1,7 +1,8 @@
 //! The window-independent part of a frame's measurements.
 
+use super::wear::{frame_wear, WearSettings};
 use crate::analysis::{
-    accumulate_velocity, find_clusters, fluctuation_profile, solid_fraction_profile, Bins,
+    accumulate_velocity, fluctuation_profile, solid_fraction_profile, Bins, WearParticle,
 };
 use crate::frame::Frame;
 
@@ -35,7 +36,7 @@ pub struct RawMeasurement {
     pub velocity_fluctuation: Vec<Option<f64>>,
     /// Per bin: solid fraction over ρ0 (exact sphere–slab volumes) [-].
     pub density: Vec<f64>,
-    /// Wear particles (detached clusters of at least `min_wear_particles`).
+    /// Wear particles, by the configured rule (`measurements.wear_rule`).
     pub wear_particles: usize,
     /// Particles in the largest wear particle (0 without one).
     pub largest_wear_particles: u32,
@@ -43,21 +44,27 @@ pub struct RawMeasurement {
     pub largest_wear_diameter: Option<f64>,
     /// A path of interacting particles joins the two bodies.
     pub bodies_connected: bool,
-    /// Every wear particle, largest first: (particle count, equivalent diameter [L]).
-    pub wear_particle_sizes: Vec<(u32, f64)>,
+    /// Every wear particle, largest first: particle count, equivalent diameter [L],
+    /// angular velocity [√(E/ρ)/L].
+    pub wear_particle_list: Vec<WearParticle>,
     /// Ids of the particles that make up the wear particles, ascending (what a view
     /// highlights).
     pub wear_particle_members: Vec<u32>,
+    /// Duration of the frame's wear window [L/√(E/ρ)] (None: the frame has none).
+    pub wear_window: Option<f64>,
+    /// Fraction of the free particles whose neighbourhood does not move rigidly over
+    /// the window (motion rule with a window) [-].
+    pub flowing_fraction: Option<f64>,
     /// Height range of the rigid layers, in y/H from each end, excluded from the fit [-].
     pub rigid_fraction: f64,
 }
 
 impl RawMeasurement {
-    /// Measures a sliding frame that carries particles and pairs; None otherwise.
-    pub fn from_frame(frame: &Frame, bins: usize, min_wear_particles: u32) -> Option<Self> {
+    /// Measures a sliding frame that carries particles and pairs (None otherwise), its
+    /// wear particles by the rule of `wear`.
+    pub fn from_frame(frame: &Frame, bins: usize, wear: &WearSettings) -> Option<Self> {
         let s = frame.sliding.as_ref()?;
         let p = frame.particles.as_ref()?;
-        let pairs = frame.pairs.as_ref()?;
         let h = s.height;
         let normalised = Bins::normalised(bins);
         let y_over_h: Vec<f64> = p.position.iter().map(|x| (x.y - s.bottom) / h).collect();
@@ -83,16 +90,12 @@ impl RawMeasurement {
             .into_iter()
             .map(|f| f / s.initial_density)
             .collect();
-        let clusters = find_clusters(p.radius.len(), pairs, &p.body_tags(), &p.radius);
-        let wear = clusters.wear_particles_min(min_wear_particles);
-        let largest = wear.first().map(|&k| clusters.clusters[k]);
-        let mut is_wear = vec![false; clusters.clusters.len()];
-        for &k in &wear {
-            is_wear[k] = true;
-        }
-        let wear_particle_members = (0..clusters.cluster_of.len() as u32)
-            .filter(|&i| is_wear[clusters.cluster_of[i as usize] as usize])
-            .collect();
+        let report = frame_wear(frame, wear)?;
+        let largest = report.particles.first();
+        let (largest_particles, largest_diameter) = (
+            largest.map_or(0, |w| w.particles),
+            largest.map(|w| w.equivalent_diameter),
+        );
         Some(RawMeasurement {
             step: frame.step,
             time: frame.time,
@@ -107,20 +110,14 @@ impl RawMeasurement {
             velocity_count,
             velocity_fluctuation,
             density,
-            wear_particles: wear.len(),
-            largest_wear_particles: largest.map_or(0, |c| c.particles),
-            largest_wear_diameter: largest.map(|c| c.equivalent_diameter),
-            bodies_connected: clusters.bodies_connected,
-            wear_particle_sizes: wear
-                .iter()
-                .map(|&k| {
-                    (
-                        clusters.clusters[k].particles,
-                        clusters.clusters[k].equivalent_diameter,
-                    )
-                })
-                .collect(),
-            wear_particle_members,
+            wear_particles: report.particles.len(),
+            largest_wear_particles: largest_particles,
+            largest_wear_diameter: largest_diameter,
+            bodies_connected: report.bodies_connected,
+            wear_window: frame.window.as_ref().map(|w| w.duration),
+            flowing_fraction: report.flowing_fraction,
+            wear_particle_members: report.members,
+            wear_particle_list: report.particles,
             // The rigid layer plus one diameter of surface roughness.
             rigid_fraction: (s.rigid_layer + s.diameter) / h,
         })

@@ -194,6 +194,7 @@ mod tests {
                 sliding: None,
                 particles: None,
                 pairs: None,
+                window: None,
             }),
             observation: None,
         }

@@ -34,5 +34,5 @@ pub use plot::{draw_chart, Chart, Series as ChartSeries, Style};
 pub use profiles::{profile_rows, PROFILE_COLUMNS};
 pub use run_dir::{timestamp, RunDir};
 pub use series::{series_columns, series_row, SeriesWriter, MEASUREMENT_COLUMNS};
-pub use xyz_dump::{dump_file_name, write_xyz, XYZ_COLUMNS, XYZ_PROPERTIES};
+pub use xyz_dump::{dump_file_name, write_xyz, DumpWear, XYZ_COLUMNS, XYZ_PROPERTIES};
 pub use xyz_read::{read_xyz, XyzFrame, XyzReadError};

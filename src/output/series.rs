@@ -7,8 +7,12 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-/// Columns of the measurements of sliding scenes (after the frame's own columns).
-pub const MEASUREMENT_COLUMNS: [&str; 17] = [
+/// Columns of the measurements of sliding scenes (after the frame's own columns). The
+/// wear columns follow `measurements.wear_rule`; `wear_window` is the duration of the
+/// frame's wear window [L/√(E/ρ)] and `flowing_fraction` the fraction of the free
+/// particles whose neighbourhood does not move rigidly over it (motion rule), both
+/// empty when the frame has no window.
+pub const MEASUREMENT_COLUMNS: [&str; 19] = [
     "h_tbl",
     "h_tbl_over_h",
     "h_tbl_avg",
@@ -26,6 +30,8 @@ pub const MEASUREMENT_COLUMNS: [&str; 17] = [
     "largest_wear_diameter",
     "bodies_connected",
     "regime",
+    "wear_window",
+    "flowing_fraction",
 ];
 
 /// Column names for a frame (sliding scenes carry the loads and the height, and the
@@ -105,6 +111,8 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
         r.push(opt(o.raw.largest_wear_diameter));
         r.push((o.raw.bodies_connected as u8).to_string());
         r.push(o.regime.as_str().to_string());
+        r.push(opt(o.raw.wear_window));
+        r.push(opt(o.raw.flowing_fraction));
     }
     r
 }

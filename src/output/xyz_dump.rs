@@ -5,8 +5,13 @@
 //!
 //! Line 1: the particle count. Line 2:
 //! `Lattice="Lx 0 0 0 H 0 0 0 Lz" Origin="0 y0 0" pbc="T F T" Properties=<XYZ_PROPERTIES>
-//! Time=<t> step=<n> units="E=rho=L=1"`. Then one line per particle, in id order, with
-//! the columns of [`XYZ_COLUMNS`].
+//! Time=<t> step=<n> units="E=rho=L=1" wear_rule=<rule>`. Then one line per particle, in
+//! id order, with the columns of [`XYZ_COLUMNS`].
+//!
+//! The `wear` column: a dump taken at a frame's step carries that frame's wear
+//! particles by the run's rule (`wear_rule="motion"` or `"connectivity"`); a dump at any
+//! other step has no wear window to judge motion by and carries the detached clusters
+//! (`wear_rule="connectivity"`), as does `thirdbody export`.
 
 use crate::analysis::find_clusters;
 use crate::frame::ParticleDump;
@@ -27,7 +32,7 @@ pub const XYZ_COLUMNS: [(&str, &str); 13] = [
     ("vz", "√(E/ρ)"),
     ("body", "0 bottom rigid layer, 1 top rigid layer, -1 free"),
     ("cluster", "connected component of interacting particles (gap ≤ δ_cut), numbered from 0 in order of smallest id"),
-    ("wear", "1 when the cluster is a wear particle (touches neither body, at least min_wear_particles particles)"),
+    ("wear", "1 for a particle of a wear particle, by the rule named in the header's wear_rule"),
 ];
 
 /// The `Properties=` value matching [`XYZ_COLUMNS`].
@@ -39,23 +44,56 @@ pub fn dump_file_name(step: u64) -> String {
     format!("frame_{step:010}.xyz")
 }
 
-/// Writes one dump. `min_wear_particles` is the smallest cluster counted as a wear
-/// particle.
-pub fn write_xyz(
-    out: &mut impl Write,
-    dump: &ParticleDump,
-    min_wear_particles: u32,
-) -> std::io::Result<()> {
+/// Which particles a dump flags as wear particles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DumpWear<'a> {
+    /// The wear particles of the frame taken at the dump's step: their members
+    /// (ascending ids) and the rule that found them (its scene-file name).
+    Frame {
+        /// `measurements.wear_rule` of the run.
+        rule: &'a str,
+        /// Ids of the wear particles' members, ascending.
+        members: &'a [u32],
+    },
+    /// No frame at this step: detached clusters of at least `min_particles`.
+    Connectivity {
+        /// Smallest detached cluster counted.
+        min_particles: u32,
+    },
+}
+
+/// Writes one dump, its `wear` column as `wear` says.
+pub fn write_xyz(out: &mut impl Write, dump: &ParticleDump, wear: DumpWear) -> std::io::Result<()> {
     let p = &dump.particles;
     let n = p.radius.len();
     let clusters = find_clusters(n, &dump.pairs, &p.body_tags(), &p.radius);
+    let (rule, flags) = match wear {
+        DumpWear::Frame { rule, members } => {
+            let mut flags = vec![false; n];
+            for &i in members.iter().filter(|&&i| (i as usize) < n) {
+                flags[i as usize] = true;
+            }
+            (rule, flags)
+        }
+        DumpWear::Connectivity { min_particles } => (
+            "connectivity",
+            clusters
+                .cluster_of
+                .iter()
+                .map(|&c| {
+                    let cl = &clusters.clusters[c as usize];
+                    cl.is_wear_particle() && cl.particles >= min_particles
+                })
+                .collect(),
+        ),
+    };
     let l = dump.lengths;
     let o = dump.origin;
     let flag = |b: bool| if b { "T" } else { "F" };
     writeln!(out, "{n}")?;
     writeln!(
         out,
-        "Lattice=\"{:e} 0 0 0 {:e} 0 0 0 {:e}\" Origin=\"{:e} {:e} {:e}\" pbc=\"{} {} {}\" Properties={XYZ_PROPERTIES} Time={:e} step={} units=\"E=rho=L=1\"",
+        "Lattice=\"{:e} 0 0 0 {:e} 0 0 0 {:e}\" Origin=\"{:e} {:e} {:e}\" pbc=\"{} {} {}\" Properties={XYZ_PROPERTIES} Time={:e} step={} units=\"E=rho=L=1\" wear_rule=\"{rule}\"",
         l.x,
         l.y,
         l.z,
@@ -68,7 +106,7 @@ pub fn write_xyz(
         dump.time,
         dump.step
     )?;
-    for i in 0..n {
+    for (i, &wear) in flags.iter().enumerate() {
         let x = p.position[i];
         let v = p.velocity[i];
         let body: i32 = if p.body[i] == FREE {
@@ -77,8 +115,6 @@ pub fn write_xyz(
             p.body[i] as i32
         };
         let c = clusters.cluster_of[i];
-        let cl = &clusters.clusters[c as usize];
-        let wear = cl.is_wear_particle() && cl.particles >= min_wear_particles;
         writeln!(
             out,
             "P {:.9e} {:.9e} {:.9e} {i} {:.9e} {:.9e} {:.6e} {:.6e} {:.6e} {body} {c} {}",

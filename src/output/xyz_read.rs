@@ -257,7 +257,8 @@ P 2e-1 0e0 1e-2 0 6e-3 0e0 0 0 0 0 1 0\n";
             pairs: vec![(0, 1)],
         };
         let mut out = Vec::new();
-        crate::output::write_xyz(&mut out, &dump, 2).unwrap();
+        let connectivity = crate::output::DumpWear::Connectivity { min_particles: 2 };
+        crate::output::write_xyz(&mut out, &dump, connectivity).unwrap();
         let f = read_xyz(std::str::from_utf8(&out).unwrap()).unwrap();
         assert_eq!(
             (f.step, f.time, f.lengths, f.origin),
@@ -273,6 +274,20 @@ P 2e-1 0e0 1e-2 0 6e-3 0e0 0 0 0 0 1 0\n";
         assert!((f.particles.velocity[0].y + 0.2).abs() < 1e-6);
         // The two free particles in contact are a wear particle; the body one is not.
         assert_eq!(f.wear_particles, vec![0, 1]);
+        // At a frame's step, the frame's wear particles, whatever the pairs say.
+        let mut out = Vec::new();
+        let frame = crate::output::DumpWear::Frame {
+            rule: "motion",
+            members: &[1],
+        };
+        crate::output::write_xyz(&mut out, &dump, frame).unwrap();
+        let text = std::str::from_utf8(&out).unwrap();
+        assert!(text
+            .lines()
+            .nth(1)
+            .unwrap()
+            .ends_with("wear_rule=\"motion\""));
+        assert_eq!(read_xyz(text).unwrap().wear_particles, vec![1]);
     }
 
     #[test]

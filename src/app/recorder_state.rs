@@ -1,0 +1,257 @@
+//! The recorder's state (all of it goes into a checkpoint) and what it does with a
+//! frame: measure it and write its rows of `series.csv`, `profiles.csv`,
+//! `wear_particles.csv` and `events.csv`.
+
+use super::recorder::Recording;
+use crate::checkpoint::{DecodeError, Reader, Writer};
+use crate::config::SceneConfig;
+use crate::frame::Frame;
+use crate::measure::{
+    Analyzer, AnalyzerSettings, Observation, RawMeasurement, SummaryPoint, WearSettings,
+};
+use crate::output::{
+    profile_rows, series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS,
+};
+use anyhow::Context;
+use indicatif::ProgressBar;
+use std::path::PathBuf;
+
+/// Columns of `wear_particles.csv`: one row per wear particle and frame, largest first
+/// (`rank` 0); `angular_velocity_z` [√(E/ρ)/L] is empty for a frame without a wear
+/// window; `detached` is 1 for a cluster that touches neither body.
+const WEAR_COLUMNS: [&str; 7] = [
+    "step",
+    "distance",
+    "rank",
+    "particles",
+    "equivalent_diameter",
+    "angular_velocity_z",
+    "detached",
+];
+const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "to"];
+
+/// The recorder's own state, all of it in the checkpoint but `last_wear`.
+pub(super) struct State {
+    series: SeriesWriter,
+    profiles: Option<SeriesWriter>,
+    wear: Option<SeriesWriter>,
+    events: Option<SeriesWriter>,
+    analyzer: Option<Analyzer>,
+    pub(super) observations: Vec<SummaryPoint>,
+    pub(super) frames: u64,
+    /// The run loop's state at the last checkpoint (opaque here).
+    pub(super) run_state: Vec<u8>,
+    /// The step and wear-particle members of the last measured frame, for a dump taken
+    /// at the same step. Not in the checkpoint: a run loop sends a step's dump right
+    /// after its frame, and a resumed run dumps no step it had reached.
+    pub(super) last_wear: Option<(u64, Vec<u32>)>,
+}
+
+impl State {
+    /// The state of a new run: creates the tables (`first` fixes their columns).
+    pub(super) fn create(
+        config: &SceneConfig,
+        dir: &RunDir,
+        first: &Frame,
+    ) -> anyhow::Result<Self> {
+        let measured =
+            first.sliding.is_some() && first.particles.is_some() && first.pairs.is_some();
+        let table = |name: &str, columns: &[&str]| -> anyhow::Result<SeriesWriter> {
+            let path = dir.file(name);
+            SeriesWriter::create(&path, columns)
+                .with_context(|| format!("cannot create {}", path.display()))
+        };
+        Ok(State {
+            series: table("series.csv", &series_columns(first, measured))?,
+            profiles: (measured && config.measurements.profiles)
+                .then(|| table("profiles.csv", &PROFILE_COLUMNS))
+                .transpose()?,
+            wear: measured
+                .then(|| table("wear_particles.csv", &WEAR_COLUMNS))
+                .transpose()?,
+            events: measured
+                .then(|| table("events.csv", &EVENT_COLUMNS))
+                .transpose()?,
+            analyzer: measured.then(|| Analyzer::new(AnalyzerSettings::from(&config.measurements))),
+            observations: Vec::new(),
+            frames: 0,
+            run_state: Vec::new(),
+            last_wear: None,
+        })
+    }
+}
+
+fn put_writer(w: &mut Writer, s: Option<&SeriesWriter>) {
+    w.bool(s.is_some());
+    if let Some(s) = s {
+        w.usize(s.columns());
+        w.u64(s.len());
+    }
+}
+
+fn get_writer(r: &mut Reader, path: PathBuf) -> anyhow::Result<Option<SeriesWriter>> {
+    if !r.bool("output file flag")? {
+        return Ok(None);
+    }
+    let columns = r.usize("output columns")?;
+    let len = r.u64("output length")?;
+    let w = SeriesWriter::resume(&path, columns, len)
+        .with_context(|| format!("cannot resume {}", path.display()))?;
+    Ok(Some(w))
+}
+
+impl State {
+    pub(super) fn encode(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.u64(self.frames);
+        w.seq(&self.observations, |w, o| o.encode(w));
+        put_writer(&mut w, Some(&self.series));
+        put_writer(&mut w, self.profiles.as_ref());
+        put_writer(&mut w, self.wear.as_ref());
+        put_writer(&mut w, self.events.as_ref());
+        w.bool(self.analyzer.is_some());
+        if let Some(a) = &self.analyzer {
+            a.encode_state(&mut w);
+        }
+        w.bytes_field(&self.run_state);
+        w.bytes
+    }
+
+    pub(super) fn decode(
+        bytes: &[u8],
+        config: &SceneConfig,
+        dir: &RunDir,
+    ) -> anyhow::Result<State> {
+        let mut r = Reader::new(bytes);
+        let frames = r.u64("frames")?;
+        let observations = r.seq("observations", 8, SummaryPoint::decode)?;
+        let series =
+            get_writer(&mut r, dir.file("series.csv"))?.ok_or_else(|| DecodeError::Invalid {
+                what: "recorder state",
+                detail: "no series.csv".into(),
+            })?;
+        let profiles = get_writer(&mut r, dir.file("profiles.csv"))?;
+        let wear = get_writer(&mut r, dir.file("wear_particles.csv"))?;
+        let events = get_writer(&mut r, dir.file("events.csv"))?;
+        let analyzer = if r.bool("analyzer flag")? {
+            let mut a = Analyzer::new(AnalyzerSettings::from(&config.measurements));
+            a.decode_state(&mut r)?;
+            Some(a)
+        } else {
+            None
+        };
+        // Checkpoints written before the run loop had a state end here.
+        let run_state = if r.remaining() > 0 {
+            r.bytes_field("run state")?.to_vec()
+        } else {
+            Vec::new()
+        };
+        r.finish("recorder state")?;
+        Ok(State {
+            series,
+            profiles,
+            wear,
+            events,
+            analyzer,
+            observations,
+            frames,
+            run_state,
+            last_wear: None,
+        })
+    }
+}
+
+impl State {
+    /// Measures one frame and writes its rows; returns the observation (sliding scenes).
+    pub(super) fn record(
+        &mut self,
+        frame: &Frame,
+        m: &crate::config::MeasurementsConfig,
+        bar: &ProgressBar,
+        out: &mut Recording,
+    ) -> anyhow::Result<Option<Observation>> {
+        let t0 = std::time::Instant::now();
+        let observation = self.analyzer.as_mut().and_then(|a| {
+            RawMeasurement::from_frame(frame, m.bins, &WearSettings::from(m)).map(|raw| a.push(raw))
+        });
+        let t1 = std::time::Instant::now();
+        out.measure_seconds += (t1 - t0).as_secs_f64();
+        self.series
+            .write(&series_row(frame, observation.as_ref()))?;
+        for l in &frame.newly_lost {
+            let distance = frame.sliding.map_or(0.0, |s| s.distance);
+            if let Some(e) = self.events.as_mut() {
+                e.write(&[
+                    l.step.to_string(),
+                    format!("{:.9e}", l.time),
+                    format!("{distance:.9e}"),
+                    "lost particle".into(),
+                    format!("id {}", l.id),
+                    format!(
+                        "frozen at y = {:.6e} L; v = ({:.3e} {:.3e} {:.3e})",
+                        l.position.y, l.velocity.x, l.velocity.y, l.velocity.z
+                    ),
+                ])?;
+            }
+            let warning = format!(
+                "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
+                l.id, l.step, l.position.y, l.velocity.y
+            );
+            // A warning is printed even without a progress bar (-q, or no terminal).
+            if bar.is_hidden() {
+                eprintln!("{warning}");
+            } else {
+                bar.println(warning);
+            }
+        }
+        if let Some(o) = &observation {
+            if let Some(w) = self.wear.as_mut() {
+                let rows: Vec<Vec<String>> = o
+                    .raw
+                    .wear_particle_list
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| {
+                        vec![
+                            o.raw.step.to_string(),
+                            format!("{:.9e}", o.raw.distance),
+                            k.to_string(),
+                            p.particles.to_string(),
+                            format!("{:.6e}", p.equivalent_diameter),
+                            p.angular_velocity
+                                .map(|w| format!("{:.6e}", w.z))
+                                .unwrap_or_default(),
+                            u8::from(p.detached).to_string(),
+                        ]
+                    })
+                    .collect();
+                w.write_many(&rows)?;
+            }
+            if let Some(p) = self.profiles.as_mut() {
+                p.write_many(&profile_rows(o))?;
+            }
+            if let (Some((from, to)), Some(e)) = (o.regime_change, self.events.as_mut()) {
+                e.write(&[
+                    o.raw.step.to_string(),
+                    format!("{:.9e}", o.raw.time),
+                    format!("{:.9e}", o.raw.distance),
+                    "regime".into(),
+                    from.as_str().into(),
+                    to.as_str().into(),
+                ])?;
+                bar.println(format!(
+                    "regime: {} → {} at step {} (distance {:.3} L)",
+                    from.as_str(),
+                    to.as_str(),
+                    o.raw.step,
+                    o.raw.distance
+                ));
+            }
+            self.observations.push(SummaryPoint::from(o));
+            self.last_wear = Some((o.raw.step, o.raw.wear_particle_members.clone()));
+        }
+        out.write_seconds += t1.elapsed().as_secs_f64();
+        self.frames += 1;
+        Ok(observation)
+    }
+}

@@ -1,0 +1,144 @@
+//! `thirdbody run` on a scene (not a resume): load and check the scene, build it
+//! (packings from the cache), report the packings, create the run folder with its
+//! effective configuration and metadata.
+
+use super::cli::RunArgs;
+use super::run::Prepared;
+use super::run_metadata::run_metadata;
+use super::{load_scene, PackingCache};
+use crate::output::RunDir;
+use crate::scene::{build_scene, PackingProgress};
+use indicatif::ProgressBar;
+use std::time::Instant;
+
+/// A new run of the scene the command line names, ready to step.
+pub(super) fn prepare_new(
+    args: &RunArgs,
+    command_line: &str,
+    threads: usize,
+) -> anyhow::Result<Prepared> {
+    let mut overrides = args.scene.set.clone();
+    if let Some(d) = args.distance {
+        overrides.push(format!("run = {{ distance = {d:?} }}"));
+    }
+    if let Some(s) = args.steps {
+        overrides.push(format!("run = {{ steps = {s} }}"));
+    }
+    let (config, source) = load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    if let Some(s) = &config.strain {
+        anyhow::bail!(
+            "{source}: a material test ([strain]) deforms its box as it runs: use `thirdbody calibrate {}`",
+            s.test.as_str()
+        );
+    }
+    let quiet = args.quiet;
+    let say = |s: String| {
+        if !quiet {
+            eprintln!("{s}");
+        }
+    };
+    say(format!(
+        "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
+        env!("CARGO_PKG_VERSION"),
+        config.name,
+        config.seed
+    ));
+    let mut cache = PackingCache::default_location();
+    let spinner = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new_spinner()
+    };
+    let trace = std::env::var_os("THIRDBODY_TRACE_PACKING").is_some();
+    let mut on_packing = |p: PackingProgress| {
+        if trace {
+            eprintln!(
+                "packing stage {} step {} fraction {:.4} KE {:.3e} stress diag {:+.2e} {:+.2e} {:+.2e}",
+                p.stage, p.steps, p.fraction, p.kinetic_energy,
+                p.stress_diagonal[0], p.stress_diagonal[1], p.stress_diagonal[2]
+            );
+        }
+        spinner.set_message(format!(
+            "generating packing: stage {} step {} mean stress {:+.2e} E",
+            p.stage, p.steps, p.mean_stress
+        ));
+        spinner.tick();
+    };
+    let t_build = Instant::now();
+    let scene = build_scene(&config, &mut cache, &mut on_packing)?;
+    spinner.finish_and_clear();
+    for (k, r) in scene.packings.iter().enumerate() {
+        say(format!(
+            "packing {k}: {} steps{}, solid fraction {:.4}, coordination {:.2} (contacts {:.2}), mean stress {:+.2e} E",
+            r.steps,
+            if cache.hits > 0 { " (cached)" } else { "" },
+            r.fraction,
+            r.coordination,
+            r.contact_coordination,
+            r.mean_stress
+        ));
+        say(format!(
+            "  stress tensor [E]: [{:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}; {:+.2e} {:+.2e} {:+.2e}]",
+            r.stress[0][0], r.stress[0][1], r.stress[0][2],
+            r.stress[1][0], r.stress[1][1], r.stress[1][2],
+            r.stress[2][0], r.stress[2][1], r.stress[2][2]
+        ));
+        if !r.converged {
+            eprintln!(
+                "warning: packing {k} did not reach the stress tolerance {:.1e} E within {} steps (mean stress {:+.2e} E)",
+                config.packing.stress_tolerance, config.packing.max_steps, r.mean_stress
+            );
+        }
+    }
+    if scene.large_pair_fraction > 0.0 {
+        eprintln!(
+            "warning: {:.1}% of size pairs exceed d_m = {:.3e} L; large-pair rule `{}` applies",
+            100.0 * scene.large_pair_fraction,
+            config.material()?.max_pair_diameter(),
+            config.material.large_pair_rule.as_str()
+        );
+    }
+    let dir = RunDir::create(args.out.as_deref(), &config.name)?;
+    dir.write("config.toml", &config.to_toml())?;
+    let mut meta = run_metadata(command_line, &source, &config, &scene, threads);
+    meta.insert(
+        "setup_seconds".into(),
+        t_build.elapsed().as_secs_f64().into(),
+    );
+    meta.insert(
+        "packings".into(),
+        scene
+            .packings
+            .iter()
+            .map(|r| {
+                serde_json::json!({
+                    "steps": r.steps, "fraction": r.fraction, "coordination": r.coordination,
+                    "contact_coordination": r.contact_coordination, "mean_stress": r.mean_stress,
+                    "stress": r.stress, "converged": r.converged,
+                })
+            })
+            .collect::<Vec<_>>()
+            .into(),
+    );
+    dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
+    // A folder reused for a new run: an old checkpoint must not be resumed by mistake.
+    let _ = std::fs::remove_file(dir.file(super::checkpoint_file::CHECKPOINT_FILE));
+    say(format!(
+        "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
+        scene.sim.len(),
+        scene.sim.settings.dt,
+        scene.run_steps,
+        scene.frame_steps,
+        dir.path.display()
+    ));
+    Ok(Prepared {
+        config,
+        sim: scene.sim,
+        kind: scene.kind,
+        run_steps: scene.run_steps,
+        frame_steps: scene.frame_steps,
+        dir,
+        recorder_state: None,
+        checkpoint_every: args.checkpoint_every,
+    })
+}
