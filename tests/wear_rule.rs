@@ -77,9 +77,12 @@ fn a_disc_rolling_between_the_bodies_is_one_wear_particle() {
 fn a_uniform_shear_between_the_bodies_has_no_wear_particle() {
     // An affine shear across h misfits a patch by (γ/2)·√(6/9) d0 ≈ 0.41 d0/h of s:
     // 0.068 across 6 free rows (h ≈ 6 d0), above the 0.05 threshold, so every free
-    // particle flows; 0.022 across 21 rows (h ≈ 19 d0), rigid enough to link the whole
-    // sheared layer to both bodies, which makes no wear particle either. With the
-    // band's non-affine noise every free particle flows.
+    // particle flows; 0.022 across 21 rows (h ≈ 19 d0): every patch moves rigidly and
+    // the layer breaks into regions of one rigid motion each (the gradient outgrows
+    // the tolerance), but each region turns as the material around it and is missed
+    // by its motion by about the tolerance only: parts of a smooth flow, not debris,
+    // so no wear particle either. With the band's non-affine noise every free
+    // particle flows.
     // The noise leaves a few patches below the threshold by chance (its misfit, ≈ 0.08 s,
     // spreads by ~15% over a patch's 21 degrees of freedom): 95% flow.
     for (rows, noise, flowing) in [
@@ -224,4 +227,44 @@ fn a_detached_cluster_in_vacuum_is_a_wear_particle() {
         disc_motion(x, centre, 0.0, DVec3::X * S)
     });
     assert_eq!(with_top.motion().particles.len(), 1);
+}
+
+/// In a real frame the motion rule also asks where a rigid cluster sits: debris lives
+/// in a loose third body (a gap between the bodies), while a rigid clump of a band as
+/// dense as the bulk is a jammed part of a shear band, which its motion alone cannot
+/// tell from a particle. The rolling disc of the first test, in its full band (the
+/// lattice's own density ρ0 = π d0/(6·ROW)), is therefore no wear particle once the
+/// layer is judged; with three band sites in four left empty (a gap around it) it is
+/// one again.
+#[test]
+fn a_rigid_clump_in_a_dense_band_is_no_wear_particle() {
+    use thirdbody::analysis::LayerDensity;
+    let (angle, shift) = rolling();
+    let centre = DVec3::new(10.25 * D0, row_y(3), 0.0);
+    let layer = LayerDensity {
+        area: LX * LZ,
+        initial_density: std::f64::consts::PI * D0 / (6.0 * ROW),
+        loose_below: MeasurementsConfig::default().gap_density,
+    };
+    for (keep, expected) in [(1.0, 0), (0.25, 1)] {
+        let mut rng = Rng(11);
+        let f = frame(7, &mut rng, |_, x, rng| {
+            match disc_motion(x, centre, angle, shift) {
+                Some(u) => Some(u + rng.normal3(VIBRATION)),
+                None if rng.uniform() < keep => Some(shear(7, x.y) + rng.normal3(FLOW_NOISE)),
+                None => None,
+            }
+        });
+        let (mut input, rule, min) = f.input(true);
+        // By motion only (a thinned band leaves a few detached pairs, which are wear
+        // particles of the connectivity part whatever the layer).
+        let by_motion = |input: &thirdbody::analysis::WearInput| -> Vec<u32> {
+            let report = motion_wear(input, min, &rule);
+            report.particles.iter().filter(|p| !p.detached).map(|p| p.particles).collect()
+        };
+        assert_eq!(by_motion(&input), vec![93], "band kept {keep}, unjudged");
+        input.layer = Some(layer);
+        let judged = by_motion(&input);
+        assert_eq!(judged.len(), expected, "band kept {keep}: {judged:?}");
+    }
 }

@@ -17,6 +17,28 @@ pub struct GroupMotion {
     pub wraps_x: bool,
 }
 
+/// A group's fit with the offsets it was made from, to judge the particles around it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlacedGroupMotion {
+    /// The fit.
+    pub motion: GroupMotion,
+    /// Each member's offset from the group's first member now, unwrapped (by id) [L].
+    pub offsets: HashMap<u32, DVec3>,
+    /// The first member's displacement over the window [L].
+    pub root_displacement: DVec3,
+}
+
+impl PlacedGroupMotion {
+    /// How far the group's rigid motion misses the displacement of particle `k`, a
+    /// neighbour of its member `i` [L].
+    pub fn misfit(&self, i: usize, k: usize, w: &WindowMotion) -> Option<f64> {
+        let now = *self.offsets.get(&(i as u32))? + w.minimum_image(w.position[k] - w.position[i]);
+        let u = w.displacement[k];
+        let start = now - (u - self.root_displacement);
+        Some((self.motion.fit.motion.displacement_at(start) - u).length())
+    }
+}
+
 /// The motion of the connected group `members` (ascending ids; `in_group` tells its
 /// members). Offsets are unwrapped along its interacting pairs from its first member
 /// (breadth first, in id order), so a group wider than half the periodic box still
@@ -29,6 +51,16 @@ pub fn group_motion(
     adj: &Adjacency,
     w: &WindowMotion,
 ) -> Option<GroupMotion> {
+    placed_group_motion(members, in_group, adj, w).map(|p| p.motion)
+}
+
+/// [`group_motion`], with the offsets it was fitted from.
+pub fn placed_group_motion(
+    members: &[u32],
+    in_group: &dyn Fn(usize) -> bool,
+    adj: &Adjacency,
+    w: &WindowMotion,
+) -> Option<PlacedGroupMotion> {
     let root = *members.first()? as usize;
     let mut now: HashMap<u32, DVec3> = HashMap::with_capacity(members.len());
     now.insert(root as u32, DVec3::ZERO);
@@ -67,8 +99,12 @@ pub fn group_motion(
         start.push(r - (u - u0));
         disp.push(u);
     }
-    Some(GroupMotion {
-        fit: fit_rigid_motion(&start, &disp)?,
-        wraps_x,
+    Some(PlacedGroupMotion {
+        motion: GroupMotion {
+            fit: fit_rigid_motion(&start, &disp)?,
+            wraps_x,
+        },
+        offsets: now,
+        root_displacement: u0,
     })
 }

@@ -102,5 +102,6 @@ pub use tbl_bounds::{
 pub use velocity_fluctuation::fluctuation_profile;
 pub use velocity_profile::{accumulate_velocity, WindowedProfile};
 pub use wear_particles::{
-    connectivity_wear, motion_wear, MotionRule, WearInput, WearParticle, WearReport,
+    connectivity_wear, in_loose_layer, motion_wear, LayerDensity, MotionRule, WearInput,
+    WearParticle, WearReport,
 };

@@ -108,6 +108,9 @@ pub struct RegimeInput {
     pub wear_particle_count: usize,
     /// Equivalent diameter of the largest wear particle (L), if any.
     pub largest_wear_diameter: Option<f64>,
+    /// The largest in-plane size of a wear particle, 2√2 R_g (L), when known: what
+    /// the large-particle test compares with H (the diameter otherwise).
+    pub largest_wear_span: Option<f64>,
     /// Current system height H (L).
     pub height: f64,
     /// ρ_TBL/ρ0 from the Gaussian fit (dimensionless); `None` when the fit
@@ -128,6 +131,7 @@ impl RegimeInput {
             bodies_connected: report.bodies_connected,
             wear_particle_count: report.wear_particle_count(th.min_wear_particles),
             largest_wear_diameter: report.largest_wear_diameter(th.min_wear_particles),
+            largest_wear_span: None,
             height,
             density_ratio_min,
         }
@@ -135,7 +139,8 @@ impl RegimeInput {
 }
 
 /// Regime of one frame (SPEC §6). Rule, in order:
-/// 1. if `largest_wear_diameter > large_particle_fraction · height` →
+/// 1. if the largest wear particle's size (its in-plane span when known, else its
+///    equivalent diameter) exceeds `large_particle_fraction · height` →
 ///    [`Regime::LargeParticles`];
 /// 2. else if a wear particle is present (`wear_particle_count > 0`) and the layer
 ///    shows a density dip (`density_ratio_min < gap_density`) → [`Regime::Mixed`];
@@ -148,7 +153,8 @@ impl RegimeInput {
 /// ratio is no dip.
 pub fn classify(input: &RegimeInput, th: &RegimeThresholds) -> Regime {
     let large = input
-        .largest_wear_diameter
+        .largest_wear_span
+        .or(input.largest_wear_diameter)
         .is_some_and(|d| d > th.large_particle_fraction * input.height);
     let dip = input.density_ratio_min.is_some_and(|r| r < th.gap_density);
     if large {
@@ -277,6 +283,7 @@ mod tests {
             bodies_connected: connected,
             wear_particle_count: usize::from(diam.is_some()),
             largest_wear_diameter: diam,
+            largest_wear_span: None,
             height: 1.0,
             density_ratio_min: rho,
         }

@@ -9,16 +9,22 @@
 //!    one body, large in a flowing band. A patch of fewer than [`MIN_PATCH`] points has
 //!    no fit (its residual cannot tell rigid from flowing). A rigid layer's particle
 //!    moves with its layer: its motion is the layer's translation, residual 0.
-//! 2. **Links.** Two interacting particles are linked when both residuals are below
-//!    [`RigidThresholds::residual`] and their motions agree: each particle's motion
-//!    predicts the other's displacement within [`RigidThresholds::agreement`]·s. So a
-//!    free particle links to a rigid layer's particle only when it moves with that
-//!    layer; a patch straddling a contact, whose fit is a compromise between the two
-//!    sides, cannot carry a link into the layer.
-//! 3. **Cores.** Connected components of the links, of at least
-//!    [`RigidThresholds::min_particles`] particles. A smaller group (a particle whose
-//!    patch happens to fit, a pair straddling a rolling contact, a clump of a dense
-//!    band) is no region: its particles stay free to join a neighbouring cluster's rim.
+//! 2. **Regions.** Grown one at a time from seeds, the rigidly moving particles
+//!    (residual below [`RigidThresholds::residual`]) in order of their residual, rigid
+//!    layers' particles first: a rigid neighbour of the region joins it when the
+//!    region's rigid motion (the seed's patch fit, refitted to the whole region each
+//!    time the region doubles) predicts its displacement within
+//!    [`RigidThresholds::agreement`]·s and its own patch turns as the region does
+//!    (within [`RigidThresholds::rotation`]). A region is one rigid motion, not a chain
+//!    of neighbours that agree pairwise: pairwise links joined a rolling aggregate to
+//!    both bodies through a few contacts where the motions changed gradually
+//!    (measured in the 0.3 L scenes under the full 2022 law), and they join the whole
+//!    of a uniform shear whose gradient is small. A free particle joins a layer's
+//!    region only when it moves with that layer; a patch straddling a contact, whose
+//!    fit is a compromise between the two sides, does not turn as either.
+//! 3. **Cores.** Regions of at least [`RigidThresholds::min_particles`] particles. A
+//!    smaller one (a particle whose patch happens to fit, a clump of a dense band) is
+//!    no region: its particles stay free for other regions and the rims.
 //! 4. **Rim.** The particles at a cluster's surface touch something that moves
 //!    otherwise (the bodies, the flowing band), so their own patch fits badly: up to two
 //!    rings of them are added ([`super::rim`]), each particle when the motion of the
@@ -32,7 +38,6 @@ use super::adjacency::Adjacency;
 use super::clusters::BodyTag;
 use super::rigid_motion::{fit_rigid_motion, RigidMotion};
 use super::rim::grow_rim;
-use super::union_find::UnionFind;
 use glam::DVec3;
 
 /// Fewest points (the particle and its neighbours) a patch fit needs. Three points
@@ -98,6 +103,14 @@ pub struct RigidThresholds {
     pub agreement: f64,
     /// Fewest linked particles of a rigid cluster's core (its rim comes on top) [-].
     pub min_particles: u32,
+    /// Largest angle between two linked particles' fitted rotations [rad].
+    pub rotation: f64,
+}
+
+/// The angle of the rotation that takes `a`'s fitted rotation to `b`'s [rad].
+pub fn relative_angle(a: &RigidMotion, b: &RigidMotion) -> f64 {
+    let q = a.rotation.inverse() * b.rotation;
+    2.0 * DVec3::new(q.x, q.y, q.z).length().atan2(q.w.abs())
 }
 
 /// One particle's patch fit.
@@ -185,44 +198,95 @@ pub fn rigid_clusters(m: &WindowMotion, adj: &Adjacency, th: &RigidThresholds) -
     let fits = patch_fits(m, adj);
     let tol = th.agreement * m.scale;
     let rigid = |i: usize| fits[i].is_some_and(|f| f.residual < th.residual);
-    let mut uf = UnionFind::new(n);
-    for i in 0..n {
-        let Some(fi) = fits[i].filter(|_| rigid(i)) else {
+    // Seeds in order of their residual (rigid layers' particles first), ties by id.
+    let mut seeds: Vec<usize> = (0..n).filter(|&i| rigid(i)).collect();
+    seeds.sort_by(|&a, &b| {
+        let (ra, rb) = (
+            fits[a].map_or(0.0, |f| f.residual),
+            fits[b].map_or(0.0, |f| f.residual),
+        );
+        ra.total_cmp(&rb).then(a.cmp(&b))
+    });
+    let mut core_of = vec![NO_CLUSTER; n];
+    let mut tried = vec![false; n];
+    let mut offset = vec![DVec3::ZERO; n];
+    let mut cores: Vec<Vec<u32>> = Vec::new();
+    let mut grown = Vec::new();
+    let mut queue = std::collections::VecDeque::new();
+    for &seed in &seeds {
+        if core_of[seed] != NO_CLUSTER || tried[seed] {
+            continue;
+        }
+        tried[seed] = true;
+        // Grow one region from the seed: a rigid neighbour joins when the region's
+        // rigid motion (the seed's patch fit, refitted to the whole region each time it
+        // doubles) predicts its displacement within the agreement tolerance and its own
+        // patch turns as the region does. The offsets from the seed are carried along
+        // the growth, so a region may span the periodic box.
+        let id = cores.len() as u32;
+        let Some(seed_fit) = fits[seed] else {
             continue;
         };
-        for &j in adj.of(i).iter().filter(|&&j| j as usize > i) {
-            let j = j as usize;
-            let Some(fj) = fits[j].filter(|_| rigid(j)) else {
-                continue;
-            };
-            let r = m.start_offset(i, j);
-            let agree = (fi.motion.displacement_at(r) - fj.motion.translation).length() <= tol
-                && (fj.motion.displacement_at(-r) - fi.motion.translation).length() <= tol;
-            if agree {
-                uf.union(i as u32, j as u32);
+        let mut motion = seed_fit.motion;
+        grown.clear();
+        grown.push(seed as u32);
+        core_of[seed] = id;
+        offset[seed] = DVec3::ZERO;
+        queue.clear();
+        queue.push_back(seed);
+        let mut refit_at = 8;
+        while let Some(i) = queue.pop_front() {
+            for &k in adj.of(i) {
+                let k = k as usize;
+                if core_of[k] != NO_CLUSTER || !rigid(k) {
+                    continue;
+                }
+                let Some(fk) = fits[k] else {
+                    continue;
+                };
+                let r = offset[i] + m.start_offset(i, k);
+                let agrees = (motion.displacement_at(r) - m.displacement[k]).length() <= tol
+                    && relative_angle(&motion, &fk.motion) <= th.rotation;
+                if agrees {
+                    core_of[k] = id;
+                    offset[k] = r;
+                    grown.push(k as u32);
+                    queue.push_back(k);
+                }
+            }
+            if grown.len() >= refit_at {
+                refit_at *= 2;
+                let start: Vec<DVec3> = grown.iter().map(|&k| offset[k as usize]).collect();
+                let disp: Vec<DVec3> = grown.iter().map(|&k| m.displacement[k as usize]).collect();
+                if let Some(fit) = fit_rigid_motion(&start, &disp) {
+                    motion = fit.motion;
+                }
             }
         }
-    }
-    // Cores of at least min_particles particles, numbered by their smallest particle.
-    let mut size = vec![0u32; n];
-    for i in (0..n).filter(|&i| rigid(i)) {
-        size[uf.find(i as u32) as usize] += 1;
-    }
-    let mut core_of = vec![NO_CLUSTER; n];
-    let mut id_of_root = vec![NO_CLUSTER; n];
-    let mut cores: Vec<Vec<u32>> = Vec::new();
-    for i in (0..n).filter(|&i| rigid(i)) {
-        let root = uf.find(i as u32) as usize;
-        if size[root] < th.min_particles {
+        if (grown.len() as u32) < th.min_particles {
+            // No region: its particles stay free for other regions and the rims.
+            for &k in &grown {
+                core_of[k as usize] = NO_CLUSTER;
+            }
             continue;
         }
-        if id_of_root[root] == NO_CLUSTER {
-            id_of_root[root] = cores.len() as u32;
-            cores.push(Vec::new());
-        }
-        core_of[i] = id_of_root[root];
-        cores[core_of[i] as usize].push(i as u32);
+        grown.sort_unstable();
+        cores.push(grown.clone());
     }
+    // Numbered in order of their smallest particle.
+    let mut order: Vec<usize> = (0..cores.len()).collect();
+    order.sort_by_key(|&c| cores[c][0]);
+    let mut renumber = vec![0u32; cores.len()];
+    for (new, &old) in order.iter().enumerate() {
+        renumber[old] = new as u32;
+    }
+    for c in core_of.iter_mut().filter(|c| **c != NO_CLUSTER) {
+        *c = renumber[*c as usize];
+    }
+    let cores: Vec<Vec<u32>> = order
+        .iter()
+        .map(|&c| std::mem::take(&mut cores[c]))
+        .collect();
     let mut member_of = core_of;
     grow_rim(m, adj, &fits, &mut member_of, tol);
     let mut members: Vec<Vec<u32>> = cores.iter().map(|_| Vec::new()).collect();

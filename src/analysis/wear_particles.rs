@@ -22,8 +22,10 @@
 
 use super::adjacency::Adjacency;
 use super::clusters::{find_clusters, BodyTag};
-use super::group_motion::group_motion;
-use super::rigid_clusters::{rigid_clusters, RigidThresholds, WindowMotion, NO_CLUSTER};
+use super::group_motion::{group_motion, placed_group_motion, PlacedGroupMotion};
+use super::rigid_clusters::{
+    relative_angle, rigid_clusters, RigidThresholds, WindowMotion, NO_CLUSTER,
+};
 use glam::DVec3;
 
 /// One wear particle.
@@ -35,6 +37,12 @@ pub struct WearParticle {
     pub volume: f64,
     /// Equivalent diameter (6V/π)^(1/3) [L].
     pub equivalent_diameter: f64,
+    /// Its size in the plane: 2√2 R_g, the diameter of the uniform disc with its
+    /// particle centres' radius of gyration R_g (unwrapped along its pairs) [L]. In the
+    /// quasi-2D system a particle is a flat disc, whose equivalent (sphere) diameter
+    /// understates its size; the regime's large-particle test compares this with H.
+    /// The equivalent diameter when the frame has no window.
+    pub span: f64,
     /// Angular velocity: rotation vector over the window / Δt [√(E/ρ)/L]; None without
     /// a window. Mostly along z in the quasi-2D system.
     pub angular_velocity: Option<DVec3>,
@@ -80,6 +88,21 @@ pub struct WearInput<'a> {
     pub radius: &'a [f64],
     /// The window displacements, when the frame has them.
     pub window: Option<WindowMotion<'a>>,
+    /// The layer the particles fill, to judge whether a rigid cluster sits in a loose
+    /// third body (None: not judged).
+    pub layer: Option<LayerDensity>,
+}
+
+/// What judging the layer around a rigid cluster needs (see [`in_loose_layer`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LayerDensity {
+    /// Cross-section L_x L_z of the box [L²].
+    pub area: f64,
+    /// The bulk solid fraction ρ0 the density is compared with [-].
+    pub initial_density: f64,
+    /// A cluster is debris only where the layer's solid fraction is below this fraction
+    /// of ρ0 (`measurements.gap_density`) [-].
+    pub loose_below: f64,
 }
 
 impl WearInput<'_> {
@@ -145,9 +168,10 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
             continue;
         }
         let in_cluster = |i: usize| rigid.cluster_of[i] == c as u32;
-        let Some(motion) = group_motion(&cluster.members, &in_cluster, &adj, w) else {
+        let Some(placed) = placed_group_motion(&cluster.members, &in_cluster, &adj, w) else {
             continue;
         };
+        let motion = placed.motion;
         if motion.wraps_x {
             // A layer around the periodic box, sliding between two bands: no particle.
             continue;
@@ -164,6 +188,17 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
         if with(w.bottom) || with(w.top) {
             continue;
         }
+        if !separated(cluster, &placed, &in_cluster, &rigid, &adj, w, &rule.rigid) {
+            // Part of a smooth flow (a gently sheared layer): the material around it
+            // moves on with it.
+            continue;
+        }
+        if let Some(layer) = &input.layer {
+            if !in_loose_layer(&cluster.members, w, input.radius, layer) {
+                // A jammed clump of a band as dense as the bulk.
+                continue;
+            }
+        }
         groups.push(cluster.members.clone(), false);
     }
     let count = rigid.clusters.len();
@@ -175,6 +210,87 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
         count,
     )
 }
+
+/// Whether the material around a rigid cluster moves otherwise: most of its
+/// neighbours (the particles outside it that interact with a member, each once) flow
+/// (no rigid patch), turn otherwise than the cluster (by more than the rotation
+/// tolerance) or are missed by its rigid motion by more than [`SLIP_FACTOR`] × the
+/// agreement tolerance. A debris particle is bounded by such a discontinuity (it rolls
+/// or slides on the bodies, or sits in a flowing band); a region of a smooth flow whose
+/// growth stopped where its gradient outgrew the tolerance is not: its neighbours turn
+/// as it does and are missed by about the tolerance only.
+fn separated(
+    cluster: &super::rigid_clusters::RigidCluster,
+    placed: &PlacedGroupMotion,
+    in_cluster: &dyn Fn(usize) -> bool,
+    rigid: &super::rigid_clusters::RigidClusters,
+    adj: &Adjacency,
+    w: &WindowMotion,
+    th: &RigidThresholds,
+) -> bool {
+    let tol = th.agreement * w.scale;
+    let mut seen = std::collections::BTreeSet::new();
+    let (mut around, mut otherwise) = (0usize, 0usize);
+    for &i in &cluster.members {
+        for &k in adj.of(i as usize) {
+            let k = k as usize;
+            if in_cluster(k) || !seen.insert(k) {
+                continue;
+            }
+            around += 1;
+            let fit = rigid.fits[k].filter(|f| f.residual < th.residual);
+            let differs = match fit {
+                None => true,
+                Some(f) => {
+                    relative_angle(&placed.motion.fit.motion, &f.motion) > th.rotation
+                        || placed
+                            .misfit(i as usize, k, w)
+                            .is_none_or(|e| e > SLIP_FACTOR * tol)
+                }
+            };
+            otherwise += differs as usize;
+        }
+    }
+    2 * otherwise >= around && around > 0
+}
+
+/// Whether the slab of the box that a cluster spans (the heights of its particles'
+/// centres, at least one largest diameter thick) holds less solid than
+/// `loose_below` × ρ0: debris in a loose third body (the paper's mixed and
+/// large-particle regimes, where the layer's density drops to ρ_TBL ≈ 0.5 ρ0), not a
+/// jammed clump of a band as dense as the bulk (a shear band's, at ρ ≥ ρ0), which the
+/// motion alone cannot tell from a particle. The solid of every particle in the slab
+/// counts, by its exact sphere–slab volume.
+pub fn in_loose_layer(
+    members: &[u32],
+    w: &WindowMotion,
+    radius: &[f64],
+    layer: &LayerDensity,
+) -> bool {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut r_max: f64 = 0.0;
+    for &i in members {
+        let y = w.position[i as usize].y;
+        lo = lo.min(y);
+        hi = hi.max(y);
+        r_max = r_max.max(radius[i as usize]);
+    }
+    let middle = 0.5 * (lo + hi);
+    let half = (0.5 * (hi - lo)).max(r_max);
+    let (lo, hi) = (middle - half, middle + half);
+    let solid: f64 = w
+        .position
+        .iter()
+        .zip(radius)
+        .map(|(x, &r)| super::sphere_slab_volume(r, x.y, lo, hi))
+        .sum();
+    let fraction = solid / (layer.area * (hi - lo));
+    fraction < layer.loose_below * layer.initial_density
+}
+
+/// How many agreement tolerances a cluster's motion must miss a neighbour by for the
+/// two to slip (see [`separated`]) [-].
+pub const SLIP_FACTOR: f64 = 3.0;
 
 /// The members of each of `count` components, ascending ids.
 fn components(cluster_of: &[u32], count: usize) -> Vec<Vec<u32>> {
@@ -227,14 +343,18 @@ impl Groups {
                     .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r)
                     .sum();
                 let in_group = |i: usize| self.group_of[i] == g as u32;
-                let angular_velocity = window.filter(|w| w.duration > 0.0).and_then(|w| {
-                    group_motion(members, &in_group, adj, w)
-                        .map(|g| g.fit.motion.rotation_vector() / w.duration)
-                });
+                let fit = window.and_then(|w| group_motion(members, &in_group, adj, w));
+                let angular_velocity = window
+                    .filter(|w| w.duration > 0.0)
+                    .and_then(|w| fit.map(|g| g.fit.motion.rotation_vector() / w.duration));
+                let equivalent_diameter = (6.0 * volume / std::f64::consts::PI).cbrt();
                 WearParticle {
                     particles: members.len() as u32,
                     volume,
-                    equivalent_diameter: (6.0 * volume / std::f64::consts::PI).cbrt(),
+                    equivalent_diameter,
+                    span: fit.map_or(equivalent_diameter, |g| {
+                        2.0 * std::f64::consts::SQRT_2 * g.fit.gyration_radius
+                    }),
                     angular_velocity,
                     detached: *detached,
                     first_member: members[0],

@@ -112,6 +112,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     // Optional: runs written before the motion wear rule have no window columns.
     let c_window = column(&sh, "wear_window", "series.csv").ok();
     let c_flowing = column(&sh, "flowing_fraction", "series.csv").ok();
+    let c_span = column(&sh, "largest_wear_span", "series.csv").ok();
     let bins = config.measurements.bins;
     let num = |s: &str| -> anyhow::Result<f64> {
         s.parse::<f64>()
@@ -185,6 +186,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
             wear_particle_members: Vec::new(),
             wear_window: opt_num(row, c_window)?,
             flowing_fraction: opt_num(row, c_flowing)?,
+            largest_wear_span: opt_num(row, c_span)?,
             rigid_fraction: rigid / height,
         };
         observations.push(SummaryPoint::from(&analyzer.push(raw)));

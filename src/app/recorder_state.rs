@@ -18,8 +18,9 @@ use std::path::PathBuf;
 
 /// Columns of `wear_particles.csv`: one row per wear particle and frame, largest first
 /// (`rank` 0); `angular_velocity_z` [√(E/ρ)/L] is empty for a frame without a wear
-/// window; `detached` is 1 for a cluster that touches neither body.
-const WEAR_COLUMNS: [&str; 7] = [
+/// window; `detached` is 1 for a cluster that touches neither body; `span` [L] is its
+/// size in the plane (2√2 R_g).
+const WEAR_COLUMNS: [&str; 8] = [
     "step",
     "distance",
     "rank",
@@ -27,6 +28,7 @@ const WEAR_COLUMNS: [&str; 7] = [
     "equivalent_diameter",
     "angular_velocity_z",
     "detached",
+    "span",
 ];
 const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "to"];
 
@@ -222,6 +224,7 @@ impl State {
                                 .map(|w| format!("{:.6e}", w.z))
                                 .unwrap_or_default(),
                             u8::from(p.detached).to_string(),
+                            format!("{:.6e}", p.span),
                         ]
                     })
                     .collect();

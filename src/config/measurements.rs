@@ -73,6 +73,13 @@ pub struct MeasurementsConfig {
     /// residuals (≤ 0.03 s measured); neighbours slipping by more than 5% of the
     /// sliding are not one body.
     pub wear_agreement: f64,
+    /// Largest angle between the fitted rotations of two neighbours for the two to move
+    /// as one [rad]. Default 0.05: inside a body or an aggregate the patch rotations
+    /// scatter by ±0.015 rad over the default window, while an aggregate of the full
+    /// 2022 law rolling between the bodies turns by 0.1–0.4 rad (measured in the 0.3 L
+    /// mixed and large-particles scenes with ν = 0.2). Without it a few rolling
+    /// contacts whose translations happen to agree join the aggregate to both bodies.
+    pub wear_rotation_agreement: f64,
     /// A rigid cluster moves with a body when its centroid displacement is within this
     /// fraction of s of the body's (0 for the bottom, the top body's for the top) and
     /// its rotation moves its radius of gyration by less than that [-]. Default 0.2:
@@ -108,6 +115,7 @@ impl Default for MeasurementsConfig {
             wear_window: 0.02,
             wear_residual: 0.05,
             wear_agreement: 0.05,
+            wear_rotation_agreement: 0.05,
             wear_body_tolerance: 0.2,
             wear_rigid_min_particles: 30,
             transient_fraction: 0.2,

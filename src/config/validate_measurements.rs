@@ -60,6 +60,12 @@ impl SceneConfig {
             of_sliding,
         )?;
         c.range(
+            "measurements.wear_rotation_agreement",
+            q.wear_rotation_agreement,
+            Bounds::open_closed(0.0, std::f64::consts::PI),
+            "rad",
+        )?;
+        c.range(
             "measurements.wear_body_tolerance",
             q.wear_body_tolerance,
             Bounds::open_closed(0.0, 1.0),

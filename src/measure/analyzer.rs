@@ -135,6 +135,7 @@ impl Analyzer {
             bodies_connected: raw.bodies_connected,
             wear_particle_count: raw.wear_particles,
             largest_wear_diameter: raw.largest_wear_diameter,
+            largest_wear_span: raw.largest_wear_span,
             height: raw.height,
             density_ratio_min: rho_tbl,
         };

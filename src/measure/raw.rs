@@ -42,6 +42,9 @@ pub struct RawMeasurement {
     pub largest_wear_particles: u32,
     /// Equivalent diameter of the largest wear particle [L].
     pub largest_wear_diameter: Option<f64>,
+    /// The largest in-plane size 2√2 R_g of a wear particle [L] (the regime's
+    /// large-particle test).
+    pub largest_wear_span: Option<f64>,
     /// A path of interacting particles joins the two bodies.
     pub bodies_connected: bool,
     /// Every wear particle, largest first: particle count, equivalent diameter [L],
@@ -113,6 +116,7 @@ impl RawMeasurement {
             wear_particles: report.particles.len(),
             largest_wear_particles: largest_particles,
             largest_wear_diameter: largest_diameter,
+            largest_wear_span: report.particles.iter().map(|w| w.span).reduce(f64::max),
             bodies_connected: report.bodies_connected,
             wear_window: frame.window.as_ref().map(|w| w.duration),
             flowing_fraction: report.flowing_fraction,

@@ -3,8 +3,8 @@
 //! [`crate::analysis::wear_particles`].
 
 use crate::analysis::{
-    connectivity_wear, motion_wear, MotionRule, RigidThresholds, WearInput, WearReport,
-    WindowMotion,
+    connectivity_wear, motion_wear, LayerDensity, MotionRule, RigidThresholds, WearInput,
+    WearReport, WindowMotion,
 };
 use crate::config::{MeasurementsConfig, WearRule};
 use crate::frame::Frame;
@@ -20,6 +20,9 @@ pub struct WearSettings {
     pub min_detached: u32,
     /// The motion rule's thresholds.
     pub motion: MotionRule,
+    /// A rigid cluster is debris only in a layer less dense than this fraction of ρ0
+    /// (`measurements.gap_density`) [-].
+    pub loose_below: f64,
 }
 
 impl From<&MeasurementsConfig> for WearSettings {
@@ -31,10 +34,12 @@ impl From<&MeasurementsConfig> for WearSettings {
                 rigid: RigidThresholds {
                     residual: m.wear_residual,
                     agreement: m.wear_agreement,
+                    rotation: m.wear_rotation_agreement,
                     min_particles: m.wear_rigid_min_particles,
                 },
                 body_tolerance: m.wear_body_tolerance,
             },
+            loose_below: m.gap_density,
         }
     }
 }
@@ -76,11 +81,17 @@ pub fn frame_wear(frame: &Frame, settings: &WearSettings) -> Option<WearReport> 
         scale: velocity * w.duration,
         duration: w.duration,
     });
+    let layer = frame.sliding.map(|s| LayerDensity {
+        area: frame.lengths.x * frame.lengths.z,
+        initial_density: s.initial_density,
+        loose_below: settings.loose_below,
+    });
     let input = WearInput {
         pairs,
         body: &body,
         radius: &p.radius,
         window,
+        layer,
     };
     Some(match settings.rule {
         WearRule::Motion => motion_wear(&input, settings.min_detached, &settings.motion),

@@ -12,7 +12,7 @@ use std::path::Path;
 /// frame's wear window [L/√(E/ρ)] and `flowing_fraction` the fraction of the free
 /// particles whose neighbourhood does not move rigidly over it (motion rule), both
 /// empty when the frame has no window.
-pub const MEASUREMENT_COLUMNS: [&str; 19] = [
+pub const MEASUREMENT_COLUMNS: [&str; 20] = [
     "h_tbl",
     "h_tbl_over_h",
     "h_tbl_avg",
@@ -32,6 +32,7 @@ pub const MEASUREMENT_COLUMNS: [&str; 19] = [
     "regime",
     "wear_window",
     "flowing_fraction",
+    "largest_wear_span",
 ];
 
 /// Column names for a frame (sliding scenes carry the loads and the height, and the
@@ -113,6 +114,7 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
         r.push(o.regime.as_str().to_string());
         r.push(opt(o.raw.wear_window));
         r.push(opt(o.raw.flowing_fraction));
+        r.push(opt(o.raw.largest_wear_span));
     }
     r
 }

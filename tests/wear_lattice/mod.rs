@@ -143,6 +143,7 @@ impl Frame {
             body: &self.body,
             radius: &self.radius,
             window,
+            layer: None,
         };
         (input, settings.motion, settings.min_detached)
     }
