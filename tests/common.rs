@@ -54,14 +54,17 @@ pub fn thirdbody() -> std::process::Command {
 }
 
 /// `--set` arguments of a tiny sliding scene (L = H = 0.1, about 370 particles), one
-/// frame every 50 steps.
-pub const TINY: [&str; 6] = [
+/// frame every 50 steps, under the normal-only law (the default scene declares the full
+/// 2022 law; a test of the full law adds its own `material.poisson_ratio` after these).
+pub const TINY: [&str; 8] = [
     "--set",
     "sliding.length=0.1",
     "--set",
     "sliding.height=0.1",
     "--set",
     "output.frame_steps=50",
+    "--set",
+    "material.poisson_ratio=0.25",
 ];
 
 /// Asserts that a finished command succeeded, showing its stderr when it did not.

@@ -2,8 +2,8 @@
 //!
 //! Shear band (σ_m = 0.2 E): once sliding is established the bodies are in full contact
 //! and p_T ≈ τ_m = 0.22 σ_m (paper); the label is `shear-band`.
-//! Mixed (σ_m = 0.1 E): wear particles appear and the TBL is less dense than the bulk
-//! (ignored: unmet by this model, see the test).
+//! Mixed (σ_m = 0.1 E, the full 2022 law): wear particles appear, found by their
+//! motion although they touch both bodies, and the TBL is less dense than the bulk.
 
 mod common;
 use common::*;
@@ -100,20 +100,23 @@ fn shear_band_carries_the_shear_strength() {
         steady.len()
     );
     assert_eq!(obs.last().unwrap().regime, Regime::ShearBand);
+    // A band carries the sliding: the motion rule finds no wear particle in it.
+    let with_wear = obs.iter().filter(|o| o.raw.wear_particles > 0).count();
+    assert_eq!(with_wear, 0, "{with_wear} frames with a wear particle");
 }
 
-/// Issue 3's mixed-regime test as written: on `configs/regimes/mixed.toml` wear particles
-/// appear and the layer is less dense than the bulk. Ignored because it fails on the
-/// wear particles: this model, as specified, makes none at these parameters, in this
-/// box, in the 0.3 L box over 12 L, or in the paper's full system over 50 L
-/// (`docs/study.md`, `docs/calibration.md`). The junction test puts this solid's own d*
-/// at ≈ 0.36 L, 3.6 × the target 0.1 L (`docs/calibration.md`): its smallest wear
-/// particle is larger than this 0.3 L box and a third of the paper's. Scale alone does
-/// not explain it: the d* = 0.05 L member, whose own d* is ≈ 0.18 L, makes none either
-/// at full size over 10 L (its band sits at the top rigid layer; `docs/study.md`).
-/// `cargo test --test regimes -- --ignored` runs it.
+/// The mixed regime of the paper's Fig. 2a (σ_m = 0.1 E, p_N = 0.01 E, d* = 0.1 L) under
+/// the scene's full 2022 law (ν = 0.2, σ_t,max = σ_m), in a 0.3 L box over 3 L: the
+/// band leaves the rigid layer for the interface, a gap opens between the bodies and
+/// aggregates roll and bridge it. The motion rule sees them although they touch both
+/// bodies, and the layer is loose. Measured (2026-12-22, the same realisation as
+/// `thirdbody run`): 40 of 61 frames with a wear particle, ρ_TBL/ρ0 = 0.59 over the
+/// fits after the first fifth of the run. The normal-only law gives no wear particle
+/// and ρ_TBL/ρ0 = 0.93 in this box (`docs/study.md`), which the bounds exclude. The
+/// labels are printed, not asserted: aggregates of d* ≈ 0.1 L are a third of this box's
+/// height, so the large-particle label (span > 0.3 H) takes 11 of the 31 late frames
+/// here, and the run's summary, which stops at the first such frame, with it.
 #[test]
-#[ignore = "the model makes no wear particle at the mixed parameters: its own d* is ≈ 3.6 × the target (docs/calibration.md)"]
 fn mixed_regime_makes_wear_particles_and_a_loose_layer() {
     // L = H = 0.3 (≈ 3 100 particles), 3 L of sliding, a frame every 0.05 L.
     let (obs, s) = summarised_run(
@@ -126,13 +129,32 @@ fn mixed_regime_makes_wear_particles_and_a_loose_layer() {
         ],
     );
     let with_wear = obs.iter().filter(|o| o.raw.wear_particles > 0).count();
+    let second_half: Vec<&Observation> = obs.iter().filter(|o| o.raw.distance > 1.5).collect();
+    let mixed = second_half
+        .iter()
+        .filter(|o| o.regime == Regime::Mixed)
+        .count();
     println!(
-        "mixed: {with_wear} of {} frames with a wear particle, ρ_TBL/ρ0 = {:?} ({} fits)",
+        "mixed: {with_wear} of {} frames with a wear particle, ρ_TBL/ρ0 = {:?} ({} fits), {mixed} of {} late frames mixed",
         obs.len(),
         s.rho_tbl_over_rho0,
-        s.fits
+        s.fits,
+        second_half.len()
     );
-    let rho = s.rho_tbl_over_rho0.expect("no converged ρ_TBL fit");
-    assert!(rho < 1.0, "ρ_TBL/ρ0 = {rho}");
-    assert!(with_wear > 0, "no frame with a wear particle");
+    // ρ_TBL over every converged fit after the start-up (not the summary's, which
+    // stops at the first large-particle frame).
+    let end = obs.last().unwrap().raw.distance;
+    let fits: Vec<f64> = obs
+        .iter()
+        .filter(|o| o.raw.distance >= 0.2 * end)
+        .filter_map(|o| o.rho_tbl)
+        .collect();
+    assert!(fits.len() * 2 >= obs.len(), "{} converged fits", fits.len());
+    let rho = fits.iter().sum::<f64>() / fits.len() as f64;
+    println!("ρ_TBL/ρ0 = {rho:.3} over {} fits", fits.len());
+    assert!(rho < 0.8, "ρ_TBL/ρ0 = {rho}");
+    assert!(
+        with_wear * 4 >= obs.len(),
+        "{with_wear} frames with a wear particle"
+    );
 }

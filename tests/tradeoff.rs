@@ -9,7 +9,8 @@ fn tradeoff_writes_every_variant_with_finite_numbers() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t");
     // H = 0.13 L: tall enough for the coarsest variant (d0 = 0.02 L, rigid layers of
-    // 1.5 d0 below a quarter of the height).
+    // 1.5 d0 below a quarter of the height). The normal-only law, under which every
+    // variant applies (the full law has no mixed-precision kernel).
     let result = thirdbody()
         .args([
             "tradeoff",
@@ -17,6 +18,8 @@ fn tradeoff_writes_every_variant_with_finite_numbers() {
             "sliding.length=0.1",
             "--set",
             "sliding.height=0.13",
+            "--set",
+            "material.poisson_ratio=0.25",
         ])
         .args([
             "--set",

@@ -260,11 +260,112 @@ fn a_rigid_clump_in_a_dense_band_is_no_wear_particle() {
         // particles of the connectivity part whatever the layer).
         let by_motion = |input: &thirdbody::analysis::WearInput| -> Vec<u32> {
             let report = motion_wear(input, min, &rule);
-            report.particles.iter().filter(|p| !p.detached).map(|p| p.particles).collect()
+            report
+                .particles
+                .iter()
+                .filter(|p| !p.detached)
+                .map(|p| p.particles)
+                .collect()
         };
         assert_eq!(by_motion(&input), vec![93], "band kept {keep}, unjudged");
         input.layer = Some(layer);
         let judged = by_motion(&input);
         assert_eq!(judged.len(), expected, "band kept {keep}: {judged:?}");
+    }
+}
+
+/// A disc 10.4 d0 across rolling without slip across 13 free rows, its right half
+/// shifted by 0.1 s and turned by 0.03 rad more than its left over the window: beyond the agreement tolerance (0.05 s), so region growing reads two
+/// pieces, but within the slip tolerance (3 × 0.05 s) where they touch, and turning
+/// alike within the rotation tolerance (0.05 rad). It is one wear particle: the pieces
+/// of a large aggregate deformed over the window (measured: the paper's large-particle
+/// member at 10 L read as five regions 0.005–0.023 rad apart).
+#[test]
+fn a_rolling_disc_in_two_pieces_is_one_wear_particle() {
+    const FREE: usize = 13;
+    let radius = 5.2 * D0;
+    let r_contact = (6.0 + 0.5) * ROW;
+    let (angle, shift) = (-S / (2.0 * r_contact), DVec3::X * 0.5 * S);
+    let centre = DVec3::new(10.25 * D0, row_y(6), 0.0);
+    // Measured on this construction without the aggregation: pieces of 155 and 136
+    // particles (every step from 0.075 s, or a turn of 0.04 rad alone, splits it).
+    let (extra_shift, extra_turn) = (0.1, 0.03);
+    let in_disc = |x: DVec3| DVec3::new(x.x - centre.x, x.y - centre.y, 0.0).length() <= radius;
+    let piece = |x: DVec3| {
+        if !in_disc(x) {
+            None
+        } else if x.x > centre.x {
+            Some(rigid_motion(x, centre, angle + extra_turn, shift) + DVec3::X * extra_shift * S)
+        } else {
+            Some(rigid_motion(x, centre, angle, shift))
+        }
+    };
+    let mut rng = Rng(12);
+    let f = frame(FREE, &mut rng, |_, x, rng| match piece(x) {
+        Some(u) => Some(u + rng.normal3(VIBRATION)),
+        None => Some(shear(FREE, x.y) + rng.normal3(FLOW_NOISE)),
+    });
+    let disc = |i: usize| f.body[i] == BodyTag::Free && in_disc(f.position[i]);
+    let sites = (0..f.position.len()).filter(|&i| disc(i)).count();
+    let report = f.motion();
+    assert_eq!(report.particles.len(), 1, "{:?}", report.particles);
+    assert!(
+        report.particles[0].particles as usize <= sites + 10,
+        "{:?}",
+        report.particles
+    );
+    // A particle on the seam (within a neighbour distance of the cut) has a patch that
+    // straddles the step and fits neither piece: it may stay out; the rest is in.
+    let seam = |i: usize| (f.position[i].x - centre.x).abs() <= 1.05 * D0;
+    let inside = report.members.iter().filter(|&&m| disc(m as usize)).count();
+    let on_seam = (0..f.position.len())
+        .filter(|&i| disc(i) && seam(i))
+        .count();
+    assert!(
+        inside + on_seam >= sites,
+        "{inside} of the disc's {sites} particles"
+    );
+    let omega = report.particles[0].angular_velocity.unwrap();
+    let expected = (angle + 0.5 * extra_turn) / DT;
+    assert!(
+        (omega.z - expected).abs() < 0.5 * extra_turn / DT,
+        "ω_z {} vs {expected}",
+        omega.z
+    );
+}
+
+/// Two discs rolling side by side in one gap, touching: they turn alike, but their
+/// surfaces move oppositely where they touch (by 2ωR over the window, far beyond the
+/// slip tolerance), so they are two wear particles, not one aggregate.
+#[test]
+fn two_discs_rolling_side_by_side_are_two_wear_particles() {
+    let (angle, shift) = rolling();
+    let centres = [
+        DVec3::new(4.25 * D0, row_y(3), 0.0),
+        DVec3::new(10.25 * D0, row_y(3), 0.0),
+    ];
+    let which = |x: DVec3| {
+        centres
+            .iter()
+            .position(|&c| disc_motion(x, c, angle, shift).is_some())
+    };
+    let mut rng = Rng(13);
+    let f = frame(7, &mut rng, |_, x, rng| match which(x) {
+        Some(d) => Some(disc_motion(x, centres[d], angle, shift).unwrap() + rng.normal3(VIBRATION)),
+        None => Some(shear(7, x.y) + rng.normal3(FLOW_NOISE)),
+    });
+    let touching = f.pairs.iter().any(|&(a, b)| {
+        let (a, b) = (which(f.position[a as usize]), which(f.position[b as usize]));
+        a.is_some() && b.is_some() && a != b
+    });
+    assert!(touching, "the discs must touch");
+    let report = f.motion();
+    assert_eq!(report.particles.len(), 2, "{:?}", report.particles);
+    for w in &report.particles {
+        let members = DISC_SITES * LAYERS;
+        assert!(
+            (w.particles as usize) >= members && (w.particles as usize) < members + 10,
+            "{w:?}"
+        );
     }
 }

@@ -52,6 +52,7 @@
 //!   number.
 
 pub mod adjacency;
+pub mod aggregates;
 pub mod binning;
 pub mod block_average;
 pub mod clusters;

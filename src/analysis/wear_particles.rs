@@ -3,8 +3,10 @@
 //! * **Connectivity** (the earlier rule): a connected component of the interaction
 //!   graph that touches neither rigid body. Under a normal load debris is pressed
 //!   between the bodies and touches both, so this rule misses it.
-//! * **Motion**: every rigid cluster ([`rigid_clusters`]) that does not belong to a
-//!   body is a wear particle. A cluster belongs to a body when it contains that body's
+//! * **Motion**: every aggregate of rigid clusters ([`rigid_clusters`], grouped by
+//!   [`super::aggregates::rigid_aggregates`]: the pieces of one large particle) that
+//!   does not belong to a body, is separated from the material around it and sits in a
+//!   loose layer is a wear particle. A cluster belongs to a body when it contains that body's
 //!   rigid-layer particles (it is then linked to the layer: the layer moves rigidly with
 //!   it), or when it moves with the body's bulk: its centroid displacement is within
 //!   `body_tolerance`·s of the body's (zero for the fixed bottom, the top body's
@@ -21,11 +23,13 @@
 //! window, divided by the window's duration.
 
 use super::adjacency::Adjacency;
+use super::aggregates::{rigid_aggregates, AggregateTolerance};
 use super::clusters::{find_clusters, BodyTag};
 use super::group_motion::{group_motion, placed_group_motion, PlacedGroupMotion};
 use super::rigid_clusters::{
     relative_angle, rigid_clusters, RigidThresholds, WindowMotion, NO_CLUSTER,
 };
+use super::rigid_motion::{RigidFit, RigidMotion};
 use glam::DVec3;
 
 /// One wear particle.
@@ -158,17 +162,69 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
         .count();
     let flowing_fraction = (!free.is_empty()).then(|| flowing as f64 / free.len() as f64);
     let tol = rule.body_tolerance * w.scale;
-    for (c, cluster) in rigid.clusters.iter().enumerate() {
-        let first = cluster.members[0] as usize;
+    let tag = |i: &u32| input.body.get(*i as usize).copied().unwrap_or_default();
+    let is_body: Vec<bool> = rigid
+        .clusters
+        .iter()
+        .map(|c| c.members.iter().any(|i| tag(i) != BodyTag::Free))
+        .collect();
+    // Each free region's exact rigid fit over the window (none for a body's).
+    let region_fit: Vec<Option<RigidFit>> = rigid
+        .clusters
+        .iter()
+        .enumerate()
+        .map(|(c, cluster)| {
+            if is_body[c] {
+                return None;
+            }
+            let in_cluster = |i: usize| rigid.cluster_of[i] == c as u32;
+            group_motion(&cluster.members, &in_cluster, &adj, w).map(|m| m.fit)
+        })
+        .collect();
+    // Their rotations, a body's none (a rigid layer moves by translation).
+    let region_motion: Vec<Option<RigidMotion>> = region_fit
+        .iter()
+        .zip(&is_body)
+        .map(|(f, &body)| {
+            if body {
+                Some(RigidMotion::translation(DVec3::ZERO))
+            } else {
+                f.map(|f| f.motion)
+            }
+        })
+        .collect();
+    let around = Around {
+        rigid: &rigid,
+        region_motion: &region_motion,
+        adj: &adj,
+        w,
+        th: &rule.rigid,
+        turn: tol,
+    };
+    let tolerance = AggregateTolerance {
+        rotation: rule.rigid.rotation,
+        turn: tol,
+        slip: SLIP_FACTOR * rule.rigid.agreement * w.scale,
+    };
+    let mut aggregate_of = vec![NO_CLUSTER; n];
+    for (a, regions) in rigid_aggregates(&rigid, &region_fit, &adj, w, &tolerance)
+        .iter()
+        .enumerate()
+    {
+        let mut members: Vec<u32> = regions
+            .iter()
+            .flat_map(|&c| rigid.clusters[c].members.iter().copied())
+            .collect();
+        members.sort_unstable();
+        for &i in &members {
+            aggregate_of[i as usize] = a as u32;
+        }
+        let first = members[0] as usize;
         if detached[report.cluster_of[first] as usize] {
             continue;
         }
-        let tag = |i: &u32| input.body.get(*i as usize).copied().unwrap_or_default();
-        if cluster.members.iter().any(|i| tag(i) != BodyTag::Free) {
-            continue;
-        }
-        let in_cluster = |i: usize| rigid.cluster_of[i] == c as u32;
-        let Some(placed) = placed_group_motion(&cluster.members, &in_cluster, &adj, w) else {
+        let in_aggregate = |i: usize| aggregate_of[i] == a as u32;
+        let Some(placed) = placed_group_motion(&members, &in_aggregate, &adj, w) else {
             continue;
         };
         let motion = placed.motion;
@@ -177,29 +233,28 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
             continue;
         }
         let fit = motion.fit;
-        let mean: DVec3 = cluster
-            .members
+        let mean: DVec3 = members
             .iter()
             .map(|&i| w.displacement[i as usize])
             .sum::<DVec3>()
-            / cluster.members.len() as f64;
+            / members.len() as f64;
         let turn = fit.motion.angle() * fit.gyration_radius;
         let with = |body: DVec3| (mean - body).length() <= tol && turn <= tol;
         if with(w.bottom) || with(w.top) {
             continue;
         }
-        if !separated(cluster, &placed, &in_cluster, &rigid, &adj, w, &rule.rigid) {
+        if !around.separated(&members, &placed, &in_aggregate) {
             // Part of a smooth flow (a gently sheared layer): the material around it
             // moves on with it.
             continue;
         }
         if let Some(layer) = &input.layer {
-            if !in_loose_layer(&cluster.members, w, input.radius, layer) {
+            if !in_loose_layer(&members, w, input.radius, layer) {
                 // A jammed clump of a band as dense as the bulk.
                 continue;
             }
         }
-        groups.push(cluster.members.clone(), false);
+        groups.push(members, false);
     }
     let count = rigid.clusters.len();
     groups.finish(
@@ -211,47 +266,78 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
     )
 }
 
-/// Whether the material around a rigid cluster moves otherwise: most of its
-/// neighbours (the particles outside it that interact with a member, each once) flow
-/// (no rigid patch), turn otherwise than the cluster (by more than the rotation
-/// tolerance) or are missed by its rigid motion by more than [`SLIP_FACTOR`] × the
-/// agreement tolerance. A debris particle is bounded by such a discontinuity (it rolls
-/// or slides on the bodies, or sits in a flowing band); a region of a smooth flow whose
-/// growth stopped where its gradient outgrew the tolerance is not: its neighbours turn
-/// as it does and are missed by about the tolerance only.
-fn separated(
-    cluster: &super::rigid_clusters::RigidCluster,
-    placed: &PlacedGroupMotion,
-    in_cluster: &dyn Fn(usize) -> bool,
-    rigid: &super::rigid_clusters::RigidClusters,
-    adj: &Adjacency,
-    w: &WindowMotion,
-    th: &RigidThresholds,
-) -> bool {
-    let tol = th.agreement * w.scale;
-    let mut seen = std::collections::BTreeSet::new();
-    let (mut around, mut otherwise) = (0usize, 0usize);
-    for &i in &cluster.members {
-        for &k in adj.of(i as usize) {
-            let k = k as usize;
-            if in_cluster(k) || !seen.insert(k) {
-                continue;
-            }
-            around += 1;
-            let fit = rigid.fits[k].filter(|f| f.residual < th.residual);
-            let differs = match fit {
-                None => true,
-                Some(f) => {
-                    relative_angle(&placed.motion.fit.motion, &f.motion) > th.rotation
-                        || placed
-                            .misfit(i as usize, k, w)
-                            .is_none_or(|e| e > SLIP_FACTOR * tol)
+/// What judging the material around a rigid cluster reads (see [`Around::separated`]).
+struct Around<'a> {
+    rigid: &'a super::rigid_clusters::RigidClusters,
+    /// Each region's rotation over the window (a body's: none).
+    region_motion: &'a [Option<RigidMotion>],
+    adj: &'a Adjacency,
+    w: &'a WindowMotion<'a>,
+    th: &'a RigidThresholds,
+    /// The body tolerance [L]: a relative rotation that moves the cluster's particles by
+    /// more than this (about its centroid, at its radius of gyration) is a turn.
+    turn: f64,
+}
+
+impl Around<'_> {
+    /// Whether the material around a rigid cluster moves otherwise: most of its
+    /// neighbours (the particles outside it that interact with a member, each once) flow
+    /// (no rigid patch), turn otherwise than the cluster (by more than the rotation
+    /// tolerance, or, for a neighbour in another region, by enough to move the
+    /// cluster's particles by more than the body tolerance) or are missed by its rigid motion by more than [`SLIP_FACTOR`] × the
+    /// agreement tolerance. A debris particle is bounded by such a discontinuity (it rolls
+    /// or slides on the bodies, or sits in a flowing band); a region of a smooth flow whose
+    /// growth stopped where its gradient outgrew the tolerance is not: its neighbours turn
+    /// as it does and are missed by about the tolerance only.
+    fn separated(
+        &self,
+        members: &[u32],
+        placed: &PlacedGroupMotion,
+        in_cluster: &dyn Fn(usize) -> bool,
+    ) -> bool {
+        let (rigid, adj, w, th) = (self.rigid, self.adj, self.w, self.th);
+        let tol = th.agreement * w.scale;
+        let own = &placed.motion.fit;
+        let mut seen = std::collections::BTreeSet::new();
+        let (mut around, mut otherwise) = (0usize, 0usize);
+        for &i in members {
+            for &k in adj.of(i as usize) {
+                let k = k as usize;
+                if in_cluster(k) || !seen.insert(k) {
+                    continue;
                 }
-            };
-            otherwise += differs as usize;
+                around += 1;
+                let slips = || {
+                    placed
+                        .misfit(i as usize, k, w)
+                        .is_none_or(|e| e > SLIP_FACTOR * tol)
+                };
+                let region = rigid.cluster_of[k];
+                let region_motion = (region != NO_CLUSTER)
+                    .then(|| self.region_motion[region as usize])
+                    .flatten();
+                let fit = rigid.fits[k].filter(|f| f.residual < th.residual);
+                let differs = match (region_motion, fit) {
+                    // A neighbour in another region turns as its region does: the
+                    // region's whole fit, not the neighbour's patch (which straddles
+                    // the contact and turns half-way), and a relative rotation that
+                    // is small in angle but turns a large cluster by more than the
+                    // body tolerance counts (a large particle rolling on a body
+                    // turns by only s/D over the window).
+                    (Some(m), _) => {
+                        let angle = relative_angle(&own.motion, &m);
+                        angle > th.rotation || angle * own.gyration_radius > self.turn || slips()
+                    }
+                    (None, None) => true,
+                    (None, Some(f)) => {
+                        relative_angle(&own.motion, &f.motion) > th.rotation || slips()
+                    }
+                };
+                otherwise += differs as usize;
+            }
         }
+        2 * otherwise >= around && around > 0
     }
-    2 * otherwise >= around && around > 0
 }
 
 /// Whether the slab of the box that a cluster spans (the heights of its particles'

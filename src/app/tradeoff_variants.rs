@@ -43,7 +43,10 @@ impl Variant {
 /// default, C_dt 0.2 and 0.3, mixed precision, skins 0.15 and 0.5 d0, coarser
 /// particles d0 = 0.015 and 0.02 L at the same system size and material (with B = the
 /// scene's B/d0 ratio times the new d0, so the box keeps its number of particle layers
-/// across), and two combinations (C_dt 0.2 and 0.3 with mixed precision).
+/// across), and two combinations (C_dt 0.2 and 0.3 with mixed precision). Under the
+/// full 2022 law (material.poisson_ratio < 0.25) the mixed-precision variants are left
+/// out: its tangential kernel runs in f64 only, and such a scene refuses
+/// `integration.precision = "mixed"`.
 pub fn standard_variants(base: &SceneConfig) -> Vec<Variant> {
     let dt = |f: f64| format!("integration.dt_factor={f}");
     let mixed = "integration.precision=\"mixed\"".to_string();
@@ -59,7 +62,7 @@ pub fn standard_variants(base: &SceneConfig) -> Vec<Variant> {
         ]
     };
     use Role::*;
-    vec![
+    let all = vec![
         Variant::new("reference", Reference, &[dt(REFERENCE_DT_FACTOR)]),
         Variant::new("dt0.05", Candidate, &[dt(0.05)]),
         Variant::new("default", Default, &[]),
@@ -71,8 +74,12 @@ pub fn standard_variants(base: &SceneConfig) -> Vec<Variant> {
         Variant::new("d0-0.015", Candidate, &coarse(0.015)),
         Variant::new("d0-0.02", Candidate, &coarse(0.02)),
         Variant::new("dt0.2+mixed", Candidate, &[dt(0.2), mixed.clone()]),
-        Variant::new("dt0.3+mixed", Candidate, &[dt(0.3), mixed]),
-    ]
+        Variant::new("dt0.3+mixed", Candidate, &[dt(0.3), mixed.clone()]),
+    ];
+    let tangential = base.material.poisson_ratio < crate::model::NORMAL_ONLY_POISSON_RATIO;
+    all.into_iter()
+        .filter(|v| !(tangential && v.overrides.contains(&mixed)))
+        .collect()
 }
 
 /// The variants named in `names` (all when empty), the reference and the default
@@ -96,13 +103,35 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_full_law_has_no_mixed_precision_variant() {
+        let base = SceneConfig::default_scene(&["material.poisson_ratio=0.2".into()]).unwrap();
+        let names: Vec<String> = standard_variants(&base)
+            .into_iter()
+            .map(|v| v.name)
+            .collect();
+        assert_eq!(names.len(), 9, "{names:?}");
+        assert!(names.iter().all(|n| !n.contains("mixed")), "{names:?}");
+        let base = SceneConfig::default_scene(&["material.poisson_ratio=0.25".into()]).unwrap();
+        assert_eq!(standard_variants(&base).len(), 12);
+    }
+
+    #[test]
     fn every_variant_parses_and_turns_its_knob() {
-        let base = SceneConfig::default_scene(&[]).unwrap();
+        for law in ["0.2", "0.25"] {
+            every_variant_parses_under(&format!("material.poisson_ratio={law}"));
+        }
+    }
+
+    fn every_variant_parses_under(law: &str) {
+        let base = SceneConfig::default_scene(&[law.into()]).unwrap();
         let all = standard_variants(&base);
         assert_eq!(all.iter().filter(|v| v.role == Role::Reference).count(), 1);
         assert_eq!(all.iter().filter(|v| v.role == Role::Default).count(), 1);
         for v in &all {
-            let c = SceneConfig::default_scene(&v.overrides)
+            let overrides: Vec<String> = std::iter::once(law.to_string())
+                .chain(v.overrides.iter().cloned())
+                .collect();
+            let c = SceneConfig::default_scene(&overrides)
                 .unwrap_or_else(|e| panic!("{}: {e}", v.name));
             if v.name.starts_with("d0-") {
                 let s = c.sliding.as_ref().unwrap();
@@ -116,7 +145,7 @@ mod tests {
 
     #[test]
     fn selection_keeps_reference_and_default_and_refuses_unknown_names() {
-        let base = SceneConfig::default_scene(&[]).unwrap();
+        let base = SceneConfig::default_scene(&["material.poisson_ratio=0.25".into()]).unwrap();
         let picked = select(standard_variants(&base), &["mixed".into()]).unwrap();
         let names: Vec<&str> = picked.iter().map(|v| v.name.as_str()).collect();
         assert_eq!(names, ["reference", "default", "mixed"]);

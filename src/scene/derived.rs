@@ -11,7 +11,8 @@ use rand::SeedableRng;
 pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 1.0e7;
 
 /// A step under the full 2022 law (ν < 0.25) over one under the normal-only law, on
-/// the paper's system (docs/performance figures of the tangential kernel) [-].
+/// the paper's system: 1.8–1.96 measured with `thirdbody bench` on one core
+/// (2026-12-22, README "The model in brief") [-].
 pub const TANGENTIAL_COST: f64 = 2.0;
 
 /// Derived quantities of a scene.
