@@ -110,8 +110,8 @@ fn shear_band_carries_the_shear_strength() {
 /// band leaves the rigid layer for the interface, a gap opens between the bodies and
 /// aggregates roll and bridge it. The motion rule sees them although they touch both
 /// bodies, and the layer is loose. Measured (2026-12-22, the same realisation as
-/// `thirdbody run`): 40 of 61 frames with a wear particle, ρ_TBL/ρ0 = 0.59 over the
-/// fits after the first fifth of the run. The normal-only law gives no wear particle
+/// `thirdbody run`): 40 of 61 frames with a wear particle, ρ_TBL/ρ0 = 0.61 over the
+/// 49 fits after the first fifth of the run. The normal-only law gives no wear particle
 /// and ρ_TBL/ρ0 = 0.93 in this box (`docs/study.md`), which the bounds exclude. The
 /// labels are printed, not asserted: aggregates of d* ≈ 0.1 L are a third of this box's
 /// height, so the large-particle label (span > 0.3 H) takes 11 of the 31 late frames
