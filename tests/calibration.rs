@@ -344,7 +344,7 @@ fn a_small_junction_flows_plastically() {
 /// 0.5). Detachment near d* is a matter of chance: cut at the two other thirds of the
 /// same packing (`calibrate junction --realisations 3`), in this box 3 × detaches in
 /// none of the three realisations and 4.2 × in one; in the 2.4 × 2.0 L box 2 × in none,
-/// 3 × in one, 4.2 and 6 × in two (docs/calibration.md, "Session 14"). The test pins
+/// 3 × in one, 4.2 and 6 × in two (docs/calibration.md, "Several realisations per size"). The test pins
 /// the classification of a fixed-seed pair of junctions, not the probability.
 #[test]
 fn a_junction_sweep_brackets_the_solids_own_d_star() {

@@ -130,7 +130,7 @@ fn the_stage_a_variant_starts_in_tension() {
 /// materials (σ_m = 0.2 E, d* = 0.1 L: δ_f = d*σ_m/8 = 0.25 d0, so the pair reach
 /// 2 r_max + δ_cut is exactly B/2). Switching cohesion on contracts the packing by about a
 /// percent; the z axis must be free to follow, so every normal stress reaches the
-/// tolerance. (Held at twice the pair reach, as before session 12, it stayed at
+/// tolerance. (Held at twice the pair reach, as before b6fbb2f (2026-12-14), it stayed at
 /// σ_zz ≈ +1e-2 E.)
 #[test]
 fn the_thinnest_paper_box_relaxes_along_its_thickness() {

@@ -107,7 +107,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
         pc("v_frame_over_v0")?,
         pc("density")?,
     );
-    // Optional: runs written before session 15 have no fluctuation column.
+    // Optional: runs written before 047b78f (2026-12-15) have no fluctuation column.
     let p_fluct = column(&ph, "v_fluctuation_over_v0", "profiles.csv").ok();
     // Optional: runs written before the motion wear rule have no window columns.
     let c_window = column(&sh, "wear_window", "series.csv").ok();
