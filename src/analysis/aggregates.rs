@@ -22,7 +22,7 @@
 use super::adjacency::Adjacency;
 use super::rigid_clusters::{relative_angle, RigidClusters, WindowMotion, NO_CLUSTER};
 use super::rigid_motion::RigidFit;
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 
 /// How two regions must agree to be one aggregate.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,10 +66,9 @@ pub fn rigid_aggregates(
         };
         let mut members = vec![seed];
         let mut queue = VecDeque::from([seed]);
-        let rotation = seed_fit.motion.rotation;
         while let Some(c) = queue.pop_front() {
-            // The untaken regions touching c: (region, pairs, slipping pairs).
-            let mut touching: Vec<(usize, usize, usize)> = Vec::new();
+            // The untaken regions touching c: region → (pairs, slipping pairs).
+            let mut touching: BTreeMap<usize, (usize, usize)> = BTreeMap::new();
             for &i in &rigid.clusters[c].members {
                 for &k in adj.of(i as usize) {
                     let r = rigid.cluster_of[k as usize];
@@ -78,22 +77,14 @@ pub fn rigid_aggregates(
                     }
                     let offset = w.start_offset(i as usize, k as usize);
                     let relative = w.displacement[k as usize] - w.displacement[i as usize];
-                    let slips = (relative - (rotation * offset - offset)).length() > tolerance.slip;
-                    touching.push((r as usize, 1, slips as usize));
+                    let predicted =
+                        seed_fit.motion.displacement_at(offset) - seed_fit.motion.translation;
+                    let entry = touching.entry(r as usize).or_default();
+                    entry.0 += 1;
+                    entry.1 += ((relative - predicted).length() > tolerance.slip) as usize;
                 }
             }
-            touching.sort_unstable_by_key(|t| t.0);
-            let mut next: Vec<(usize, usize, usize)> = Vec::new();
-            for (r, pairs, slipping) in touching {
-                match next.last_mut() {
-                    Some(last) if last.0 == r => {
-                        last.1 += pairs;
-                        last.2 += slipping;
-                    }
-                    _ => next.push((r, pairs, slipping)),
-                }
-            }
-            for (r, pairs, slipping) in next {
+            for (r, (pairs, slipping)) in touching {
                 if 2 * slipping < pairs && agrees(r) {
                     taken[r] = true;
                     members.push(r);

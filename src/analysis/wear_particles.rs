@@ -168,8 +168,9 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
         .iter()
         .map(|c| c.members.iter().any(|i| tag(i) != BodyTag::Free))
         .collect();
-    // Each free region's exact rigid fit over the window (none for a body's).
-    let region_fit: Vec<Option<RigidFit>> = rigid
+    // Each free region's exact rigid fit over the window (none for a body's), with the
+    // offsets it was made from: an aggregate of one region reuses it.
+    let mut region_placed: Vec<Option<PlacedGroupMotion>> = rigid
         .clusters
         .iter()
         .enumerate()
@@ -178,8 +179,12 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
                 return None;
             }
             let in_cluster = |i: usize| rigid.cluster_of[i] == c as u32;
-            group_motion(&cluster.members, &in_cluster, &adj, w).map(|m| m.fit)
+            placed_group_motion(&cluster.members, &in_cluster, &adj, w)
         })
+        .collect();
+    let region_fit: Vec<Option<RigidFit>> = region_placed
+        .iter()
+        .map(|p| p.as_ref().map(|p| p.motion.fit))
         .collect();
     // Their rotations, a body's none (a rigid layer moves by translation).
     let region_motion: Vec<Option<RigidMotion>> = region_fit
@@ -224,7 +229,12 @@ pub fn motion_wear(input: &WearInput, min_detached: u32, rule: &MotionRule) -> W
             continue;
         }
         let in_aggregate = |i: usize| aggregate_of[i] == a as u32;
-        let Some(placed) = placed_group_motion(&members, &in_aggregate, &adj, w) else {
+        let placed = match regions[..] {
+            // Each region is in one aggregate: its fit is taken once.
+            [c] => region_placed[c].take(),
+            _ => placed_group_motion(&members, &in_aggregate, &adj, w),
+        };
+        let Some(placed) = placed else {
             continue;
         };
         let motion = placed.motion;
