@@ -9,6 +9,7 @@ use std::path::PathBuf;
     name = "thirdbody",
     version,
     about,
+    after_help = super::cli_examples::TOP,
     args_conflicts_with_subcommands = true
 )]
 pub struct Cli {
@@ -24,34 +25,45 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run a scene (default: the embedded default scene).
+    #[command(after_help = super::cli_examples::RUN)]
     Run(RunArgs),
     /// Print the quantities derived from scene files (d*, d_m, δ_e, δ_f, dt, counts, time).
+    #[command(after_help = super::cli_examples::CHECK)]
     Check(CheckArgs),
     /// Time the simulation step of a scene; the last line is `particle-steps/s: <number>`.
+    #[command(after_help = super::cli_examples::BENCH)]
     Bench(BenchArgs),
     /// Recompute the measurements and summary of a finished run with other thresholds
     /// or windows.
+    #[command(after_help = super::cli_examples::ANALYZE)]
     Analyze(AnalyzeArgs),
     /// Calibration scenes: the DEM solid's properties (tension, shear) and the
     /// junction test for d*; writes calibration.json and PNG charts.
+    #[command(after_help = super::cli_examples::CALIBRATE)]
     Calibrate(CalibrateArgs),
     /// Run the members of a sweep file (a base scene and a grid or list of overrides),
     /// skipping finished ones and resuming interrupted ones.
+    #[command(after_help = super::cli_examples::SWEEP)]
     Sweep(SweepArgs),
     /// Tables and figures of a sweep (the paper's Fig. 4, 5a, 5b and p_T vs τ_m ρ_TBL/ρ0).
+    #[command(after_help = super::cli_examples::REPORT)]
     Report(ReportArgs),
     /// Write the particles of a scene (as built, step 0) or of a run's checkpoint as a
     /// LAMMPS data file (atom_style sphere) or an extended XYZ file.
+    #[command(after_help = super::cli_examples::EXPORT)]
     Export(ExportArgs),
     /// Measure the speed-for-accuracy trade: run a reference (fine dt, f64) and the
     /// variants (dt factor, precision, skin, coarser d0) of sliding scenes; write
     /// tradeoff.csv, tradeoff.md and a chart of error against speed-up per scene.
+    #[command(after_help = super::cli_examples::TRADEOFF)]
     Tradeoff(TradeoffArgs),
     /// Render a finished run's particle dumps (dumps/*.xyz) to an H.264 MP4 (needs
     /// `ffmpeg` on PATH; PNG frames without it).
+    #[command(after_help = super::cli_examples::VIDEO)]
     Video(VideoArgs),
     /// Open the panel: run a scene in a window and change its load and material while
     /// it runs (needs a build with `--features gui`).
+    #[command(after_help = super::cli_examples::GUI)]
     Gui(GuiArgs),
 }
 
@@ -271,25 +283,25 @@ pub struct GuiArgs {
 pub struct AnalyzeArgs {
     /// The run folder.
     pub run_dir: PathBuf,
-    /// Lower TBL threshold (× v0).
+    /// Lower TBL threshold (× v0) (default: the run's `measurements.lower_threshold`).
     #[arg(long)]
     pub lower_threshold: Option<f64>,
-    /// Upper TBL threshold (× v0).
+    /// Upper TBL threshold (× v0) (default: the run's `measurements.upper_threshold`).
     #[arg(long)]
     pub upper_threshold: Option<f64>,
-    /// Frames of the velocity-profile average.
+    /// Frames of the velocity-profile average (default: the run's `measurements.velocity_window`).
     #[arg(long)]
     pub velocity_window: Option<usize>,
-    /// Frames of the h_TBL/H moving average.
+    /// Frames of the h_TBL/H moving average (default: the run's `measurements.thickness_window`).
     #[arg(long)]
     pub thickness_window: Option<usize>,
-    /// Fraction of the distance left out as transient.
+    /// Fraction of the distance left out as transient (default: the run's `measurements.transient_fraction`).
     #[arg(long)]
     pub transient_fraction: Option<f64>,
-    /// Large-particle threshold (× H).
+    /// Large-particle threshold (× H) (default: the run's `measurements.large_particle_fraction`).
     #[arg(long)]
     pub large_particle_fraction: Option<f64>,
-    /// Gap density threshold (× ρ0).
+    /// Gap density threshold (× ρ0) (default: the run's `measurements.gap_density`).
     #[arg(long)]
     pub gap_density: Option<f64>,
     /// Where to write the summary (default RUN_DIR/summary-analyze.json).

@@ -12,6 +12,7 @@ mod calibrate_report;
 mod check;
 mod checkpoint_file;
 pub mod cli;
+mod cli_examples;
 mod export;
 pub mod gui_command;
 pub mod live_session;

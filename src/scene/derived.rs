@@ -7,7 +7,7 @@ use rand::SeedableRng;
 
 /// Nominal throughput used for wall-time estimates: particle-steps per second on a
 /// 2-core machine (measured with `thirdbody bench` on the paper's system: 1.0e7 with 2
-/// threads, see the README).
+/// threads, see docs/performance.md; the normal-only law).
 pub const NOMINAL_PARTICLE_STEPS_PER_SECOND: f64 = 1.0e7;
 
 /// A step under the full 2022 law (ν < 0.25) over one under the normal-only law, on
