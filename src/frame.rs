@@ -54,8 +54,8 @@ pub struct SlidingState {
     pub height: f64,
     /// Imposed velocity v0 [√(E/ρ)].
     pub velocity: f64,
-    /// Imposed pressure [E].
-    pub imposed_pressure: f64,
+    /// Imposed pressure [E]; `None` under gap control, where p_N is only measured.
+    pub imposed_pressure: Option<f64>,
     /// Top body x-velocity [√(E/ρ)].
     pub top_velocity_x: f64,
     /// Tangential stress on the top body −F_x/A, mean over the interval [E].
@@ -129,7 +129,10 @@ impl Frame {
                     distance: top.displacement.x,
                     height: initial_height + top.displacement.y,
                     velocity,
-                    imposed_pressure: pressure,
+                    imposed_pressure: match top.kind {
+                        crate::sim::BodyKind::GapControlled { .. } => None,
+                        _ => Some(pressure),
+                    },
                     top_velocity_x: top.velocity.x,
                     p_t_top: -means[TOP].x / area,
                     p_t_bottom: means[BOTTOM].x / area,

@@ -104,7 +104,7 @@ fn each_change_takes_effect_at_the_step_boundary_and_shows_in_the_next_frame() {
         assert_eq!(frame.dt.to_bits(), scene_time_step(&new).unwrap().to_bits());
         match change {
             Change::Pressure(p) => {
-                assert_eq!(top(&frame).imposed_pressure, p);
+                assert_eq!(top(&frame).imposed_pressure, Some(p));
                 let SceneKind::Sliding { pressure, .. } = run.scene().kind else {
                     unreachable!()
                 };

@@ -36,6 +36,9 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         );
         println!("  dt                       {:.6e} L/√(E/ρ)", d.dt);
         println!("  particles                {}", d.particles);
+        if let Some(s) = config.sliding.as_ref() {
+            println!("  normal control           {}", normal_control(s));
+        }
         if let Some(s) = config.sliding.as_ref().filter(|s| s.layer_roughness > 0.0) {
             let d0 = config.particles.diameter;
             let profile =
@@ -60,6 +63,25 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// How the top body is held along y: the imposed p_N, or the imposed gap.
+fn normal_control(s: &crate::config::SlidingConfig) -> String {
+    match s.normal {
+        crate::config::NormalControl::Pressure => {
+            format!(
+                "pressure: p_N = {} E imposed, the height follows",
+                s.pressure
+            )
+        }
+        crate::config::NormalControl::Gap if s.gap_change == 0.0 => {
+            "gap: the initial height held, p_N measured".to_string()
+        }
+        crate::config::NormalControl::Gap => format!(
+            "gap: closed by {} L over the first {} L of sliding, then held; p_N measured",
+            s.gap_change, s.gap_ramp
+        ),
+    }
 }
 
 /// "1 h 02 min", "3 min 05 s", "12 s".

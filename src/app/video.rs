@@ -184,6 +184,7 @@ pub fn video(args: &VideoArgs) -> anyhow::Result<()> {
                 particles: &f.particles,
                 wear_particles: &f.wear_particles,
                 box_length: f.lengths.x,
+                box_thickness: f.lengths.z,
                 bottom: f.origin.y,
                 height: f.lengths.y,
                 distance: row.and_then(|r| r.distance),

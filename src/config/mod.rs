@@ -12,6 +12,7 @@ mod sections;
 mod sweep;
 mod validate;
 mod validate_calibration;
+mod validate_gap;
 mod validate_measurements;
 mod video;
 

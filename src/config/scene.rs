@@ -100,14 +100,36 @@ pub struct SlidingConfig {
     /// Wavelength λ of the corrugation, relative to d0 [-], rounded so that the box
     /// length holds a whole number of them (at least one). Default 10.
     pub layer_wavelength: f64,
-    /// Normal pressure p_N on the top body [E]. Default 0.01.
+    /// Normal pressure p_N on the top body [E], with `normal = "pressure"`. Default 0.01.
+    /// Under gap control the normal stress is measured instead (`p_n` in series.csv).
     pub pressure: f64,
+    /// How the top body is held along y: "pressure" (default: free under the imposed
+    /// p_N, as in the paper) or "gap" (its height imposed: held at its initial value,
+    /// or closed by `gap_change` over `gap_ramp` of sliding; p_N is then measured).
+    pub normal: NormalControl,
+    /// Under gap control, the total compression of the gap, positive closing it [L].
+    /// Default 0 (the initial height held).
+    pub gap_change: f64,
+    /// Under gap control, the sliding distance over which `gap_change` is applied
+    /// linearly [L]. Default 0; must be > 0 when `gap_change` ≠ 0.
+    pub gap_ramp: f64,
     /// Sliding velocity v of the top body [√(E/ρ)]. Default 0.1.
     pub velocity: f64,
     /// How the interface is made: "cut" (default: one stress-free packing cut at
     /// mid-height, the top half shifted laterally) or "independent" (two packings
     /// generated separately, the top one's x and z scaled to the bottom one's box).
     pub interface: Interface,
+}
+
+/// How the top body is held normal to the interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum NormalControl {
+    /// Free along y under the imposed normal pressure p_N (the paper's loading).
+    #[default]
+    Pressure,
+    /// Its height imposed (gap-controlled sliding); p_N measured.
+    Gap,
 }
 
 /// How the two halves of the sliding system are made.
@@ -131,6 +153,9 @@ impl Default for SlidingConfig {
             layer_roughness: 0.0,
             layer_wavelength: 10.0,
             pressure: 0.01,
+            normal: NormalControl::Pressure,
+            gap_change: 0.0,
+            gap_ramp: 0.0,
             velocity: 0.1,
             interface: Interface::Cut,
         }

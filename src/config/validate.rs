@@ -267,6 +267,7 @@ impl SceneConfig {
                 Bounds::closed_open(0.0, 1.0),
                 "√(E/ρ)",
             )?;
+            super::validate_gap::validate_gap(&c, s)?;
             periodic_ok("sliding.length", s.length)?;
             periodic_ok("sliding.thickness", s.thickness)?;
             periodic_ok("sliding.height", 0.5 * s.height)?;

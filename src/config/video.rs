@@ -37,6 +37,11 @@ pub struct VideoConfig {
     /// Default: the whole initial height with a margin of 2% of it on each side.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crop_y: Option<[f64; 2]>,
+    /// Slab drawn along z, `[z0, z1]` [L]: only the particles whose centres lie in it
+    /// (the box's thickness wrapped periodically), e.g. a slice of a 3D block seen along
+    /// z. Default: the whole thickness (the nearest particles hide the rest).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slab: Option<[f64; 2]>,
     /// Draw the colour bar of the initial-height colormap. Default true.
     pub color_bar: bool,
     /// Print the sliding distance and the regime over the particles. Default true.
@@ -60,6 +65,7 @@ impl Default for VideoConfig {
             frame_stride: 1,
             crop_x: None,
             crop_y: None,
+            slab: None,
             color_bar: true,
             overlay: true,
             profile_panel: false,
@@ -77,7 +83,11 @@ impl VideoConfig {
         integer_range(c, "video.fps", self.fps, 1, 240, "1/s")?;
         c.at_least("video.frame_stride", self.frame_stride, 1)?;
         integer_range(c, "video.crf", self.crf, 0, 51, "")?;
-        for (key, crop) in [("video.crop_x", self.crop_x), ("video.crop_y", self.crop_y)] {
+        for (key, crop) in [
+            ("video.crop_x", self.crop_x),
+            ("video.crop_y", self.crop_y),
+            ("video.slab", self.slab),
+        ] {
             if let Some([lo, hi]) = crop {
                 if !(lo.is_finite() && hi.is_finite() && lo < hi) {
                     return Err(ConfigError::Range {

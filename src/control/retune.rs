@@ -103,13 +103,16 @@ pub fn retune(
             *pressure = s.pressure;
             *velocity = s.velocity;
             if let Some(top) = sim.bodies.get_mut(TOP) {
-                if let BodyKind::Driven {
-                    velocity_x,
-                    pressure: p,
-                } = &mut top.kind
-                {
-                    *velocity_x = s.velocity;
-                    *p = s.pressure;
+                match &mut top.kind {
+                    BodyKind::Driven {
+                        velocity_x,
+                        pressure: p,
+                    } => {
+                        *velocity_x = s.velocity;
+                        *p = s.pressure;
+                    }
+                    BodyKind::GapControlled { velocity_x, .. } => *velocity_x = s.velocity,
+                    BodyKind::Fixed => {}
                 }
             }
         }

@@ -118,7 +118,7 @@ fn series_plot(ui: &mut Ui, id: &str, y_label: &str, lines: &[SeriesLine], d: &S
 }
 
 /// The time series of the scene against the sliding distance: h_TBL/H, ρ_TBL/ρ0, p_T
-/// and the regime (0 shear band, 1 mixed, 2 large particles), with the parameter
+/// with the measured p_N, and the regime (0 shear band, 1 mixed, 2 large particles), with the parameter
 /// changes (`changes`, sliding distances [L]) marked.
 pub fn series(ui: &mut Ui, history: &[SeriesPoint], changes: &[f64], height: f32) {
     let width = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
@@ -151,10 +151,12 @@ pub fn series(ui: &mut Ui, history: &[SeriesPoint], changes: &[f64], height: f32
         series_plot(
             ui,
             "p_t",
-            "p_T [E]",
+            "p_T, p_N [E]",
             &[
-                ("top", BLUE, |s| Some(s.p_t_top)),
-                ("bottom", ORANGE, |s| Some(s.p_t_bottom)),
+                ("p_T top", BLUE, |s| Some(s.p_t_top)),
+                ("p_T bottom", ORANGE, |s| Some(s.p_t_bottom)),
+                // Measured: under gap control (`sliding.normal = "gap"`) the only p_N.
+                ("p_N measured", GREEN, |s| Some(s.p_n)),
             ],
             &d,
         );

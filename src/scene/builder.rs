@@ -5,9 +5,9 @@ use super::{
     JunctionSetup, LayerProfile, Packing, PackingProgress, PackingReport, PackingSpec,
     SizeDistribution, SlidingSetup, StrainLoad,
 };
-use crate::config::{Interface, SceneConfig};
+use crate::config::{Interface, NormalControl, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};
-use crate::sim::{BlowUp, Domain, Particles, Simulation, SimulationSettings};
+use crate::sim::{BlowUp, BodyKind, Domain, Particles, Simulation, SimulationSettings};
 use glam::DVec3;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
@@ -268,10 +268,17 @@ pub fn build_scene(
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
         rng.set_stream(7);
         let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
-        let (particles, bodies, height) = match s.interface {
+        let (particles, mut bodies, height) = match s.interface {
             Interface::Cut => assemble_sliding(&made[0], offset, &setup),
             Interface::Independent => assemble_sliding_independent(&made[0], &made[1], &setup),
         };
+        if s.normal == NormalControl::Gap {
+            bodies[crate::scene::TOP].kind = BodyKind::GapControlled {
+                velocity_x: s.velocity,
+                gap_change: s.gap_change,
+                gap_ramp: s.gap_ramp,
+            };
+        }
         let bottom = (0..particles.len())
             .filter(|&i| particles.body[i] == crate::scene::BOTTOM as u8)
             .map(|i| particles.position[i].y - particles.radius[i])

@@ -15,6 +15,34 @@ pub enum BodyKind {
         /// Imposed normal pressure p_N, pushing the body towards −y [E].
         pressure: f64,
     },
+    /// Translates only, its motion imposed (gap control): x-velocity v, z fixed, and y
+    /// following the imposed gap, y(d) = −gap_change·min(1, d/gap_ramp) after a sliding
+    /// distance d (held at its initial value when gap_change = 0). The normal force on
+    /// it is measured, not imposed.
+    GapControlled {
+        /// Imposed x-velocity v [√(E/ρ)].
+        velocity_x: f64,
+        /// Total compression of the gap, positive closing it [L].
+        gap_change: f64,
+        /// Sliding distance over which the compression is applied linearly [L] (> 0
+        /// when gap_change ≠ 0).
+        gap_ramp: f64,
+    },
+}
+
+impl BodyKind {
+    /// The imposed y-displacement of a gap-controlled body after sliding `distance` [L]
+    /// (0 for the other kinds).
+    pub fn imposed_y(&self, distance: f64) -> f64 {
+        match *self {
+            BodyKind::GapControlled {
+                gap_change,
+                gap_ramp,
+                ..
+            } if gap_change != 0.0 => -gap_change * (distance / gap_ramp).clamp(0.0, 1.0),
+            _ => 0.0,
+        }
+    }
 }
 
 /// A rigid body: the particles whose `body` index is this body's index.

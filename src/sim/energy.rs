@@ -110,12 +110,14 @@ impl Simulation {
     }
 
     /// −Σ_driven F_x v_x: the power of the drives holding the bodies' x-velocities
-    /// against the particles' forces [E·L²·√(E/ρ)].
+    /// against the particles' forces, and of a gap control's whole imposed motion
+    /// (−F·v) [E·L²·√(E/ρ)].
     pub(super) fn drive_power(&self) -> f64 {
         self.bodies
             .iter()
             .map(|b| match b.kind {
                 BodyKind::Driven { velocity_x, .. } => -b.force.x * velocity_x,
+                BodyKind::GapControlled { .. } => -b.force.dot(b.velocity),
                 BodyKind::Fixed => 0.0,
             })
             .sum()
@@ -128,7 +130,7 @@ impl Simulation {
             .iter()
             .map(|b| match b.kind {
                 BodyKind::Driven { pressure, .. } => -pressure * area * b.displacement.y,
-                BodyKind::Fixed => 0.0,
+                BodyKind::GapControlled { .. } | BodyKind::Fixed => 0.0,
             })
             .sum()
     }
@@ -137,7 +139,8 @@ impl Simulation {
     fn body_kinetic_energy(&self) -> f64 {
         self.bodies
             .iter()
-            .filter(|b| !b.is_fixed())
+            // A gap control's motion is imposed, like the x-drive: not a degree of freedom.
+            .filter(|b| matches!(b.kind, BodyKind::Driven { .. }))
             .map(|b| 0.5 * b.mass * b.velocity.y * b.velocity.y)
             .sum()
     }

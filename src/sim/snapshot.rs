@@ -84,6 +84,16 @@ fn put_body(w: &mut Writer, b: &RigidBody) {
             w.f64(velocity_x);
             w.f64(pressure);
         }
+        BodyKind::GapControlled {
+            velocity_x,
+            gap_change,
+            gap_ramp,
+        } => {
+            w.u8(2);
+            w.f64(velocity_x);
+            w.f64(gap_change);
+            w.f64(gap_ramp);
+        }
     }
     w.f64(b.mass);
     w.dvec3(b.velocity);
@@ -98,6 +108,11 @@ fn get_body(r: &mut Reader) -> Result<RigidBody, DecodeError> {
         1 => BodyKind::Driven {
             velocity_x: r.f64("body velocity")?,
             pressure: r.f64("body pressure")?,
+        },
+        2 => BodyKind::GapControlled {
+            velocity_x: r.f64("body velocity")?,
+            gap_change: r.f64("body gap change")?,
+            gap_ramp: r.f64("body gap ramp")?,
         },
         k => return Err(DecodeError::tag("body kind", k)),
     };

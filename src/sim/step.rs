@@ -182,6 +182,17 @@ impl Simulation {
                     b.velocity.z = 0.0;
                     b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
                 }
+                BodyKind::GapControlled { velocity_x, .. } => {
+                    // The step's y-displacement is the imposed one exactly, so a held
+                    // gap moves the body's particles by exactly 0 along y.
+                    let dx = velocity_x * dt;
+                    let dy = b.kind.imposed_y(b.displacement.x + dx) - b.displacement.y;
+                    b.velocity = DVec3::new(velocity_x, dy / dt, 0.0);
+                    body_v[k] = b.velocity;
+                    body_dx[k] = DVec3::new(dx, dy, 0.0);
+                    b.displacement += body_dx[k];
+                    continue;
+                }
             }
             body_v[k] = b.velocity;
             body_dx[k] = b.velocity * dt;

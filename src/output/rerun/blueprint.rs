@@ -20,7 +20,8 @@ use rerun::external::re_sdk_types::datatypes::TimeRange;
 use rerun::{RecordingStream, RecordingStreamBuilder, StoreKind};
 
 /// Where the 3D eye starts: centred on the box, looking along −z, far enough to see
-/// the whole height.
+/// the whole height; for a block (thickness B above a quarter of L_x and H) from the
+/// front, right and above, so that its front, side and top faces show.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Eye {
     /// Box lengths L_x, H, B [L].
@@ -30,14 +31,40 @@ pub struct Eye {
 }
 
 impl Eye {
-    fn archetype(&self) -> EyeControls3D {
+    /// A 3D block rather than the paper's thin slab: B above a quarter of L_x and H.
+    pub fn is_block(&self) -> bool {
         let [lx, h, lz] = self.lengths;
-        let centre = [0.5 * lx, self.bottom + 0.5 * h, 0.5 * lz];
+        lz > 0.25 * lx.min(h)
+    }
+
+    /// The point looked at: the centre of the box [L].
+    fn centre(&self) -> [f32; 3] {
+        let [lx, h, lz] = self.lengths;
+        [0.5 * lx, self.bottom + 0.5 * h, 0.5 * lz]
+    }
+
+    /// Where the eye starts [L].
+    fn position(&self) -> [f32; 3] {
+        let [lx, h, lz] = self.lengths;
+        let centre = self.centre();
         // Vertical field of view of the viewer ≈ 55°: the larger side fills ~80%.
-        let distance = 1.25 * lx.max(h) / (2.0 * (27.5f32).to_radians().tan());
+        let half_tan = 2.0 * (27.5f32).to_radians().tan();
+        if self.is_block() {
+            // Along (0.55, 0.35, 1), far enough for the block's diagonal.
+            let diagonal = (lx * lx + h * h + lz * lz).sqrt();
+            let d = glam::Vec3::new(0.55, 0.35, 1.0).normalize() * (1.1 * diagonal / half_tan);
+            [centre[0] + d.x, centre[1] + d.y, centre[2] + d.z]
+        } else {
+            let distance = 1.25 * lx.max(h) / half_tan;
+            [centre[0], centre[1], centre[2] + distance]
+        }
+    }
+
+    fn archetype(&self) -> EyeControls3D {
+        let (centre, position) = (self.centre(), self.position());
         EyeControls3D::new()
             .with_kind(Eye3DKind::Orbital)
-            .with_position([centre[0], centre[1], centre[2] + distance])
+            .with_position(position)
             .with_look_target(centre)
             .with_eye_up([0.0, 1.0, 0.0])
     }
@@ -190,5 +217,27 @@ mod tests {
         all.sort();
         all.dedup();
         assert_eq!(all.len(), 7, "distinct view paths");
+    }
+
+    #[test]
+    fn a_slab_is_seen_along_minus_z_and_a_block_obliquely_from_outside() {
+        let slab = Eye {
+            lengths: [1.0, 1.0, 0.03],
+            bottom: 0.0,
+        };
+        assert!(!slab.is_block());
+        let p = slab.position();
+        assert_eq!([p[0], p[1]], [0.5, 0.5]);
+        assert!(p[2] > 1.0);
+        let block = Eye {
+            lengths: [0.3, 0.3, 0.3],
+            bottom: 0.0,
+        };
+        assert!(block.is_block());
+        let (p, c) = (block.position(), block.centre());
+        // In front, to the right and above, outside the block by more than its diagonal.
+        assert!(p[0] > c[0] && p[1] > c[1] && p[2] > c[2]);
+        let d = (0..3).map(|i| (p[i] - c[i]).powi(2)).sum::<f32>().sqrt();
+        assert!(d > 0.3 * 3f32.sqrt(), "{d}");
     }
 }

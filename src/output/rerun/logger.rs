@@ -192,7 +192,10 @@ impl RerunLogger {
         rec.log("series/p_t/top", &Scalars::single(s.p_t_top))?;
         rec.log("series/p_t/bottom", &Scalars::single(s.p_t_bottom))?;
         rec.log("series/p_n/measured", &Scalars::single(s.p_n))?;
-        rec.log("series/p_n/imposed", &Scalars::single(s.imposed_pressure))
+        match s.imposed_pressure {
+            Some(p) => rec.log("series/p_n/imposed", &Scalars::single(p)),
+            None => Ok(()), // gap control: p_N is measured only
+        }
     }
 
     fn log_particles(&self, f: &Frame, o: Option<&Observation>) -> RecordingStreamResult<()> {

@@ -13,6 +13,8 @@ pub struct Picture<'a> {
     pub wear_particles: &'a [u32],
     /// Box length along x, the periodic sliding direction [L].
     pub box_length: f64,
+    /// Box thickness along z, periodic [L] (wraps `video.slab`).
+    pub box_thickness: f64,
     /// Bottom of the system [L].
     pub bottom: f64,
     /// Current height H of the system [L].
@@ -40,6 +42,7 @@ impl<'a> Picture<'a> {
             particles,
             wear_particles: o.map_or(&[][..], |o| &o.raw.wear_particle_members[..]),
             box_length: f.frame.lengths.x,
+            box_thickness: f.frame.lengths.z,
             bottom: sliding.bottom,
             height: sliding.height,
             distance: Some(sliding.distance),

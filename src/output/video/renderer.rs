@@ -125,8 +125,10 @@ impl FrameRenderer {
     /// reaches past the box; then the wear-particle highlights.
     fn draw_particles(&mut self, picture: &Picture) {
         let p = picture.particles;
+        let in_slab = slab_filter(self.style.video.slab, picture.box_thickness);
         self.order.clear();
-        self.order.extend(0..p.radius.len() as u32);
+        self.order
+            .extend((0..p.radius.len() as u32).filter(|&k| in_slab(p.position[k as usize].z)));
         self.order.sort_unstable_by(|&a, &b| {
             p.position[a as usize]
                 .z
@@ -142,7 +144,7 @@ impl FrameRenderer {
         if self.style.highlight_wear_particles {
             for &id in picture.wear_particles {
                 let k = id as usize;
-                if k < p.radius.len() {
+                if k < p.radius.len() && in_slab(p.position[k].z) {
                     self.disc(
                         picture,
                         k,
@@ -216,4 +218,37 @@ pub(super) fn horizontal_line(
     alpha: f32,
 ) {
     canvas.fill_rect(x0, y - 0.5 * width, x1 - x0, width, color, alpha);
+}
+
+/// Whether a particle centre at z [L] is drawn: inside `slab` = [z0, z1], with z wrapped
+/// into the periodic thickness [0, B) first (the slab's own ends are not wrapped), or
+/// always without a slab.
+fn slab_filter(slab: Option<[f64; 2]>, thickness: f64) -> impl Fn(f64) -> bool {
+    move |z| match slab {
+        None => true,
+        Some([lo, hi]) => {
+            let w = if thickness > 0.0 {
+                z.rem_euclid(thickness)
+            } else {
+                z
+            };
+            (lo..=hi).contains(&w)
+        }
+    }
+}
+
+#[cfg(test)]
+mod slab_tests {
+    use super::slab_filter;
+
+    #[test]
+    fn a_slab_keeps_the_centres_inside_it_after_wrapping() {
+        let all = slab_filter(None, 0.3);
+        assert!(all(-5.0) && all(0.1));
+        let front = slab_filter(Some([0.2, 0.3]), 0.3);
+        assert!(front(0.25));
+        assert!(!front(0.1));
+        assert!(front(-0.05), "−0.05 wraps to 0.25");
+        assert!(!front(0.31), "0.31 wraps to 0.01");
+    }
 }
