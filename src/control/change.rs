@@ -113,6 +113,18 @@ impl Change {
                 "`{}`: this scene has no [sliding] part (no driven body to load)",
                 self.key()
             )),
+            Change::Pressure(_)
+                if config
+                    .sliding
+                    .as_ref()
+                    .is_some_and(|s| s.normal == crate::config::NormalControl::Gap) =>
+            {
+                Err(format!(
+                    "`{}`: this scene holds the gap (`sliding.normal = \"gap\"`): p_N is \
+                     measured, not imposed",
+                    self.key()
+                ))
+            }
             _ => Ok(()),
         }
     }
@@ -121,6 +133,16 @@ impl Change {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_pressure_change_is_refused_under_gap_control() {
+        let gap = SceneConfig::default_scene(&["sliding.normal=\"gap\"".into()]).unwrap();
+        let e = Change::Pressure(0.02).applies_to(&gap).unwrap_err();
+        assert!(e.contains("sliding.pressure") && e.contains("gap"), "{e}");
+        assert!(Change::Velocity(0.2).applies_to(&gap).is_ok());
+        let pressure = SceneConfig::default_scene(&[]).unwrap();
+        assert!(Change::Pressure(0.02).applies_to(&pressure).is_ok());
+    }
 
     #[test]
     fn material_changes_keep_exactly_one_of_gamma_and_d_star() {

@@ -15,7 +15,8 @@ pub enum CohesionKey {
 /// reduced units (E = ρ = L = 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LiveParameters {
-    /// Normal pressure p_N [E] (sliding scenes).
+    /// Normal pressure p_N [E] (sliding scenes under pressure control; `None` under gap
+    /// control, where p_N is measured, not set).
     pub pressure: Option<f64>,
     /// Sliding velocity v [√(E/ρ)] (sliding scenes).
     pub velocity: Option<f64>,
@@ -47,7 +48,11 @@ impl LiveParameters {
             Err(_) => (f64::NAN, f64::NAN),
         };
         LiveParameters {
-            pressure: config.sliding.as_ref().map(|s| s.pressure),
+            pressure: config
+                .sliding
+                .as_ref()
+                .filter(|s| s.normal == crate::config::NormalControl::Pressure)
+                .map(|s| s.pressure),
             velocity: config.sliding.as_ref().map(|s| s.velocity),
             strength: m.strength,
             surface_energy,
