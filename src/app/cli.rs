@@ -108,7 +108,7 @@ pub struct TradeoffArgs {
     pub distance: Option<f64>,
     /// Steps of every run (overrides `run.*`; variants then slide different distances:
     /// for quick checks only).
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=i64::MAX as u64))]
     pub steps: Option<u64>,
     /// Run only these variants (comma separated; the reference and the default are
     /// always run), e.g. `--variants dt0.2,mixed`.
@@ -248,7 +248,7 @@ pub struct GuiArgs {
     #[arg(long, conflicts_with = "steps")]
     pub distance: Option<f64>,
     /// Number of steps to run (overrides `run.*`); the panel pauses there.
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=i64::MAX as u64))]
     pub steps: Option<u64>,
     /// Open paused.
     #[arg(long)]
@@ -334,7 +334,7 @@ pub struct RunArgs {
     #[arg(long, conflicts_with = "steps")]
     pub distance: Option<f64>,
     /// Number of steps to run (overrides `run.*`).
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=i64::MAX as u64))]
     pub steps: Option<u64>,
     /// Quiet: no progress bar, only warnings and errors.
     #[arg(short, long)]

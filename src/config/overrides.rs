@@ -27,6 +27,14 @@ pub fn apply_override(
         Ok(mut t) => t
             .remove("v")
             .unwrap_or(toml::Value::String(raw.to_string())),
+        // Digits that TOML refuses are an integer out of its range, not a string.
+        Err(_) if is_integer_text(raw) => {
+            return Err(err(format!(
+                "`{raw}` is an integer outside TOML's range [{}, {}]",
+                i64::MIN,
+                i64::MAX
+            )))
+        }
         Err(_) => toml::Value::String(raw.to_string()),
     };
     let parts: Vec<&str> = key.split('.').collect();
@@ -36,6 +44,16 @@ pub fn apply_override(
         *table = t;
     }
     result
+}
+
+/// True for an optional sign and digits (with `_` separators) beyond i64 (`007`, which
+/// TOML refuses for its leading zeros, stays text).
+fn is_integer_text(raw: &str) -> bool {
+    let plain = raw.replace('_', "");
+    let digits = plain.strip_prefix(['+', '-']).unwrap_or(&plain);
+    !digits.is_empty()
+        && digits.chars().all(|c| c.is_ascii_digit())
+        && plain.parse::<i64>().is_err()
 }
 
 fn set_path(
@@ -98,5 +116,23 @@ mod tests {
         assert_eq!(t["name"].as_str(), Some("hello"));
         assert!(apply_override(&mut t, "a.x=1", "f").is_err());
         assert!(apply_override(&mut t, "novalue", "f").is_err());
+    }
+
+    #[test]
+    fn an_integer_beyond_toml_is_refused_not_taken_as_text() {
+        let mut t = toml::Table::new();
+        let e = apply_override(&mut t, "run.steps=18446744073709551615", "f.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("f.toml: override `run.steps=18446744073709551615`"),
+            "{e}"
+        );
+        assert!(e.contains("outside TOML's range"), "{e}");
+        assert!(apply_override(&mut t, "run.steps=-9_223_372_036_854_775_809", "f").is_err());
+        apply_override(&mut t, "name=007", "f").unwrap();
+        assert_eq!(t["name"].as_str(), Some("007"));
+        apply_override(&mut t, "seed=9223372036854775807", "f").unwrap();
+        assert_eq!(t["seed"].as_integer(), Some(i64::MAX));
     }
 }
