@@ -96,6 +96,7 @@ fn check_prints_the_derived_quantities() {
         "pairs over d_m",
         "dt",
         "particles",
+        "memory (estimated)",
         "steps",
         "estimated wall time",
     ] {

@@ -43,6 +43,7 @@ pub(super) fn load_calibration_scene(
         overrides.push(format!("seed={s}"));
     }
     let config = SceneConfig::parse(embedded.0, embedded.1, &overrides)?;
+    super::memory::check_scene_size(&config, embedded.1)?;
     Ok((config, embedded.1.to_string()))
 }
 
@@ -123,7 +124,9 @@ fn material_test(
     let mut scene = build_calibration_scene(&config, args.quiet)?;
     let affine = affine_moduli(&scene.sim);
     let load = StrainLoad::from_config(&strain, scene.sim.domain.lengths);
-    let steps = load.steps(scene.sim.settings.dt);
+    let steps = load
+        .steps(scene.sim.settings.dt)
+        .with_context(|| format!("{source}: the test's step count does not fit"))?;
     if !args.quiet {
         eprintln!(
             "{} {}: {} particles, dt = {:.3e}, strain rate {:.3e}, {} steps to ε_xx = {}",

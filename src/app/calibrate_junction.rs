@@ -90,7 +90,7 @@ pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::R
             .context("the scene lost its [junction]")?;
         let mut scene = build_calibration_scene(&config, args.quiet)?;
         let thickness = scene.sim.domain.lengths.z;
-        let steps = crate::scene::run_and_frame_steps(&config, scene.sim.settings.dt).0;
+        let steps = crate::scene::run_and_frame_steps(&config, scene.sim.settings.dt)?.0;
         let bar = progress_bar(args.quiet, steps, "steps");
         let start = scene.sim.step;
         let t0 = Instant::now();

@@ -36,6 +36,7 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
         );
         println!("  dt                       {:.6e} L/√(E/ρ)", d.dt);
         println!("  particles                {}", d.particles);
+        println!("  memory (estimated)       {:.1} MB", d.memory / 1e6);
         if let Some(s) = config.sliding.as_ref().filter(|s| s.layer_roughness > 0.0) {
             let d0 = config.particles.diameter;
             let profile =

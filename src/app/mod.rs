@@ -15,6 +15,7 @@ pub mod cli;
 mod export;
 pub mod gui_command;
 pub mod live_session;
+mod memory;
 mod packing_cache;
 mod recorder;
 mod recorder_state;
@@ -119,18 +120,21 @@ pub fn load_scene(
     if let Some(s) = seed {
         all.push(format!("seed={s}"));
     }
-    match path {
+    let (config, name) = match path {
         Some(p) => {
             let text = std::fs::read_to_string(p)
                 .with_context(|| format!("cannot read scene file {}", p.display()))?;
             let name = p.display().to_string();
-            Ok((SceneConfig::parse(&text, &name, &all)?, name))
+            (SceneConfig::parse(&text, &name, &all)?, name)
         }
-        None => Ok((
+        None => (
             SceneConfig::default_scene(&all)?,
             "<embedded default scene>".to_string(),
-        )),
-    }
+        ),
+    };
+    // Sizes before anything is built: an absurd length is refused here, with its key.
+    memory::check_scene_size(&config, &name)?;
+    Ok((config, name))
 }
 
 /// Runs `f` on a worker thread of rayon's global pool and returns its result.

@@ -32,7 +32,8 @@ fn decode_simulation(
     let mut r = Reader::new(&checkpoint.simulation);
     let sim =
         Simulation::decode_state(&mut r, law).with_context(|| format!("{ck_name}: refused"))?;
-    r.finish("simulation state")?;
+    r.finish("simulation state")
+        .with_context(|| format!("{ck_name}: refused"))?;
     Ok(sim)
 }
 
@@ -125,7 +126,14 @@ pub(super) fn prepare_resume(
             distance: args.distance,
             time: None,
         };
-        let (steps, frames) = run_and_frame_steps(&asked, dt);
+        let (steps, frames) =
+            run_and_frame_steps(&asked, dt).with_context(|| format!("{ck_name}: refused"))?;
+        if steps > asked.limits.max_steps {
+            bail!(
+                "{ck_name}: refused: a total length of {steps} steps is above limits.max_steps = {}",
+                asked.limits.max_steps
+            );
+        }
         if frames != checkpoint.frame_steps {
             bail!(
                 "{ck_name}: refused: frame interval {frames} differs from the run's {}",

@@ -83,12 +83,21 @@ impl Every {
     /// [√(E/ρ)] when the scene slides; None for wall-clock intervals. Fails for a
     /// distance interval without sliding.
     pub fn steps(&self, dt: f64, velocity: Option<f64>) -> anyhow::Result<Option<u64>> {
-        let steps = |x: f64| (x / dt).round().max(1.0) as u64;
+        let steps = |x: f64| {
+            let n = (x / dt).round().max(1.0);
+            if n.is_finite() && n <= crate::scene::MAX_COUNT {
+                Ok(n as u64)
+            } else {
+                Err(anyhow::anyhow!(
+                    "--checkpoint-every {self}: {n:.3e} steps, not a count of at most 2^53"
+                ))
+            }
+        };
         Ok(match *self {
             Every::Steps(n) => Some(n),
-            Every::Time(t) => Some(steps(t)),
+            Every::Time(t) => Some(steps(t)?),
             Every::Distance(d) => match velocity {
-                Some(v) if v > 0.0 => Some(steps(d / v)),
+                Some(v) if v > 0.0 => Some(steps(d / v)?),
                 _ => anyhow::bail!(
                     "an interval in sliding distance ({self}) needs a sliding scene with a velocity > 0"
                 ),

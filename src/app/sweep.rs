@@ -83,7 +83,7 @@ fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
         let (config, _) = super::load_scene(scene.as_deref(), &member.set, None)
             .with_context(|| format!("sweep member {} `{}`", member.index, member.label))?;
         let dt = scene_time_step(&config)?;
-        let (run_steps, _) = run_and_frame_steps(&config, dt);
+        let (run_steps, _) = run_and_frame_steps(&config, dt)?;
         let dir = out.join(&member.label);
         members.push(Planned {
             member,

@@ -131,6 +131,17 @@ impl Bounds {
     }
 }
 
+/// A number as messages show it: plain for moderate magnitudes (`0.03`, `1.25`), in
+/// exponent form beyond (`1e300`, `2.5e-7`), where plain digits would fill the screen.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e6).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Collects range checks for one file.
 pub(crate) struct Checker<'a> {
     pub(crate) file: &'a str,
@@ -151,7 +162,7 @@ impl Checker<'_> {
         Err(ConfigError::Range {
             file: self.file.to_string(),
             key: key.to_string(),
-            value: format!("{value}"),
+            value: number(value),
             accepted: bounds.describe(unit),
         })
     }

@@ -5,6 +5,7 @@
 
 mod calibration;
 mod error;
+mod limits;
 mod measurements;
 mod overrides;
 mod scene;
@@ -16,7 +17,8 @@ mod validate_measurements;
 mod video;
 
 pub use calibration::*;
-pub use error::ConfigError;
+pub use error::{number, ConfigError};
+pub use limits::{LimitsConfig, PARTICLE_INDEX_LIMIT};
 pub use measurements::{MeasurementsConfig, WearRule};
 pub use overrides::apply_override;
 pub use scene::*;

@@ -51,6 +51,9 @@ pub struct SceneConfig {
     /// Video frames (`thirdbody video`, `run --video`).
     #[serde(default)]
     pub video: super::VideoConfig,
+    /// Size limits checked before anything is built.
+    #[serde(default, skip_serializing_if = "super::LimitsConfig::is_default")]
+    pub limits: super::LimitsConfig,
     /// The paper's sliding system.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sliding: Option<SlidingConfig>,

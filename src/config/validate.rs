@@ -79,6 +79,21 @@ impl SceneConfig {
             Bounds::closed_open(1.0, INF),
             "× d0",
         )?;
+        if p.size_std > 0.0 && p.size_max - p.size_min < 0.1 * p.size_std {
+            // Diameters are drawn by rejection outside [size_min, size_max] d0: a window
+            // much narrower than the spread rejects nearly every draw (none at all when
+            // it is one point), and generating the packing never ends.
+            return Err(ConfigError::Range {
+                file: file.to_string(),
+                key: "particles.size_max".into(),
+                value: format!("{}", p.size_max),
+                accepted: format!(
+                    "at least particles.size_min + 0.1 × particles.size_std = {} × d0 \
+                     (give particles.size_std = 0 for equal sizes)",
+                    p.size_min + 0.1 * p.size_std
+                ),
+            });
+        }
         c.range("particles.density", p.density, Bounds::open(0.0, INF), "ρ")?;
 
         let i = &self.integration;
@@ -169,6 +184,7 @@ impl SceneConfig {
         )?;
 
         self.video.validate(&c)?;
+        self.limits.validate(&c)?;
 
         self.validate_measurements(&c)?;
 
@@ -209,8 +225,10 @@ impl SceneConfig {
         })?;
         let law = PairLaw::new(&material);
         let (r_min, r_max) = (0.5 * p.size_min * d0, 0.5 * p.size_max * d0);
-        let reach = 2.0 * r_max + law.max_cutoff(r_min, r_max);
+        let cut = law.max_cutoff(r_min, r_max);
+        let reach = 2.0 * r_max + cut;
         let list_cutoff = reach + self.integration.skin * d0;
+        let cause = self.cutoff_cause(2.0 * r_max, cut, self.integration.skin * d0);
         let periodic_ok = |key: &str, len: f64| {
             if list_cutoff <= len + 1e-12 * len {
                 Ok(())
@@ -218,10 +236,10 @@ impl SceneConfig {
                 Err(ConfigError::Range {
                     file: file.to_string(),
                     key: key.to_string(),
-                    value: format!("{len}"),
+                    value: super::number(len),
                     accepted: format!(
                         "at least the neighbour list's cutoff {list_cutoff:.4e} L \
-                         (2 r_max + δ_cut + integration.skin × d0)"
+                         (2 r_max + δ_cut + integration.skin × d0), set by {cause}"
                     ),
                 })
             }
@@ -235,6 +253,11 @@ impl SceneConfig {
                 Bounds::open(0.0, INF),
                 "L",
             )?;
+            // Before the layers (relative to d0): an absurd d0 is named as the cause of
+            // the cutoff rather than found too large for a layer.
+            periodic_ok("sliding.length", s.length)?;
+            periodic_ok("sliding.thickness", s.thickness)?;
+            periodic_ok("sliding.height", 0.5 * s.height)?;
             let half_layers = 0.25 * s.height / d0;
             c.range(
                 "sliding.rigid_layer",
@@ -267,9 +290,6 @@ impl SceneConfig {
                 Bounds::closed_open(0.0, 1.0),
                 "√(E/ρ)",
             )?;
-            periodic_ok("sliding.length", s.length)?;
-            periodic_ok("sliding.thickness", s.thickness)?;
-            periodic_ok("sliding.height", 0.5 * s.height)?;
         }
         if let Some(j) = &self.junction {
             self.validate_junction(&c, j, &periodic_ok)?;
@@ -344,6 +364,39 @@ impl SceneConfig {
             }
         }
         Ok(())
+    }
+
+    /// The key that makes the neighbour list's cutoff what it is, with its value and
+    /// the term it sets: the largest of 2 r_max (`particles.diameter` or
+    /// `particles.size_max`), δ_cut (the material) and the skin [L].
+    fn cutoff_cause(&self, size: f64, cut: f64, skin: f64) -> String {
+        let (m, p) = (&self.material, &self.particles);
+        if cut >= size && cut >= skin {
+            let (key, value) = match (m.critical_length, m.surface_energy) {
+                (Some(d), _) => ("material.critical_length", super::number(d)),
+                (None, Some(g)) => ("material.surface_energy", super::number(g)),
+                (None, None) => ("material.strength", super::number(m.strength)),
+            };
+            format!("`{key}` = {value} (δ_cut = {cut:.4e} L)", value = value)
+        } else if size >= skin {
+            let defaults = super::ParticlesConfig::default();
+            if p.size_max / defaults.size_max > p.diameter / defaults.diameter {
+                format!(
+                    "`particles.size_max` = {} (2 r_max = {size:.4e} L)",
+                    super::number(p.size_max)
+                )
+            } else {
+                format!(
+                    "`particles.diameter` = {} (2 r_max = {size:.4e} L)",
+                    super::number(p.diameter)
+                )
+            }
+        } else {
+            format!(
+                "`integration.skin` = {} (skin = {skin:.4e} L)",
+                self.integration.skin
+            )
+        }
     }
 
     /// The material this scene describes (γ from d* if needed; d* = 0.1 when neither

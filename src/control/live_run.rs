@@ -292,7 +292,8 @@ fn remaining_end_step(config: &SceneConfig, sim: &Simulation, kind: &SceneKind, 
     let dt = sim.settings.dt;
     let r = &config.run;
     if r.steps.is_some() {
-        return run_and_frame_steps(config, dt).0;
+        // A count that no longer fits at the new dt keeps the end where it was.
+        return run_and_frame_steps(config, dt).map_or(old, |s| s.0);
     }
     let left = if let Some(t) = r.time {
         (t - sim.time) / dt
@@ -306,7 +307,13 @@ fn remaining_end_step(config: &SceneConfig, sim: &Simulation, kind: &SceneKind, 
     } else {
         return old;
     };
-    sim.step + left.max(0.0).ceil() as u64
+    // Both terms are at most 2^53: the sum fits.
+    let left = left.max(0.0).ceil();
+    if left.is_finite() && left <= crate::scene::MAX_COUNT && sim.step <= 1 << 53 {
+        sim.step + left as u64
+    } else {
+        old
+    }
 }
 
 /// A validation error as the panel shows it: the key, the value and the accepted

@@ -114,7 +114,7 @@ pub fn retune(
             }
         }
     }
-    let (_, frame_steps) = run_and_frame_steps(new, dt);
+    let (_, frame_steps) = run_and_frame_steps(new, dt)?;
     if frame_steps != old_frame_steps {
         notes.push(format!(
             "a frame every {frame_steps} steps ({:.4} time units)",

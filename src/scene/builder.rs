@@ -1,9 +1,9 @@
 //! Builds a runnable scene from its configuration: only the parts it declares.
 
 use super::{
-    assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing, time_step,
-    JunctionSetup, LayerProfile, Packing, PackingProgress, PackingReport, PackingSpec,
-    SizeDistribution, SlidingSetup, StrainLoad,
+    assemble_junction, assemble_sliding, assemble_sliding_independent, generate_packing,
+    run_and_frame_steps, time_step, JunctionSetup, LayerProfile, Packing, PackingProgress,
+    PackingReport, PackingSpec, SizeDistribution, SlidingSetup,
 };
 use crate::config::{Interface, SceneConfig};
 use crate::model::{large_pair_fraction, PairLaw};
@@ -106,6 +106,9 @@ pub enum SceneError {
     /// A packing blew up while relaxing.
     #[error("packing generation: {0}")]
     Packing(#[from] BlowUp),
+    /// The scene is too large, or one of its counts does not fit.
+    #[error("scene size: {0}")]
+    Size(#[from] super::SizeError),
 }
 
 /// The size distribution of a scene.
@@ -191,46 +194,6 @@ pub fn radius_bounds(config: &SceneConfig) -> (f64, f64) {
     }
 }
 
-/// Steps of the run and between frames, from the `[run]` and `[output]` sections.
-/// Without a run length: 1 L of sliding, the junction's travel, the material test's
-/// strain, or 10 000 steps.
-pub fn run_and_frame_steps(config: &SceneConfig, dt: f64) -> (u64, u64) {
-    let run = if let Some(s) = config.run.steps {
-        s
-    } else if let Some(t) = config.run.time {
-        (t / dt).ceil() as u64
-    } else if let Some(s) = &config.sliding {
-        let d = config.run.distance.unwrap_or(1.0);
-        if s.velocity > 0.0 {
-            (d / (s.velocity * dt)).ceil() as u64
-        } else {
-            10_000
-        }
-    } else if let Some(j) = &config.junction {
-        (j.travel * j.size / (j.velocity * dt)).ceil() as u64
-    } else if let (Some(b), Some(s)) = (&config.bulk, &config.strain) {
-        StrainLoad::from_config(s, DVec3::from_array(b.size)).steps(dt)
-    } else {
-        10_000
-    };
-    let frame = config
-        .output
-        .frame_steps
-        .unwrap_or_else(|| (config.output.frame_time / dt).round().max(1.0) as u64);
-    (run.max(1), frame.max(1))
-}
-
-/// Steps between particle dumps, from `[output]` (`dump_steps`, else `dump_time`); None
-/// without dumps.
-pub fn dump_steps(config: &SceneConfig, dt: f64) -> Option<u64> {
-    config.output.dump_steps.or_else(|| {
-        config
-            .output
-            .dump_time
-            .map(|t| (t / dt).round().max(1.0) as u64)
-    })
-}
-
 /// Builds the scene.
 pub fn build_scene(
     config: &SceneConfig,
@@ -249,6 +212,9 @@ pub fn build_scene(
         precision: config.integration.precision,
         global_damping: 0.0,
     };
+    // Nothing is allocated before the sizes are checked (the memory only against
+    // `limits.max_memory` here: the caller knows the machine).
+    super::Footprint::of(config)?.check(config, None)?;
     let specs = packing_specs(config)?;
     let mut made = Vec::new();
     for spec in &specs {
@@ -365,7 +331,7 @@ pub fn build_scene(
         )
     };
     let radii: Vec<f64> = sim.particles.radius.clone();
-    let (run_steps, frame_steps) = run_and_frame_steps(config, dt);
+    let (run_steps, frame_steps) = run_and_frame_steps(config, dt)?;
     Ok(Scene {
         name: config.name.clone(),
         large_pair_fraction: large_pair_fraction(&radii, material.max_pair_diameter()),

@@ -1,6 +1,6 @@
 //! Quantities derived from a scene configuration without building it (`thirdbody check`).
 
-use super::{packing_specs, run_and_frame_steps, scene_time_step, size_distribution, SceneError};
+use super::{scene_time_step, size_distribution, Footprint, SceneError};
 use crate::config::SceneConfig;
 use crate::model::large_pair_fraction;
 use rand::SeedableRng;
@@ -34,6 +34,9 @@ pub struct Derived {
     pub dt: f64,
     /// Particle count (estimated from the target solid fraction for packings).
     pub particles: u64,
+    /// Estimated memory of the particles and their neighbour list [bytes]
+    /// ([`Footprint::bytes`]).
+    pub memory: f64,
     /// Steps of the run.
     pub steps: u64,
     /// Steps between frames.
@@ -47,7 +50,8 @@ impl Derived {
     pub fn of(config: &SceneConfig) -> Result<Derived, SceneError> {
         let material = config.material()?;
         let dt = scene_time_step(config)?;
-        let (steps, frame_steps) = run_and_frame_steps(config, dt);
+        let footprint = Footprint::of(config)?;
+        let (steps, frame_steps) = (footprint.run_steps, footprint.frame_steps);
         let d0 = config.particles.diameter;
         // Radii sample for counts and the large-pair fraction.
         let radii: Vec<f64> = if config.particle.is_empty() {
@@ -57,22 +61,7 @@ impl Derived {
         } else {
             config.particle.iter().map(|p| p.radius).collect()
         };
-        let particles = if config.particle.is_empty() {
-            let mean_volume = radii
-                .iter()
-                .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r)
-                .sum::<f64>()
-                / radii.len() as f64;
-            packing_specs(config)?
-                .iter()
-                .map(|s| {
-                    (s.fraction * s.lengths.x * s.lengths.y * s.lengths.z / mean_volume).round()
-                        as u64
-                })
-                .sum()
-        } else {
-            config.particle.len() as u64
-        };
+        let particles = footprint.particles;
         Ok(Derived {
             critical_length: material.critical_length(),
             surface_energy: material.surface_energy,
@@ -82,6 +71,7 @@ impl Derived {
             large_pair_fraction: large_pair_fraction(&radii, material.max_pair_diameter()),
             dt,
             particles,
+            memory: footprint.bytes,
             steps,
             frame_steps,
             estimated_seconds: particles as f64 * steps as f64 / NOMINAL_PARTICLE_STEPS_PER_SECOND

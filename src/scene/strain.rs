@@ -119,15 +119,22 @@ impl StrainLoad {
         sim.scale_box(factors);
     }
 
-    /// Steps the whole test takes (the last control interval completed).
-    pub fn steps(&self, dt: f64) -> u64 {
+    /// Control intervals the whole test takes, before rounding up (the last one is
+    /// completed) [-]; 0 without an imposed rate. The steps are this, rounded up, times
+    /// `control_steps` (`crate::scene::run_and_frame_steps` checks that both fit).
+    pub fn intervals(&self, dt: f64) -> f64 {
         let rate = match self.axes[0] {
             AxisControl::Rate(r) if r > 0.0 => r,
-            _ => return 0,
+            _ => return 0.0,
         };
-        let intervals =
-            ((1.0 + self.max_strain).ln() / (rate * dt * self.control_steps as f64)).ceil() as u64;
-        intervals * self.control_steps
+        (1.0 + self.max_strain).ln() / (rate * dt * self.control_steps as f64)
+    }
+
+    /// Steps the whole test takes (the last control interval completed); None when
+    /// they are not a count of at most 2^53.
+    pub fn steps(&self, dt: f64) -> Option<u64> {
+        let n = self.intervals(dt).ceil() * self.control_steps as f64;
+        (n.is_finite() && n <= super::MAX_COUNT).then_some(n as u64)
     }
 }
 
