@@ -13,6 +13,7 @@ use crate::output::{timestamp, RunDir};
 use crate::scene::{dump_steps, SceneKind};
 use crate::sim::Simulation;
 use crate::window_capture::{window_steps, WindowCapture};
+use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -175,14 +176,18 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
             (r, WindowCapture::new(steps))
         }
         Some(state) => {
+            // A damaged state is refused naming the checkpoint it came from.
+            let ck = dir.file(super::checkpoint_file::CHECKPOINT_FILE);
+            let refused = || format!("{}: refused", ck.display());
             let (r, run_state) =
-                Recorder::resume(&config, &dir, state, context, bar.clone(), sinks)?;
+                Recorder::resume(&config, &dir, state, context, bar.clone(), sinks)
+                    .with_context(refused)?;
             let window = if run_state.is_empty() {
                 WindowCapture::new(steps)
             } else {
                 let mut reader = crate::checkpoint::Reader::new(&run_state);
-                let w = WindowCapture::decode_state(&mut reader, steps)?;
-                reader.finish("run state")?;
+                let w = WindowCapture::decode_state(&mut reader, steps).with_context(refused)?;
+                reader.finish("run state").with_context(refused)?;
                 w
             };
             (r, window)

@@ -6,3 +6,6 @@ mod format;
 
 pub use codec::{expect_len, DecodeError, Reader, Writer};
 pub use format::{Checkpoint, CheckpointError, FORMAT_VERSION, MAGIC};
+
+#[cfg(test)]
+mod props;

@@ -77,3 +77,8 @@ impl SceneConfig {
         toml::to_string(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
     }
 }
+
+#[cfg(test)]
+mod parse_props;
+#[cfg(test)]
+mod sweep_props;

@@ -35,6 +35,9 @@ use std::path::PathBuf;
 /// Current sweep file format version.
 pub const SWEEP_VERSION: u32 = 1;
 
+/// Most members a sweep may have (grid and list together) [-].
+pub const MAX_MEMBERS: usize = 10_000;
+
 /// A sweep file as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -208,7 +211,21 @@ impl SweepFile {
         }
         let mut members = Vec::new();
         if !axes.is_empty() {
-            let total: usize = axes.iter().map(|a| a.len()).product();
+            // Checked before the members are listed: 70 axes of two values overflow.
+            let total = axes
+                .iter()
+                .try_fold(1usize, |n, a| n.checked_mul(a.len()))
+                .filter(|&n| n + self.member.len() <= MAX_MEMBERS)
+                .ok_or_else(|| {
+                    conflict(format!(
+                        "the grid of {} axes ({} values) has more than {MAX_MEMBERS} members",
+                        axes.len(),
+                        axes.iter()
+                            .map(|a| a.len().to_string())
+                            .collect::<Vec<_>>()
+                            .join(" × ")
+                    ))
+                })?;
             for n in 0..total {
                 let mut rest = n;
                 let mut pick = vec![0; axes.len()];

@@ -36,3 +36,6 @@ pub use run_dir::{timestamp, RunDir};
 pub use series::{series_columns, series_row, SeriesWriter, MEASUREMENT_COLUMNS};
 pub use xyz_dump::{dump_file_name, write_xyz, DumpWear, XYZ_COLUMNS, XYZ_PROPERTIES};
 pub use xyz_read::{read_xyz, XyzFrame, XyzReadError};
+
+#[cfg(test)]
+mod xyz_read_props;

@@ -85,13 +85,15 @@ fn columns(properties: &str) -> Result<Vec<(String, usize, usize)>, XyzReadError
         ));
     }
     let mut out = Vec::new();
-    let mut offset = 0;
+    let mut offset: usize = 0;
     for t in parts.chunks(3) {
         let count: usize = t[2]
             .parse()
             .map_err(|_| err(2, format!("Properties: count `{}` of `{}`", t[2], t[0])))?;
         out.push((t[0].to_string(), offset, count));
-        offset += count;
+        offset = offset
+            .checked_add(count)
+            .ok_or_else(|| err(2, format!("Properties: count `{}` of `{}`", t[2], t[0])))?;
     }
     Ok(out)
 }
@@ -103,6 +105,14 @@ pub fn read_xyz(text: &str) -> Result<XyzFrame, XyzReadError> {
         .next()
         .and_then(|l| l.trim().parse().ok())
         .ok_or_else(|| err(1, "the first line is not a particle count"))?;
+    // Checked before the arrays are allocated: one line per particle after two.
+    let lines_left = text.lines().count().saturating_sub(2);
+    if n > lines_left {
+        return Err(err(
+            lines_left + 3,
+            format!("the file ends after {lines_left} of {n} particles"),
+        ));
+    }
     let header = header_pairs(lines.next().ok_or_else(|| err(2, "no comment line"))?);
     let get = |k: &str| {
         header
@@ -147,6 +157,7 @@ pub fn read_xyz(text: &str) -> Result<XyzFrame, XyzReadError> {
         col("velo").map(|c| c.0),
         col("wear").map(|c| c.0),
     );
+    // Offsets and counts add up without overflow (checked in `columns`).
     let width = cols.iter().map(|c| c.1 + c.2).max().unwrap_or(0);
     let mut p = FrameParticles {
         position: vec![DVec3::ZERO; n],
@@ -157,7 +168,8 @@ pub fn read_xyz(text: &str) -> Result<XyzFrame, XyzReadError> {
     };
     let mut seen = vec![false; n];
     let mut wear_particles = Vec::new();
-    let mut fields: Vec<&str> = Vec::with_capacity(width);
+    // Not sized by `width`: a Properties count is not a length to allocate.
+    let mut fields: Vec<&str> = Vec::new();
     for k in 0..n {
         let line_no = k + 3;
         let line = lines

@@ -42,7 +42,8 @@ impl Packing {
         b
     }
 
-    /// Reads bytes written by [`Packing::to_bytes`]; None when corrupt.
+    /// Reads bytes written by [`Packing::to_bytes`]; None when corrupt: a wrong magic,
+    /// checksum or length, or a box or particle that is not finite and positive.
     pub fn from_bytes(bytes: &[u8]) -> Option<Packing> {
         if bytes.len() < 16 + 8 || &bytes[..8] != b"TBPACK01" {
             return None;
@@ -52,7 +53,7 @@ impl Packing {
             return None;
         }
         let mut r = Reader { bytes: body, at: 8 };
-        let n = r.u64()? as usize;
+        let n = usize::try_from(r.u64()?).ok()?;
         let lengths = DVec3::new(r.f64()?, r.f64()?, r.f64()?);
         let mut stress = [[0.0; 3]; 3];
         for row in stress.iter_mut() {
@@ -67,7 +68,8 @@ impl Packing {
         let steps = r.u64()?;
         let converged = *body.get(r.at)? != 0;
         r.at += 1;
-        if body.len() != r.at + 32 * n {
+        // The count is checked against the bytes left before anything is allocated.
+        if n.checked_mul(32).and_then(|b| b.checked_add(r.at)) != Some(body.len()) {
             return None;
         }
         let mut positions = Vec::with_capacity(n);
@@ -75,6 +77,14 @@ impl Packing {
         for _ in 0..n {
             positions.push(DVec3::new(r.f64()?, r.f64()?, r.f64()?));
             radii.push(r.f64()?);
+        }
+        // A packing the builder can use: a box and particles of finite, positive sizes.
+        let positive = |x: f64| x.is_finite() && x > 0.0;
+        if !(lengths.to_array().into_iter().all(positive)
+            && radii.iter().all(|&r| positive(r))
+            && positions.iter().all(|p| p.is_finite()))
+        {
+            return None;
         }
         Some(Packing {
             lengths,
@@ -106,5 +116,109 @@ impl Reader<'_> {
     }
     fn f64(&mut self) -> Option<f64> {
         self.u64().map(f64::from_bits)
+    }
+}
+
+#[cfg(test)]
+mod props {
+    //! Property tests of the cached-packing reader: random bytes, truncations and bit
+    //! flips of a packing's bytes (with the checksum left as it is, and recomputed so
+    //! that the damage reaches the decoder) give None or a usable packing, never a
+    //! panic nor an allocation sized by an unchecked count.
+
+    use super::super::packing::{fnv1a, Packing, PackingReport};
+    use glam::DVec3;
+    use proptest::prelude::*;
+
+    fn sample(n: usize) -> Vec<u8> {
+        Packing {
+            lengths: DVec3::new(0.1, 0.1, 0.03),
+            positions: (0..n).map(|i| DVec3::splat(0.001 * i as f64)).collect(),
+            radii: vec![0.005; n],
+            report: PackingReport {
+                stress: [[1e-6; 3]; 3],
+                mean_stress: 1e-6,
+                fraction: 0.64,
+                coordination: 6.0,
+                contact_coordination: 5.0,
+                steps: 1000,
+                converged: true,
+            },
+        }
+        .to_bytes()
+    }
+
+    /// Recomputes the trailing checksum.
+    fn reseal(bytes: &mut [u8]) {
+        if bytes.len() >= 8 {
+            let end = bytes.len() - 8;
+            let sum = fnv1a(&bytes[..end]);
+            bytes[end..].copy_from_slice(&sum.to_le_bytes());
+        }
+    }
+
+    fn usable(p: &Packing) -> bool {
+        p.positions.len() == p.radii.len() && p.radii.iter().all(|r| r.is_finite() && *r > 0.0)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        #[test]
+        fn random_bytes(bytes in prop::collection::vec(any::<u8>(), 0..400), magic in any::<bool>()) {
+            let mut bytes = bytes;
+            if magic && bytes.len() >= 8 {
+                bytes[..8].copy_from_slice(b"TBPACK01");
+                reseal(&mut bytes);
+            }
+            if let Some(p) = Packing::from_bytes(&bytes) {
+                prop_assert!(usable(&p));
+            }
+        }
+
+        #[test]
+        fn truncations(n in 0usize..8, at in any::<prop::sample::Index>(), seal in any::<bool>()) {
+            let bytes = sample(n);
+            let mut cut = bytes[..at.index(bytes.len())].to_vec();
+            if seal {
+                reseal(&mut cut);
+            }
+            prop_assert!(Packing::from_bytes(&cut).is_none());
+        }
+
+        #[test]
+        fn bit_flips(
+            n in 0usize..8,
+            flips in prop::collection::vec((any::<prop::sample::Index>(), 0u8..8), 1..4),
+            seal in any::<bool>(),
+        ) {
+            let original = sample(n);
+            let mut bytes = original.clone();
+            for (at, bit) in &flips {
+                let k = at.index(bytes.len());
+                bytes[k] ^= 1 << bit;
+            }
+            if seal {
+                reseal(&mut bytes);
+            }
+            if let Some(p) = Packing::from_bytes(&bytes) {
+                prop_assert!(usable(&p));
+            }
+            // Damage without a new checksum is always seen.
+            if !seal && bytes != original {
+                prop_assert!(Packing::from_bytes(&bytes).is_none());
+            }
+        }
+    }
+
+    #[test]
+    fn a_count_beyond_the_bytes_is_refused() {
+        let mut bytes = sample(2);
+        bytes[8..16].copy_from_slice(&u64::MAX.to_le_bytes());
+        reseal(&mut bytes);
+        assert!(Packing::from_bytes(&bytes).is_none());
+        bytes[8..16].copy_from_slice(&(u64::MAX / 32 + 1).to_le_bytes());
+        reseal(&mut bytes);
+        assert!(Packing::from_bytes(&bytes).is_none());
     }
 }
