@@ -167,3 +167,23 @@ fn a_memory_limit_below_the_estimate_is_refused_with_both() {
         "{e}"
     );
 }
+
+#[test]
+fn a_diameter_window_that_rejects_every_draw_is_refused() {
+    // One point of a 0.1 d0 spread: the rejection sampler of the packing never ends.
+    let args = [
+        "check",
+        &config("default.toml"),
+        "--set",
+        "particles.size_min=1",
+        "--set",
+        "particles.size_max=1",
+    ]
+    .map(String::from);
+    let e = refused(&args);
+    assert!(
+        e.contains("`particles.size_max` = 1 is out of range")
+            && e.contains("particles.size_std = 0"),
+        "{e}"
+    );
+}
