@@ -13,6 +13,7 @@ mod sections;
 mod sweep;
 mod validate;
 mod validate_calibration;
+mod validate_gap;
 mod validate_measurements;
 mod video;
 

@@ -290,6 +290,7 @@ impl SceneConfig {
                 Bounds::closed_open(0.0, 1.0),
                 "√(E/ρ)",
             )?;
+            super::validate_gap::validate_gap(&c, s)?;
         }
         if let Some(j) = &self.junction {
             self.validate_junction(&c, j, &periodic_ok)?;
