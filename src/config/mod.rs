@@ -5,6 +5,7 @@
 
 mod calibration;
 mod error;
+mod limits;
 mod measurements;
 mod overrides;
 mod scene;
@@ -17,7 +18,8 @@ mod validate_measurements;
 mod video;
 
 pub use calibration::*;
-pub use error::ConfigError;
+pub use error::{number, ConfigError};
+pub use limits::{LimitsConfig, PARTICLE_INDEX_LIMIT};
 pub use measurements::{MeasurementsConfig, WearRule};
 pub use overrides::apply_override;
 pub use scene::*;
@@ -76,3 +78,8 @@ impl SceneConfig {
         toml::to_string(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
     }
 }
+
+#[cfg(test)]
+mod parse_props;
+#[cfg(test)]
+mod sweep_props;
