@@ -131,3 +131,27 @@ pub fn periodic_images(domain: &Domain) -> Vec<(usize, DVec3)> {
         .filter(|(_, shift)| (0..3).all(|a| domain.periodic[a] || shift[a] == 0.0))
         .collect()
 }
+
+/// The variable that lets the viewer tests (the panel's window under Xvfb, the `rerun`
+/// CLI's checks) skip when their tools are missing: `THIRDBODY_SKIP_VIEWER_TESTS=1`.
+pub const SKIP_VIEWER_TESTS: &str = "THIRDBODY_SKIP_VIEWER_TESTS";
+
+/// A viewer test's tool is missing: fails with how to install it, unless
+/// [`SKIP_VIEWER_TESTS`] is 1 outside CI, in which case it prints that the test is
+/// skipped and returns.
+pub fn missing_viewer_tool(what: &str, install: &str) {
+    use std::io::Write;
+    let opted_out = std::env::var(SKIP_VIEWER_TESTS).is_ok_and(|v| v == "1");
+    let ci = std::env::var_os("CI").is_some();
+    assert!(
+        opted_out && !ci,
+        "{what} is missing: {install} (or set {SKIP_VIEWER_TESTS}=1 to skip this test{})",
+        if ci { "; not honoured in CI" } else { "" }
+    );
+    // Straight to stderr, past the test harness's capture: the skip shows in a plain
+    // `cargo test` too.
+    let _ = writeln!(
+        std::io::stderr(),
+        "skipped ({SKIP_VIEWER_TESTS}=1): {what} is missing ({install})"
+    );
+}

@@ -91,7 +91,9 @@ fn pressure_from_zero_to_a_fifth_of_e() {
     );
 }
 
-/// Building the scene fails with a clear error (no panic, no NaN, no hang).
+/// Building the scene or running it stops with the blow-up error (no panic, no NaN, no
+/// hang): [`BlowUp`] from the packing's relaxation or from the run, nothing else (a
+/// material or configuration error would not be the instability found).
 fn fails_loudly(extra: &[&str], what: &str) {
     let extra: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
     let config = thirdbody::config::SceneConfig::parse(SMALL_SLIDING, "<test>", &extra)
@@ -101,13 +103,22 @@ fn fails_loudly(extra: &[&str], what: &str) {
         hits: 0,
         misses: 0,
     };
-    match build_scene(&config, &mut cache, &mut |_| {}) {
-        Err(e) => eprintln!("{what}: {e}"),
+    let blow_up = match build_scene(&config, &mut cache, &mut |_| {}) {
+        Err(thirdbody::scene::SceneError::Packing(b)) => b,
+        Err(e) => panic!("{what}: not the blow-up error: {e}"),
         Ok(mut scene) => match scene.sim.run(2000) {
-            Err(e) => eprintln!("{what}: {e}"),
+            Err(b) => b,
             Ok(()) => panic!("{what} was found unstable (docs/stability.md); it now runs: update the docs and this test"),
         },
-    }
+    };
+    let text = blow_up.to_string();
+    assert!(
+        matches!(blow_up, BlowUp::NonFinite { .. } | BlowUp::TooFast { .. })
+            && text.contains("blew up at step")
+            && text.contains("lower dt_factor"),
+        "{what}: {text}"
+    );
+    eprintln!("{what}: {text}");
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! The panel opens a real window (Xvfb, Mesa's software OpenGL), draws the frames of a
 //! tiny scene to the end of its run length and closes by itself (`--exit-at-end`).
-//! Needs `Xvfb` (apt `xvfb`, installed by `.ci/run`); without it the test says so and
-//! passes, except in CI, where it fails.
+//! Needs `Xvfb` (apt `xvfb`, installed by `.ci/run`); without it the test fails, unless
+//! `THIRDBODY_SKIP_VIEWER_TESTS=1` (outside CI), with which it says it is skipped.
 #![cfg(all(feature = "gui", unix))]
 
 mod common;
@@ -70,8 +70,8 @@ struct Display {
 }
 
 impl Display {
-    /// Waits for this test's turn and starts Xvfb; without Xvfb, says the test is
-    /// skipped and returns None (in CI it fails instead). An Xvfb that is installed but
+    /// Waits for this test's turn and starts Xvfb; without Xvfb, fails, or with the
+    /// opt-out ([`common::SKIP_VIEWER_TESTS`]) says the test is skipped and returns None. An Xvfb that is installed but
     /// does not start fails the test with its own messages.
     fn start() -> Option<Display> {
         let turn = ONE_DISPLAY_AT_A_TIME
@@ -79,11 +79,10 @@ impl Display {
             .unwrap_or_else(|e| e.into_inner());
         let started = start_xvfb().unwrap_or_else(|e| panic!("{e}"));
         let Some((xvfb, name)) = started else {
-            assert!(
-                std::env::var_os("CI").is_none(),
-                "Xvfb is needed for the panel's window test (apt-get install xvfb)"
+            common::missing_viewer_tool(
+                "Xvfb, which the panel's window test needs,",
+                "apt-get install xvfb",
             );
-            eprintln!("skipped: no Xvfb (apt-get install xvfb)");
             return None;
         };
         Some(Display {

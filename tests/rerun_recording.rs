@@ -110,8 +110,8 @@ fn run_ok(cmd: &mut Command) -> std::process::Output {
     out
 }
 
-/// The `rerun` CLI: `$RERUN_CLI`, else `rerun` on PATH. None (and a note) outside CI;
-/// in CI (`CI` set) its absence fails the test.
+/// The `rerun` CLI: `$RERUN_CLI`, else `rerun` on PATH. Its absence fails the test,
+/// unless `THIRDBODY_SKIP_VIEWER_TESTS=1` (outside CI): then None, and a note.
 fn rerun_cli() -> Option<PathBuf> {
     let found = std::env::var_os("RERUN_CLI")
         .map(PathBuf::from)
@@ -122,11 +122,10 @@ fn rerun_cli() -> Option<PathBuf> {
                 .find(|p| p.is_file())
         });
     if found.is_none() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "the rerun CLI is needed: pip install rerun-sdk==0.36.3 (or set RERUN_CLI)"
+        common::missing_viewer_tool(
+            "the rerun CLI",
+            "pip install rerun-sdk==0.36.3, then put `rerun` on PATH or set RERUN_CLI",
         );
-        eprintln!("skipped: no rerun CLI (pip install rerun-sdk==0.36.3)");
     }
     found
 }

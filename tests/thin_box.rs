@@ -67,7 +67,12 @@ fn brute_force(sim: &Simulation) -> (Vec<DVec3>, Vec<f64>, usize, usize) {
 #[test]
 fn list_forces_match_an_all_images_brute_force_in_a_thin_periodic_box() {
     let two_images = thin_box_forces(2.01, 0.8, 17);
-    println!("{two_images} pair-steps interacting through two images");
+    // Two images of a pair are a thickness apart, more than twice the longest
+    // interaction distance: they cannot both be within it.
+    assert_eq!(
+        two_images, 0,
+        "pair-steps interacting through two images in a box thicker than 2 (2 r_max + δ_cut)"
+    );
 }
 
 /// Thickness 1.3 (2 r_max + δ_cut), the list's cutoff (skin 0.25 d0) just inside it: a

@@ -1,11 +1,13 @@
-//! `thirdbody tradeoff` on a tiny scene and a few steps: every variant gets a row with
-//! finite costs and errors, the Markdown table and the chart are written.
+//! `thirdbody tradeoff` on a tiny scene over a short distance: every variant gets a row
+//! with finite costs and errors; the costs follow the knobs (steps as 1/C_dt, fewer
+//! particles for a coarser d0), the energy residual grows with C_dt; the Markdown table
+//! and the chart are written.
 
 mod common;
 use common::*;
 
 #[test]
-fn tradeoff_writes_every_variant_with_finite_numbers() {
+fn tradeoff_costs_and_energy_residuals_follow_the_knobs() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t");
     // H = 0.13 L: tall enough for the coarsest variant (d0 = 0.02 L, rigid layers of
@@ -24,8 +26,9 @@ fn tradeoff_writes_every_variant_with_finite_numbers() {
         .args([
             "--set",
             "output.frame_steps=20",
-            "--steps",
-            "100",
+            // 0.005 L: 101 steps of the default, 401 of the reference.
+            "--distance",
+            "0.005",
             "--threads",
             "1",
             "-q",
@@ -77,17 +80,55 @@ fn tradeoff_writes_every_variant_with_finite_numbers() {
         }
         assert_eq!(r[column("status")], "completed");
     }
-    // The reference is its own zero error; the default's speed-up over itself is 1.
     let at = |v: &str| rows.iter().find(|r| r[1] == v).unwrap();
-    assert_eq!(
-        at("reference")[column("err_p_t")].parse::<f64>().unwrap(),
-        0.0
+    let value = |v: &str, name: &str| -> f64 { at(v)[column(name)].parse().unwrap() };
+    // Over one sliding distance the steps go as 1/C_dt: the default (C_dt = 0.1) does
+    // C_dt/0.1 times the particle-steps of a variant at C_dt, to within a step of
+    // either.
+    let default_steps = value("default", "steps");
+    for (v, c_dt) in [
+        ("reference", 0.025),
+        ("dt0.05", 0.05),
+        ("dt0.2", 0.2),
+        ("dt0.3", 0.3),
+    ] {
+        let (speedup, steps) = (value(v, "speedup_particle_steps"), value(v, "steps"));
+        let expected = c_dt / 0.1;
+        assert!(
+            (speedup - expected).abs() <= expected * (1.0 / steps + 1.0 / default_steps),
+            "{v}: {steps} steps, speed-up {speedup} in particle-steps, expected {expected}"
+        );
+    }
+    // A coarser d0 has fewer particles, (d0/0.01)⁻² as many in a slab of 3 d0 layers
+    // (within the packing's granularity), and is faster in particle-steps.
+    for (v, d0) in [("d0-0.015", 0.015), ("d0-0.02", 0.02)] {
+        let ratio = value(v, "particles") / value("default", "particles");
+        let expected = (d0 / 0.01f64).powi(-2);
+        assert!(
+            (ratio / expected - 1.0).abs() < 0.15,
+            "{v}: {ratio} of the particles, expected {expected}"
+        );
+    }
+    assert!(
+        value("d0-0.02", "speedup_particle_steps") > value("d0-0.015", "speedup_particle_steps")
+            && value("d0-0.015", "speedup_particle_steps") > 1.0,
+        "a coarser d0 is not faster in particle-steps"
     );
-    assert_eq!(
-        at("default")[column("speedup_particle_steps")]
-            .parse::<f64>()
-            .unwrap(),
-        1.0
+    // The integrator's energy error grows with the time step (as C_dt² for velocity
+    // Verlet over a fixed time): four times C_dt at least doubles the residual, and
+    // the largest C_dt has a larger residual than the default.
+    let residual = |v: &str| value(v, "energy_residual");
+    for (small, large) in [("reference", "default"), ("dt0.05", "dt0.2")] {
+        assert!(
+            residual(large) > 2.0 * residual(small),
+            "energy residual {} at {large} against {} at {small}",
+            residual(large),
+            residual(small)
+        );
+    }
+    assert!(
+        residual("dt0.3") > residual("default"),
+        "energy residual of dt0.3 not above the default's"
     );
     let md = std::fs::read_to_string(out.join("tradeoff.md")).unwrap();
     assert!(md.contains("| dt0.3+mixed |") && md.contains("tradeoff-default.png"));
