@@ -110,9 +110,29 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Takes a snapshot, consuming the simulation's interval averages of body forces.
+    /// Takes a snapshot at the end of a frame interval, consuming the simulation's
+    /// interval averages of body forces and its newly lost particles.
     pub fn capture(sim: &mut Simulation, kind: &SceneKind, content: FrameContent) -> Frame {
-        let (means, averaged_steps) = sim.take_body_force_means();
+        let means = sim.take_body_force_means();
+        let newly_lost = sim.take_new_lost();
+        Frame::snapshot(sim, kind, content, means, newly_lost)
+    }
+
+    /// Takes a snapshot where a run stops between two frames (the end of `--steps` off
+    /// the frame grid): its interval means run from the last frame to here, but nothing
+    /// is consumed, so the next regular frame averages its whole interval and reports
+    /// the particles lost since the last regular frame, as if the run had not stopped.
+    pub fn capture_stop(sim: &Simulation, kind: &SceneKind, content: FrameContent) -> Frame {
+        Frame::snapshot(sim, kind, content, sim.body_force_means(), Vec::new())
+    }
+
+    fn snapshot(
+        sim: &Simulation,
+        kind: &SceneKind,
+        content: FrameContent,
+        (means, averaged_steps): (Vec<DVec3>, u64),
+        newly_lost: Vec<crate::sim::LostParticle>,
+    ) -> Frame {
         let area = sim.domain.area_xz();
         let sliding = match *kind {
             SceneKind::Sliding {
@@ -157,7 +177,7 @@ impl Frame {
             lengths,
             kinetic_energy: sim.kinetic_energy(),
             lost_particles: sim.lost_particles().len(),
-            newly_lost: sim.take_new_lost(),
+            newly_lost,
             averaged_steps,
             sliding,
             particles,

@@ -21,7 +21,8 @@ fn top_body_slides_at_v_and_carries_the_imposed_pressure() {
     let mass = sim.bodies[TOP].mass;
     // Transient: the top body settles onto the bottom one.
     sim.run(3000).unwrap();
-    let _ = Frame::capture(sim, &scene.kind, FrameContent::default());
+    // The frame below averages the body forces over the steps from here.
+    sim.reset_body_force_means();
     let v0 = sim.bodies[TOP].velocity.y;
     let f0 = sim.bodies[TOP].force.y;
     let t0 = sim.time;

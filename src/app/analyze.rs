@@ -31,6 +31,19 @@ pub(super) fn read_csv(path: &std::path::Path) -> anyhow::Result<(Vec<String>, V
     Ok((header, rows))
 }
 
+/// Reads `series.csv` without its stop rows (`stop` = 1: where a run ended between two
+/// frames, [`crate::output::series`]), which no average takes in. Runs written before
+/// the column have no stop rows.
+pub(super) fn read_series(
+    path: &std::path::Path,
+) -> anyhow::Result<(Vec<String>, Vec<Vec<String>>)> {
+    let (header, mut rows) = read_csv(path)?;
+    if let Some(c) = header.iter().position(|h| h == "stop") {
+        rows.retain(|r| r.get(c).map(String::as_str) != Some("1"));
+    }
+    Ok((header, rows))
+}
+
 fn column(header: &[String], name: &str, file: &str) -> anyhow::Result<usize> {
     header
         .iter()
@@ -83,7 +96,7 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
             config_path.display()
         );
     };
-    let (sh, series) = read_csv(&dir.join("series.csv"))?;
+    let (sh, series) = read_series(&dir.join("series.csv"))?;
     let (ph, profiles) = read_csv(&dir.join("profiles.csv"))?;
     let sc = |n| column(&sh, n, "series.csv");
     let pc = |n| column(&ph, n, "profiles.csv");

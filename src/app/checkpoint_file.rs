@@ -22,7 +22,18 @@ pub fn write_checkpoint(dir: &RunDir, c: &Checkpoint) -> anyhow::Result<u64> {
         f.sync_all()?;
         std::fs::rename(&tmp, &path)
     };
-    write().with_context(|| format!("cannot write the checkpoint {}", path.display()))?;
+    if let Err(e) = write() {
+        // The previous checkpoint is untouched (the rename did not happen); the partial
+        // temporary file goes, to give back the room it took.
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e).with_context(|| {
+            format!(
+                "cannot write the checkpoint {} (written to {CHECKPOINT_FILE}.tmp first; the \
+                 previous checkpoint is kept)",
+                path.display()
+            )
+        });
+    }
     Ok(bytes.len() as u64)
 }
 

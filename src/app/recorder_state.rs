@@ -47,6 +47,12 @@ pub(super) struct State {
     /// at the same step. Not in the checkpoint: a run loop sends a step's dump right
     /// after its frame, and a resumed run dumps no step it had reached.
     pub(super) last_wear: Option<(u64, Vec<u32>)>,
+    /// The length of `series.csv` before its stop row, once one is written (the last
+    /// row of a run): a checkpoint records this length, so a resumed run removes the
+    /// stop row ([`crate::output::series`]).
+    series_before_stop: Option<u64>,
+    /// Stop rows written by this process.
+    pub(super) stops: u64,
 }
 
 impl State {
@@ -79,6 +85,8 @@ impl State {
             frames: 0,
             run_state: Vec::new(),
             last_wear: None,
+            series_before_stop: None,
+            stops: 0,
         })
     }
 }
@@ -107,7 +115,9 @@ impl State {
         let mut w = Writer::new();
         w.u64(self.frames);
         w.seq(&self.observations, |w, o| o.encode(w));
-        put_writer(&mut w, Some(&self.series));
+        w.bool(true);
+        w.usize(self.series.columns());
+        w.u64(self.series_before_stop.unwrap_or(self.series.len()));
         put_writer(&mut w, self.profiles.as_ref());
         put_writer(&mut w, self.wear.as_ref());
         put_writer(&mut w, self.events.as_ref());
@@ -159,6 +169,8 @@ impl State {
             frames,
             run_state,
             last_wear: None,
+            series_before_stop: None,
+            stops: 0,
         })
     }
 }
@@ -172,6 +184,12 @@ impl State {
         bar: &ProgressBar,
         out: &mut Recording,
     ) -> anyhow::Result<Option<Observation>> {
+        if self.series_before_stop.is_some() {
+            anyhow::bail!(
+                "internal: a frame at step {} after the run's stop row",
+                frame.step
+            );
+        }
         let t0 = std::time::Instant::now();
         let observation = self.analyzer.as_mut().and_then(|a| {
             RawMeasurement::from_frame(frame, m.bins, &WearSettings::from(m)).map(|raw| a.push(raw))
@@ -179,7 +197,7 @@ impl State {
         let t1 = std::time::Instant::now();
         out.measure_seconds += (t1 - t0).as_secs_f64();
         self.series
-            .write(&series_row(frame, observation.as_ref()))?;
+            .write(&series_row(frame, observation.as_ref(), false))?;
         for l in &frame.newly_lost {
             let distance = frame.sliding.map_or(0.0, |s| s.distance);
             if let Some(e) = self.events.as_mut() {
@@ -255,6 +273,34 @@ impl State {
         }
         out.write_seconds += t1.elapsed().as_secs_f64();
         self.frames += 1;
+        Ok(observation)
+    }
+}
+
+impl State {
+    /// Measures the frame of a stop between two frames ([`Frame::capture_stop`]) and
+    /// writes its stop row of `series.csv` only: the analyzer is left as it was, and
+    /// neither the summary's observations nor the frame count take it in.
+    pub(super) fn record_stop(
+        &mut self,
+        frame: &Frame,
+        m: &crate::config::MeasurementsConfig,
+        out: &mut Recording,
+    ) -> anyhow::Result<Option<Observation>> {
+        let t0 = std::time::Instant::now();
+        let observation = self.analyzer.as_ref().and_then(|a| {
+            RawMeasurement::from_frame(frame, m.bins, &WearSettings::from(m)).map(|raw| a.peek(raw))
+        });
+        let t1 = std::time::Instant::now();
+        out.measure_seconds += (t1 - t0).as_secs_f64();
+        let before = self.series.len();
+        self.series
+            .write(&series_row(frame, observation.as_ref(), true))?;
+        // `last_wear` is left alone: a dump at this step flags the detached clusters,
+        // as an uninterrupted run's dump of a step between frames does.
+        self.series_before_stop = Some(before);
+        self.stops += 1;
+        out.write_seconds += t1.elapsed().as_secs_f64();
         Ok(observation)
     }
 }

@@ -16,7 +16,7 @@
 //! holding a `config.toml` and a `summary.json` is a member, so folders copied in from
 //! other machines are included.
 
-use super::analyze::read_csv;
+use super::analyze::read_series;
 use super::cli::ReportArgs;
 use crate::config::SceneConfig;
 use crate::output::{write_figure, Figure, Mark, Marker, Series};
@@ -88,7 +88,7 @@ fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
             .as_f64()
             .unwrap_or(f64::INFINITY),
     ];
-    let (header, rows) = read_csv(&dir.join("series.csv"))?;
+    let (header, rows) = read_series(&dir.join("series.csv"))?;
     let col = |n: &str| header.iter().position(|h| h == n);
     let (Some(c_d), Some(c_h), Some(c_a), Some(c_rho), Some(c_reg)) = (
         col("distance"),

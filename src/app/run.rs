@@ -3,7 +3,7 @@
 
 use super::check::human_duration;
 use super::cli::RunArgs;
-use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
+use super::recorder::{write_summary, CheckpointContext, Kept, Record, Recorder};
 use super::resume::prepare_resume;
 use super::schedule::Every;
 use super::set_threads;
@@ -55,8 +55,8 @@ pub(crate) fn interrupt_flag() -> Arc<AtomicBool> {
     FLAG.get_or_init(|| {
         let flag = Arc::new(AtomicBool::new(false));
         let f = flag.clone();
-        // SIGINT and SIGTERM: finish the current step, write the last frame and a
-        // checkpoint, flush, exit.
+        // SIGINT and SIGTERM: finish the current step, write a checkpoint (no row:
+        // the frames of a resumed run are those of an uninterrupted one), flush, exit.
         let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
         flag
     })
@@ -89,9 +89,13 @@ pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
 }
 
 /// Steps a prepared run to its end (or an interruption), with frames every
-/// `frame_steps` and at the last step, dumps and checkpoints. Frame, dump and checkpoint
-/// steps are counted from step 0, so a resumed run writes them where an uninterrupted
-/// one would.
+/// `frame_steps`, dumps and checkpoints. Frame, dump and checkpoint steps are counted
+/// from step 0, so a resumed run writes them where an uninterrupted one would. A last
+/// step off the frame grid gets a stop row ([`crate::output::series`]), which changes
+/// no measurement of the frames after it when the run is extended; an interruption
+/// (SIGINT, SIGTERM) writes a checkpoint and no row. An output that fails stops the
+/// simulation within 64 steps, and the error names the file, the OS error, the step
+/// reached and what is on disk.
 fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
     let quiet = args.quiet;
     #[cfg(feature = "rerun")]
@@ -176,7 +180,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         }
         Some(state) => {
             let (r, run_state) =
-                Recorder::resume(&config, &dir, state, context, bar.clone(), sinks)?;
+                Recorder::resume(&config, &dir, state, sim.step, context, bar.clone(), sinks)?;
             let window = if run_state.is_empty() {
                 WindowCapture::new(steps)
             } else {
@@ -189,8 +193,10 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         }
     };
     drop(recorder_state);
-    // Frames at the multiples of the interval and at the end.
-    let next_frame = |s: u64| ((s / frame_steps + 1) * frame_steps).min(run_steps);
+    // Frames at the multiples of the interval; the wear window is always that of the
+    // next regular frame, so a stop between two frames (the end of `--steps` off the
+    // frame grid) leaves the capture an uninterrupted run would hold.
+    let next_frame = |s: u64| (s / frame_steps + 1) * frame_steps;
     let mut capture_at = window.prepare(&sim, next_frame(sim.step));
     let t0 = Instant::now();
     let start_step = sim.step;
@@ -198,9 +204,22 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
     let mut status = "completed".to_string();
     let mut failure = None;
     let mut capture_seconds = 0.0;
+    // Set once a record could not be handed over: an output failed, the recorder
+    // stopped, and the simulation must not go on.
+    let output_failed = std::cell::Cell::new(false);
+    let send = |record: Record| {
+        if !output_failed.get() && recorder.send(record).is_err() {
+            output_failed.set(true);
+        }
+        !output_failed.get()
+    };
     while sim.step < run_steps {
         if interrupted.load(Ordering::SeqCst) {
             status = "interrupted".into();
+            break;
+        }
+        if recorder.failed() {
+            output_failed.set(true);
             break;
         }
         // Up to the next step at which anything below is due (a frame, a dump, a
@@ -220,26 +239,42 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
             break;
         }
         let s = sim.step;
-        if s % frame_steps == 0 || s == run_steps {
+        let regular = s % frame_steps == 0;
+        if regular || s == run_steps {
             let tc = Instant::now();
-            let mut frame = Frame::capture(&mut sim, &kind, content);
+            let mut frame = if regular {
+                Frame::capture(&mut sim, &kind, content)
+            } else {
+                Frame::capture_stop(&sim, &kind, content)
+            };
             window.attach(&mut frame, &sim);
             capture_seconds += tc.elapsed().as_secs_f64();
             if let Some(f) = &frame.sliding {
                 bar.set_message(format!("d = {:.3} L, p_T = {:.2e}", f.distance, f.p_t_top));
             }
-            recorder.send(Record::Frame(Box::new(frame)))?;
+            let record = if regular {
+                Record::Frame(Box::new(frame))
+            } else {
+                Record::Stop(Box::new(frame))
+            };
+            if !send(record) {
+                break;
+            }
         }
         // After the frame, before a checkpoint of this step: a capture taken here is
         // in the checkpoint.
         capture_at = window.prepare(&sim, next_frame(s));
-        if dumps.is_some_and(|d| s % d == 0) {
-            recorder.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
+        if dumps.is_some_and(|d| s % d == 0)
+            && !send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))
+        {
+            break;
         }
         let periodic = checkpoint_steps.is_some_and(|c| s % c == 0)
             || (s % 64 == 0 && checkpoint_wall.is_some_and(|w| last_checkpoint.elapsed() >= w));
         if periodic && s < run_steps {
-            recorder.send(checkpoint_record(&sim, &window))?;
+            if !send(checkpoint_record(&sim, &window)) {
+                break;
+            }
             last_checkpoint = Instant::now();
         }
         if s % 64 == 0 {
@@ -248,11 +283,16 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
     }
     // The final checkpoint: the run can be resumed (interrupted) or extended (completed).
     if failure.is_none() {
-        recorder.send(checkpoint_record(&sim, &window))?;
+        send(checkpoint_record(&sim, &window));
     }
     bar.finish_and_clear();
+    let (recording, kept) = recorder.finish_kept();
+    let recording = match recording {
+        Ok(r) if !output_failed.get() => r,
+        Ok(_) => return Err(output_failure(None, kept, &dir, sim.step, run_steps)),
+        Err(e) => return Err(output_failure(Some(e), kept, &dir, sim.step, run_steps)),
+    };
     let wall = t0.elapsed().as_secs_f64();
-    let recording = recorder.finish()?;
     if !recording.observations.is_empty() {
         let s = write_summary(&dir, &config, &recording.observations)?;
         say(format!(
@@ -280,6 +320,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
         "run_steps": run_steps,
         "resumed_from_step": resumed_from,
         "frames": recording.frames,
+        "stop_rows": recording.stops,
         "dumps": recording.dumps,
         "checkpoints": ck_count,
         "checkpoint_bytes": ck_bytes,
@@ -337,9 +378,58 @@ pub(super) fn checkpoint_record(sim: &Simulation, window: &WindowCapture) -> Rec
     let mut run = crate::checkpoint::Writer::new();
     window.encode_state(&mut run);
     Record::Checkpoint {
+        step: sim.step,
         simulation: w.bytes,
         run: run.bytes,
     }
+}
+
+/// The error of a run stopped by a failed output: the file and the OS error, the step
+/// reached, and what is on disk (`status.json` records it too, if it can be written).
+fn output_failure(
+    error: Option<anyhow::Error>,
+    kept: Kept,
+    dir: &RunDir,
+    step: u64,
+    run_steps: u64,
+) -> anyhow::Error {
+    let cause = match error {
+        Some(e) => format!("{e:#}"),
+        None => kept
+            .failure
+            .clone()
+            .unwrap_or_else(|| "the recorder stopped".into()),
+    };
+    let d = dir.path.display();
+    let frames = match kept.frame_step {
+        Some(f) => format!("the rows of every frame up to step {f}"),
+        None => "no complete frame".into(),
+    };
+    let checkpoint = match kept.checkpoint_step {
+        Some(c) => format!(
+            "the checkpoint of step {c} (make room, then continue with `thirdbody run --resume {d}`)"
+        ),
+        None => "no checkpoint (the run must start again)".into(),
+    };
+    let status = serde_json::json!({
+        "status": "output-failed",
+        "message": cause,
+        "step": step,
+        "run_steps": run_steps,
+        "last_frame_step": kept.frame_step,
+        "checkpoint_step": kept.checkpoint_step,
+        "finished": timestamp(),
+    });
+    let status_note = match serde_json::to_string_pretty(&status)
+        .map_err(std::io::Error::other)
+        .and_then(|t| dir.write("status.json", &t))
+    {
+        Ok(()) => String::new(),
+        Err(e) => format!("\nstatus.json was not written either ({e})"),
+    };
+    anyhow::anyhow!(
+        "{cause}\nthe run stopped at step {step} of {run_steps}; kept in {d}: {frames}, {checkpoint}{status_note}"
+    )
 }
 
 /// One line per view sink: frames written and dropped, and any error (always shown).

@@ -70,6 +70,7 @@ pub struct Observation {
 }
 
 /// Turns raw measurements into observations, frame after frame.
+#[derive(Clone)]
 pub struct Analyzer {
     settings: AnalyzerSettings,
     bins: Bins,
@@ -96,6 +97,13 @@ impl Analyzer {
     /// The regime tracker (time spent in each regime so far).
     pub fn tracker(&self) -> &RegimeTracker {
         &self.tracker
+    }
+
+    /// Observes a frame without keeping it: the observation [`Analyzer::push`] would
+    /// return, with the windows, the moving averages and the regime tracker left as they
+    /// were (a run's stop between two frames, which no later frame may average in).
+    pub fn peek(&self, raw: RawMeasurement) -> Observation {
+        self.clone().push(raw)
     }
 
     /// Observes one frame.

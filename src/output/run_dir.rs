@@ -15,7 +15,7 @@ impl RunDir {
             Some(d) => d.to_path_buf(),
             None => PathBuf::from("runs").join(format!("{name}-{}", timestamp())),
         };
-        std::fs::create_dir_all(&path)?;
+        std::fs::create_dir_all(&path).map_err(|e| named(&path, e))?;
         Ok(RunDir { path })
     }
 
@@ -24,10 +24,17 @@ impl RunDir {
         self.path.join(name)
     }
 
-    /// Writes a text file into the folder.
+    /// Writes a text file into the folder. An error names the file
+    /// ("runs/…/status.json: No space left on device").
     pub fn write(&self, name: &str, text: &str) -> std::io::Result<()> {
-        std::fs::write(self.file(name), text)
+        let path = self.file(name);
+        std::fs::write(&path, text).map_err(|e| named(&path, e))
     }
+}
+
+/// `e` with the path in front ("runs/…/status.json: No space left on device").
+fn named(path: &Path, e: std::io::Error) -> std::io::Error {
+    std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))
 }
 
 /// Current UTC time as `YYYYMMDD-HHMMSS`.

@@ -1,11 +1,20 @@
 //! `series.csv`: one row per frame, flushed as it is written so a killed run keeps its
 //! rows.
+//!
+//! The last column, `stop`, is 0 for a regular frame (a multiple of the frame interval)
+//! and 1 for a stop row: the state where a run ended between two frames (`--steps` off
+//! the frame grid). A stop row's loads are means from the last regular frame to the
+//! stop and its measurements are those the frame would get, but it feeds nothing: no
+//! later row's interval means or moving averages, no `summary.json`, no
+//! `profiles.csv`, `wear_particles.csv` or `events.csv` row. A resumed run removes it
+//! (the checkpoint records the file's length before it) and writes the frames the
+//! uninterrupted run writes.
 
 use crate::frame::Frame;
 use crate::measure::Observation;
 use std::fs::File;
 use std::io::{BufWriter, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Columns of the measurements of sliding scenes (after the frame's own columns). The
 /// wear columns follow `measurements.wear_rule`; `wear_window` is the duration of the
@@ -57,6 +66,7 @@ pub fn series_columns(frame: &Frame, measured: bool) -> Vec<&'static str> {
     if measured && frame.sliding.is_some() {
         c.extend(MEASUREMENT_COLUMNS);
     }
+    c.push("stop");
     c
 }
 
@@ -69,8 +79,8 @@ fn opt(v: Option<f64>) -> String {
 }
 
 /// Values of one row, matching [`series_columns`]; empty fields for what is undefined
-/// (a failed fit, no wear particle).
-pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<String> {
+/// (a failed fit, no wear particle). `stop`: a stop row (module documentation).
+pub fn series_row(frame: &Frame, observation: Option<&Observation>, stop: bool) -> Vec<String> {
     let mut r = vec![frame.step.to_string(), num(frame.time)];
     if let Some(s) = &frame.sliding {
         for v in [
@@ -116,6 +126,7 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
         r.push(opt(o.raw.flowing_fraction));
         r.push(opt(o.raw.largest_wear_span));
     }
+    r.push(u8::from(stop).to_string());
     r
 }
 
@@ -123,6 +134,7 @@ pub fn series_row(frame: &Frame, observation: Option<&Observation>) -> Vec<Strin
 /// checkpoint can record where the file ended and a resumed run can cut it back there.
 pub struct SeriesWriter {
     out: BufWriter<File>,
+    path: PathBuf,
     columns: usize,
     len: u64,
 }
@@ -132,6 +144,7 @@ impl SeriesWriter {
     pub fn create(path: &Path, columns: &[&str]) -> std::io::Result<Self> {
         let mut w = SeriesWriter {
             out: BufWriter::new(File::create(path)?),
+            path: path.to_path_buf(),
             columns: columns.len(),
             len: 0,
         };
@@ -163,6 +176,7 @@ impl SeriesWriter {
         std::io::Seek::seek(&mut file, std::io::SeekFrom::End(0))?;
         Ok(SeriesWriter {
             out: BufWriter::new(file),
+            path: path.to_path_buf(),
             columns,
             len,
         })
@@ -183,24 +197,41 @@ impl SeriesWriter {
         self.columns
     }
 
+    /// The file written.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// `e` with this file's path in front ("runs/…/series.csv: No space left on device").
+    fn named(&self, e: std::io::Error) -> std::io::Error {
+        std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display()))
+    }
+
     fn line(&mut self, text: &str) -> std::io::Result<()> {
         writeln!(self.out, "{text}")?;
         self.len += text.len() as u64 + 1;
         Ok(())
     }
 
-    /// Appends a row and flushes it to the file.
+    /// Appends a row and flushes it to the file. An error names the file.
     pub fn write(&mut self, values: &[String]) -> std::io::Result<()> {
         debug_assert_eq!(values.len(), self.columns);
-        self.line(&values.join(","))?;
-        self.out.flush()
+        self.line(&values.join(","))
+            .and_then(|_| self.out.flush())
+            .map_err(|e| self.named(e))
     }
 
-    /// Appends several rows, flushing once.
+    /// Appends several rows, flushing once. An error names the file.
     pub fn write_many(&mut self, rows: &[Vec<String>]) -> std::io::Result<()> {
+        let mut written = Ok(());
         for values in rows {
-            self.line(&values.join(","))?;
+            written = self.line(&values.join(","));
+            if written.is_err() {
+                break;
+            }
         }
-        self.out.flush()
+        written
+            .and_then(|_| self.out.flush())
+            .map_err(|e| self.named(e))
     }
 }

@@ -366,21 +366,34 @@ impl Simulation {
         self.lengths_at_build = domain.lengths;
     }
 
-    /// Mean force on each body over the steps since the last call (or since the start),
-    /// and the number of steps averaged; resets the accumulators. With no step done yet,
-    /// the current forces.
-    pub fn take_body_force_means(&mut self) -> (Vec<DVec3>, u64) {
+    /// Mean force on each body [E·L²] over the steps since the last reset (or since the
+    /// start), and the number of steps averaged, leaving the accumulators alone. With no
+    /// step done yet, the current forces.
+    pub fn body_force_means(&self) -> (Vec<DVec3>, u64) {
         let n = self.body_force_samples;
         let means = if n == 0 {
             self.bodies.iter().map(|b| b.force).collect()
         } else {
             self.body_force_sum.iter().map(|s| *s / n as f64).collect()
         };
+        (means, n)
+    }
+
+    /// Starts the body-force means afresh: the next [`Simulation::body_force_means`]
+    /// averages the steps from here on.
+    pub fn reset_body_force_means(&mut self) {
         self.body_force_sum
             .iter_mut()
             .for_each(|s| *s = DVec3::ZERO);
         self.body_force_samples = 0;
-        (means, n)
+    }
+
+    /// [`Simulation::body_force_means`], then [`Simulation::reset_body_force_means`]:
+    /// what a frame at the end of an interval takes.
+    pub fn take_body_force_means(&mut self) -> (Vec<DVec3>, u64) {
+        let means = self.body_force_means();
+        self.reset_body_force_means();
+        means
     }
 
     /// Kinetic energy of the free particles Σ ½ m v² [E·L³] (lab frame; rigid bodies
