@@ -88,6 +88,11 @@ const SERIES: [(&str, &str, Rgb); 10] = [
 /// How long a live view may take to receive the end of the run [s].
 const LIVE_FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
 
+/// How long a file recording may take to flush a frame [s]. The SDK's file sink stops
+/// writing on an I/O error (a full disk) and a flush without a timeout then never
+/// returns, which held the recorder and the run with it.
+const FILE_FLUSH_TIMEOUT: Duration = Duration::from_secs(30);
+
 /// A [`FrameConsumer`] that logs to one recording stream.
 pub struct RerunLogger {
     rec: RecordingStream,
@@ -315,18 +320,32 @@ impl RerunLogger {
     }
 }
 
+impl RerunLogger {
+    /// Flushes a file recording, or fails after [`FILE_FLUSH_TIMEOUT`].
+    fn flush_file(&self) -> anyhow::Result<()> {
+        self.rec
+            .flush_with_timeout(FILE_FLUSH_TIMEOUT)
+            .map_err(|e| {
+                anyhow::anyhow!(
+                    "the recording was not flushed within {} s ({e}); is its disk full?",
+                    FILE_FLUSH_TIMEOUT.as_secs()
+                )
+            })
+    }
+}
+
 impl FrameConsumer for RerunLogger {
     fn consume(&mut self, frame: &MeasuredFrame) -> anyhow::Result<()> {
         self.log_frame(frame)?;
         if self.flush_each_frame {
-            self.rec.flush_blocking()?;
+            self.flush_file()?;
         }
         Ok(())
     }
 
     fn finish(&mut self) -> anyhow::Result<()> {
         if self.flush_each_frame {
-            self.rec.flush_blocking()?;
+            self.flush_file()?;
         } else {
             // A live viewer that went away must not hold the run's end.
             self.rec.flush_with_timeout(LIVE_FLUSH_TIMEOUT)?;
