@@ -5,9 +5,9 @@
 #   benches/soak.sh [SCENE] [DISTANCE] [CHECKPOINT_EVERY] [-- extra `run` arguments]
 #
 # Defaults: the paper's system (configs/paper/p0.01-dstar0.1-sigma0.1.toml, 3.3e4
-# particles), 10 L of sliding, checkpoints every 2 L: not run yet on this machine; from
-# its six times the default scene's particles (1 L in 31 s on one thread) half an hour or
-# more per run, so the full soak (a reference and the killed run) takes over an hour.
+# particles), 10 L of sliding, checkpoints every 2 L: not run on this machine (half an
+# hour or more per run); over 2 L with checkpoints every 0.4 L it ended identical after
+# two kills (docs/stability.md, 2026-12-22).
 # A quick check on a small scene:
 #
 #   benches/soak.sh configs/regimes/mixed.toml 1 0.2L -- --set sliding.length=0.3

@@ -62,8 +62,10 @@ impl Drop for Tmpfs {
 /// before the disk fills; returns its stderr after checking it failed.
 fn run_until_full(dir: &Path, extra: &[&str]) -> String {
     let mut c = thirdbody();
-    c.args(["run", "--steps", "2000000", "-q", "--threads", "1"])
-        .args(["--checkpoint-every", "100", "--out"])
+    // --headless: no recording.rrd, whose writes (by the Rerun SDK's own thread, at
+    // its own moments) would make which write meets the full disk first a race.
+    c.args(["run", "--steps", "2000000", "-q", "--headless"])
+        .args(["--threads", "1", "--checkpoint-every", "100", "--out"])
         .arg(dir)
         .args(TINY)
         .args(extra);
