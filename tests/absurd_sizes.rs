@@ -53,6 +53,15 @@ fn refused(args: &[String]) -> String {
     stderr
 }
 
+/// The refusal of `thirdbody check` on the default scene with `--set` of each of `sets`.
+fn check_default_refused(sets: &[&str]) -> String {
+    let mut args = vec!["check".to_string(), config("default.toml")];
+    for set in sets {
+        args.extend(["--set".to_string(), set.to_string()]);
+    }
+    refused(&args)
+}
+
 #[test]
 fn every_length_key_at_an_absurd_size_is_refused_naming_it() {
     let out = tempfile::tempdir().unwrap();
@@ -122,14 +131,7 @@ fn run_lengths_whose_step_counts_do_not_fit_are_refused() {
 
 #[test]
 fn the_cutoff_refusal_names_the_key_that_set_it() {
-    let args = [
-        "check",
-        &config("default.toml"),
-        "--set",
-        "material.critical_length=1e4",
-    ]
-    .map(String::from);
-    let e = refused(&args);
+    let e = check_default_refused(&["material.critical_length=1e4"]);
     assert!(
         e.contains("`sliding.length`") && e.contains("set by `material.critical_length` = 10000"),
         "{e}"
@@ -138,28 +140,14 @@ fn the_cutoff_refusal_names_the_key_that_set_it() {
 
 #[test]
 fn a_memory_limit_below_the_estimate_is_refused_with_both() {
-    let args = [
-        "check",
-        &config("default.toml"),
-        "--set",
-        "limits.max_memory=1e6",
-    ]
-    .map(String::from);
-    let e = refused(&args);
+    let e = check_default_refused(&["limits.max_memory=1e6"]);
     assert!(
         e.contains("`limits.max_memory` = 1e6 is below an estimated") && e.contains(" MB"),
         "{e}"
     );
     // Grown past the machine's memory (1.25e8 particles, just under 2^27, need about
     // 300 GB): named by the key that grew it, with the estimate and the limit.
-    let args = [
-        "check",
-        &config("default.toml"),
-        "--set",
-        "sliding.height=9000",
-    ]
-    .map(String::from);
-    let e = refused(&args);
+    let e = check_default_refused(&["sliding.height=9000"]);
     assert!(
         e.contains("`sliding.height` = 9000 gives an estimated")
             && e.contains("GB")
@@ -171,16 +159,7 @@ fn a_memory_limit_below_the_estimate_is_refused_with_both() {
 #[test]
 fn a_diameter_window_that_rejects_every_draw_is_refused() {
     // One point of a 0.1 d0 spread: the rejection sampler of the packing never ends.
-    let args = [
-        "check",
-        &config("default.toml"),
-        "--set",
-        "particles.size_min=1",
-        "--set",
-        "particles.size_max=1",
-    ]
-    .map(String::from);
-    let e = refused(&args);
+    let e = check_default_refused(&["particles.size_min=1", "particles.size_max=1"]);
     assert!(
         e.contains("`particles.size_max` = 1 is out of range")
             && e.contains("particles.size_std = 0"),

@@ -24,18 +24,7 @@ fn run(args: &[&str]) -> std::process::Output {
 }
 
 fn assert_same_outputs(a: &Path, b: &Path) {
-    for f in OUTPUTS {
-        let (x, y) = (
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-        );
-        assert!(
-            x == y,
-            "{f} differs between {} and {}",
-            a.display(),
-            b.display()
-        );
-    }
+    common::assert_same_files(a, b, &OUTPUTS);
 }
 
 fn status(dir: &Path) -> serde_json::Value {

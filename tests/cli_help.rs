@@ -4,19 +4,7 @@
 
 mod common;
 
-const SUBCOMMANDS: [&str; 11] = [
-    "run",
-    "check",
-    "bench",
-    "analyze",
-    "calibrate",
-    "sweep",
-    "report",
-    "export",
-    "tradeoff",
-    "video",
-    "gui",
-];
+use common::SUBCOMMANDS;
 
 fn help(args: &[&str]) -> String {
     let out = common::thirdbody()

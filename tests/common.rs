@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use glam::DVec3;
+use std::path::{Path, PathBuf};
 use thirdbody::config::SceneConfig;
 use thirdbody::scene::{build_scene, GeneratePackings, Scene};
 use thirdbody::sim::Domain;
@@ -154,4 +155,75 @@ pub fn missing_viewer_tool(what: &str, install: &str) {
         std::io::stderr(),
         "skipped ({SKIP_VIEWER_TESTS}=1): {what} is missing ({install})"
     );
+}
+
+/// The Rerun CLI: `$RERUN_CLI` (what `.ci/run` sets), else `rerun` on PATH. When neither
+/// is there, fails with how to install it ([`missing_viewer_tool`]), or returns None
+/// under the explicit opt-out.
+pub fn rerun_cli() -> Option<PathBuf> {
+    let found = std::env::var_os("RERUN_CLI")
+        .map(PathBuf::from)
+        .filter(|p| p.is_file())
+        .or_else(|| {
+            std::env::split_paths(&std::env::var_os("PATH")?)
+                .map(|d| d.join("rerun"))
+                .find(|p| p.is_file())
+        });
+    if found.is_none() {
+        missing_viewer_tool(
+            "the rerun CLI",
+            "pip install rerun-sdk==0.36.3, then put `rerun` on PATH or set RERUN_CLI",
+        );
+    }
+    found
+}
+
+/// Asserts that `rerun rrd verify` accepts the recording `rrd` (where the CLI is
+/// missing: fails, or skips under the opt-out, as [`rerun_cli`]).
+pub fn assert_rrd_verifies(rrd: &Path) {
+    if let Some(cli) = rerun_cli() {
+        let verify = std::process::Command::new(cli)
+            .args(["rrd", "verify"])
+            .arg(rrd)
+            .output()
+            .unwrap();
+        assert!(
+            verify.status.success(),
+            "rerun rrd verify {}: {}{}",
+            rrd.display(),
+            String::from_utf8_lossy(&verify.stdout),
+            String::from_utf8_lossy(&verify.stderr)
+        );
+    }
+}
+
+/// The binary's subcommands, in the order of `thirdbody --help`.
+pub const SUBCOMMANDS: [&str; 11] = [
+    "run",
+    "check",
+    "bench",
+    "analyze",
+    "calibrate",
+    "sweep",
+    "report",
+    "export",
+    "tradeoff",
+    "video",
+    "gui",
+];
+
+/// Asserts that each of `files` has the same bytes in the run folders `a` and `b`.
+pub fn assert_same_files(a: &Path, b: &Path, files: &[&str]) {
+    for f in files {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        assert!(
+            x == y,
+            "{f} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
 }

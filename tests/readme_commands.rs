@@ -77,19 +77,7 @@ fn split_words(s: &str) -> Vec<String> {
     words
 }
 
-const SUBCOMMANDS: [&str; 11] = [
-    "run",
-    "check",
-    "bench",
-    "analyze",
-    "calibrate",
-    "sweep",
-    "report",
-    "export",
-    "tradeoff",
-    "video",
-    "gui",
-];
+use common::SUBCOMMANDS;
 
 /// thirdbody's arguments for a README line: `thirdbody …` or `cargo run --release [-- …]`.
 fn thirdbody_args(words: &[String]) -> Option<Vec<String>> {
@@ -166,18 +154,10 @@ fn thirdbody_in(dir: &Path, args: &[String]) -> std::process::Output {
     c.output().expect("thirdbody starts")
 }
 
-/// The Rerun CLI: `$RERUN_CLI`, else `rerun` on PATH; fails with how to install it.
+/// The Rerun CLI; the README's `rerun FILE.rrd` lines need it (no skip here: the
+/// opt-out of the viewer tests does not cover the README's commands).
 fn rerun_cli() -> PathBuf {
-    if let Some(p) = std::env::var_os("RERUN_CLI") {
-        return PathBuf::from(p);
-    }
-    let on_path = Command::new("rerun").arg("--version").output();
-    assert!(
-        on_path.is_ok_and(|o| o.status.success()),
-        "the README's `rerun FILE.rrd` needs the Rerun CLI: `pip install rerun-sdk==0.36.3` \
-         (or set RERUN_CLI to its binary)"
-    );
-    PathBuf::from("rerun")
+    common::rerun_cli().expect("the README's `rerun FILE.rrd` needs the Rerun CLI")
 }
 
 /// A path of the README with `<time>` in it, found in `dir`.

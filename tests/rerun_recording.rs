@@ -110,26 +110,6 @@ fn run_ok(cmd: &mut Command) -> std::process::Output {
     out
 }
 
-/// The `rerun` CLI: `$RERUN_CLI`, else `rerun` on PATH. Its absence fails the test,
-/// unless `THIRDBODY_SKIP_VIEWER_TESTS=1` (outside CI): then None, and a note.
-fn rerun_cli() -> Option<PathBuf> {
-    let found = std::env::var_os("RERUN_CLI")
-        .map(PathBuf::from)
-        .filter(|p| p.is_file())
-        .or_else(|| {
-            std::env::split_paths(&std::env::var_os("PATH")?)
-                .map(|d| d.join("rerun"))
-                .find(|p| p.is_file())
-        });
-    if found.is_none() {
-        common::missing_viewer_tool(
-            "the rerun CLI",
-            "pip install rerun-sdk==0.36.3, then put `rerun` on PATH or set RERUN_CLI",
-        );
-    }
-    found
-}
-
 const PARTICLE_GROUPS: [&str; 4] = [
     "/world/particles/bottom_layer",
     "/world/particles/top_layer",
@@ -200,19 +180,7 @@ fn a_headless_recording_reads_back_with_the_official_reader() {
     assert_eq!(status["views"][0]["frames_written"], 5);
     assert_eq!(status["view_frames_dropped"], 0);
 
-    if let Some(cli) = rerun_cli() {
-        let verify = Command::new(cli)
-            .args(["rrd", "verify"])
-            .arg(&rrd)
-            .output()
-            .unwrap();
-        assert!(
-            verify.status.success(),
-            "rerun rrd verify: {}{}",
-            String::from_utf8_lossy(&verify.stdout),
-            String::from_utf8_lossy(&verify.stderr)
-        );
-    }
+    common::assert_rrd_verifies(&rrd);
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! the final checkpoint are the bytes of an uninterrupted run's (issue 31, point 6).
 
 mod common;
-use common::{thirdbody, TINY};
+use common::{assert_same_files, thirdbody, TINY};
 use std::path::Path;
 
 /// Every file a measured run writes that a resumed run must reproduce.
@@ -62,21 +62,6 @@ fn rows(dir: &Path) -> Vec<(u64, String)> {
         .collect()
 }
 
-fn assert_same(a: &Path, b: &Path, files: &[&str]) {
-    for f in files {
-        let (x, y) = (
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-        );
-        assert!(
-            x == y,
-            "{f} differs between {} and {}",
-            a.display(),
-            b.display()
-        );
-    }
-}
-
 fn summary_frames(dir: &Path) -> u64 {
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
@@ -110,19 +95,19 @@ fn stops_on_and_off_the_frame_grid_change_no_measurement() {
         fresh(&d, steps, &[]);
         d
     };
-    assert_same(&alone(130), &chain, &OUTPUTS);
+    assert_same_files(&alone(130), &chain, &OUTPUTS);
     resume(&chain, 200, "1");
     // On the grid: no stop row, and the row at 50-step intervals only.
     assert!(rows(&chain).iter().all(|(s, f)| f == "0" && s % 50 == 0));
     assert_eq!(rows(&chain).last().unwrap().0, 200);
-    assert_same(&alone(200), &chain, &OUTPUTS);
+    assert_same_files(&alone(200), &chain, &OUTPUTS);
     resume(&chain, 275, "2");
     assert_eq!(rows(&chain).last().unwrap(), &(275, "1".to_string()));
-    assert_same(&alone(275), &chain, &OUTPUTS);
+    assert_same_files(&alone(275), &chain, &OUTPUTS);
     resume(&chain, 400, "1");
     let full = alone(400);
     assert!(rows(&full).iter().all(|(_, f)| f == "0"));
-    assert_same(&full, &chain, &OUTPUTS);
+    assert_same_files(&full, &chain, &OUTPUTS);
 }
 
 /// A stop shortly before a frame, closer to it than the wear window: the capture of
@@ -139,5 +124,5 @@ fn a_stop_inside_a_wear_window_measures_the_next_frame_unchanged() {
     resume(&chain, 300, "1");
     let full = tmp.path().join("full");
     fresh(&full, 300, &window);
-    assert_same(&full, &chain, &OUTPUTS);
+    assert_same_files(&full, &chain, &OUTPUTS);
 }

@@ -8,13 +8,6 @@ use std::path::{Path, PathBuf};
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/configs/regimes/3d.toml");
 
-/// The Rerun CLI: `$RERUN_CLI`, else `rerun` on PATH (`pip install rerun-sdk==0.36.3`).
-fn rerun_cli() -> PathBuf {
-    std::env::var_os("RERUN_CLI")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| "rerun".into())
-}
-
 /// Width, height and RGB(A) bytes of a PNG frame.
 fn read_png(path: &Path) -> (u32, u32, Vec<u8>) {
     let decoder = png::Decoder::new(std::io::BufReader::new(
@@ -90,16 +83,7 @@ fn the_3d_scene_checks_runs_records_and_renders_a_slab() {
     assert!(last.starts_with("100,"), "{last}");
 
     // The recording is a valid .rrd for the pinned viewer.
-    let verify = std::process::Command::new(rerun_cli())
-        .args(["rrd", "verify"])
-        .arg(&rrd)
-        .output()
-        .expect("the rerun CLI (pip install rerun-sdk==0.36.3, or set RERUN_CLI)");
-    assert!(
-        verify.status.success(),
-        "{}",
-        String::from_utf8_lossy(&verify.stderr)
-    );
+    assert_rrd_verifies(&rrd);
 
     // `video`: the scene's slab (the middle 3 d0 along z), a slab of 1 d0, and the whole
     // block.

@@ -7,7 +7,7 @@
 use super::{Checkpoint, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::model::PairLaw;
-use crate::scene::{build_scene, fnv1a, GeneratePackings};
+use crate::scene::{build_scene, reseal, GeneratePackings};
 use crate::sim::Simulation;
 use proptest::prelude::*;
 use std::sync::OnceLock;
@@ -57,15 +57,6 @@ fn checkpoints() -> &'static [(Vec<u8>, SceneConfig)] {
             })
             .collect()
     })
-}
-
-/// Recomputes the trailing checksum.
-fn reseal(bytes: &mut [u8]) {
-    if bytes.len() >= 8 {
-        let end = bytes.len() - 8;
-        let sum = fnv1a(&bytes[..end]);
-        bytes[end..].copy_from_slice(&sum.to_le_bytes());
-    }
 }
 
 /// Decodes as `run --resume` does, up to the simulation state.

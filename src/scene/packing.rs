@@ -183,6 +183,17 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
     h
 }
 
+/// Recomputes the trailing FNV-1a checksum of an encoded file (the last 8 bytes), so
+/// that a test's damage reaches the decoder behind the checksum.
+#[cfg(test)]
+pub(crate) fn reseal(bytes: &mut [u8]) {
+    if bytes.len() >= 8 {
+        let end = bytes.len() - 8;
+        let sum = fnv1a(&bytes[..end]);
+        bytes[end..].copy_from_slice(&sum.to_le_bytes());
+    }
+}
+
 /// Time step dt = C_dt·√(m_min/k_max) for radii in [r_min, r_max] [L/√(E/ρ)].
 pub fn time_step(dt_factor: f64, law: &PairLaw, density: f64, r_min: f64, r_max: f64) -> f64 {
     let m_min = density * 4.0 / 3.0 * std::f64::consts::PI * r_min.powi(3);

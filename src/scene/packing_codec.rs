@@ -126,7 +126,7 @@ mod props {
     //! that the damage reaches the decoder) give None or a usable packing, never a
     //! panic nor an allocation sized by an unchecked count.
 
-    use super::super::packing::{fnv1a, Packing, PackingReport};
+    use super::super::packing::{reseal, Packing, PackingReport};
     use glam::DVec3;
     use proptest::prelude::*;
 
@@ -146,15 +146,6 @@ mod props {
             },
         }
         .to_bytes()
-    }
-
-    /// Recomputes the trailing checksum.
-    fn reseal(bytes: &mut [u8]) {
-        if bytes.len() >= 8 {
-            let end = bytes.len() - 8;
-            let sum = fnv1a(&bytes[..end]);
-            bytes[end..].copy_from_slice(&sum.to_le_bytes());
-        }
     }
 
     fn usable(p: &Packing) -> bool {
