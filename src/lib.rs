@@ -17,6 +17,7 @@ pub mod gui;
 pub mod measure;
 pub mod model;
 pub mod output;
+pub mod runner;
 pub mod scene;
 pub mod sim;
 pub mod window_capture;

@@ -6,8 +6,8 @@ mod common;
 use common::*;
 use glam::DVec3;
 use thirdbody::analysis::clusters::{find_clusters, BodyTag};
-use thirdbody::app::PackingCache;
 use thirdbody::frame::{Frame, FrameContent};
+use thirdbody::runner::PackingCache;
 use thirdbody::scene::{build_scene, Scene};
 use thirdbody::sim::BlowUp;
 

@@ -7,9 +7,10 @@ mod common;
 use common::{scene_config, SMALL_SLIDING};
 use std::sync::OnceLock;
 use thirdbody::config::SceneConfig;
-use thirdbody::control::{retune, Change, Control, Event, LiveRun, Mode};
+use thirdbody::control::{retune, Change, Control, Event, Mode};
 use thirdbody::frame::Frame;
 use thirdbody::model::PairLaw;
+use thirdbody::runner::LiveRun;
 use thirdbody::scene::{scene_time_step, Scene, SceneKind};
 use thirdbody::sim::{BodyKind, Simulation};
 
@@ -30,12 +31,15 @@ fn live() -> LiveRun {
     LiveRun::new(c.clone(), s.clone(), false)
 }
 
-/// Steps until `n` steps are done; returns the frames.
+/// Steps until step `step` is reached (or the scene pauses); returns the frames, the
+/// stop frames included.
 fn advance_to(run: &mut LiveRun, step: u64) -> Vec<Frame> {
     let mut frames = Vec::new();
     while run.simulation().step < step && run.wants_step() {
-        let a = run.advance().expect("no blow-up");
-        frames.extend(a.frame);
+        let a = run.advance(step - run.simulation().step);
+        assert!(a.blew_up.is_none(), "no blow-up");
+        frames.extend(a.frames);
+        frames.extend(a.stop_frame);
     }
     frames
 }
@@ -56,7 +60,9 @@ fn same_state(a: &Simulation, b: &Simulation) -> bool {
 /// The next frame after `step`.
 fn next_frame(run: &mut LiveRun) -> Frame {
     loop {
-        if let Some(f) = run.advance().expect("no blow-up").frame {
+        let a = run.advance(1);
+        assert!(a.blew_up.is_none(), "no blow-up");
+        if let Some(f) = a.frames.into_iter().next().or(a.stop_frame) {
             return f;
         }
     }
@@ -245,7 +251,9 @@ fn a_run_without_changes_is_a_plain_run_bit_for_bit_and_frames_fall_where_run_pu
     let mut frames = advance_to(&mut run, 13);
     run.handle(&Control::Pause);
     assert!(!run.wants_step());
-    assert!(run.advance().unwrap().frame.is_none());
+    let paused = run.advance(10);
+    assert_eq!(paused.stepped, 0);
+    assert!(paused.frames.is_empty() && paused.stop_frame.is_none());
     run.handle(&Control::Step(3));
     frames.extend(advance_to(&mut run, 16));
     assert_eq!(run.mode(), Mode::Paused, "paused after the steps asked");
@@ -254,8 +262,8 @@ fn a_run_without_changes_is_a_plain_run_bit_for_bit_and_frames_fall_where_run_pu
     let mut plain = scene.clone();
     plain.sim.run(100).unwrap();
     assert!(same_state(run.simulation(), &plain.sim));
-    // A frame every 20 steps from step 0 (as `run` puts them), plus one where the
-    // single steps ended.
+    // A frame every 20 steps from step 0 (as `run` puts them), plus a stop frame where
+    // the single steps ended.
     let steps: Vec<u64> = frames.iter().map(|f| f.step).collect();
     assert_eq!(steps, [16, 20, 40, 60, 80, 100]);
 }
@@ -271,15 +279,16 @@ fn the_run_length_pauses_once_and_resume_goes_on() {
     let mut run = LiveRun::new(c, scene, false);
     let mut finished = None;
     while run.wants_step() {
-        let a = run.advance().unwrap();
+        let a = run.advance(1000);
+        assert!(a.blew_up.is_none());
         if let Some(Event::Finished { step }) = a.event {
-            finished = Some((step, a.frame.map(|f| f.step)));
+            finished = Some((step, a.stop_frame.map(|f| f.step)));
         }
     }
     assert_eq!(
         finished,
         Some((45, Some(45))),
-        "paused with a frame at the end"
+        "paused with a stop frame at the end (45 is off the 20-step schedule)"
     );
     run.handle(&Control::Resume);
     advance_to(&mut run, 60);

@@ -6,10 +6,10 @@ mod common;
 use std::sync::mpsc::{channel, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-use thirdbody::app::live_session::{Session, SessionOptions, SinkFactory};
 use thirdbody::config::SceneConfig;
-use thirdbody::control::{scene_file_text, Change, Control, Event, LiveRun, Mode};
+use thirdbody::control::{scene_file_text, Change, Control, Event, Mode};
 use thirdbody::output::{Delivery, FrameConsumer, FrameSink, MeasuredFrame};
+use thirdbody::runner::{LiveRun, Session, SessionOptions, SinkFactory};
 use thirdbody::scene::{scene_time_step, Derived};
 
 /// A tiny sliding scene (about 370 particles), a frame every 25 steps.

@@ -5,12 +5,12 @@
 mod common;
 use common::*;
 use glam::DVec3;
-use thirdbody::app::PackingCache;
 use thirdbody::checkpoint::{Reader, Writer};
 use thirdbody::config::SceneConfig;
 use thirdbody::frame::{Frame, FrameContent};
 use thirdbody::measure::{RawMeasurement, WearSettings};
 use thirdbody::model::PairLaw;
+use thirdbody::runner::PackingCache;
 use thirdbody::scene::{build_scene, Scene, SceneKind};
 use thirdbody::sim::Simulation;
 use thirdbody::window_capture::{WindowCapture, WindowDisplacements};

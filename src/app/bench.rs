@@ -1,9 +1,9 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::cli::BenchArgs;
-use super::resume::{check_time_step, restore_checkpoint};
-use super::{load_scene, set_threads, PackingCache};
 use crate::output::process_cpu_seconds;
+use crate::runner::{check_time_step, restore_checkpoint};
+use crate::runner::{load_scene, set_threads, PackingCache};
 use crate::scene::build_scene;
 use crate::sim::StepTimers;
 use anyhow::bail;
@@ -52,7 +52,7 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
     let wall = t0.elapsed().as_secs_f64();
     let cpu = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
     let n = sim.len();
-    let rate = super::particle_steps_per_second(n, args.steps, wall);
+    let rate = crate::runner::particle_steps_per_second(n, args.steps, wall);
     let t = sim.timers;
     let per = |d: std::time::Duration| d.as_secs_f64() / args.steps as f64 * 1e3;
     println!(

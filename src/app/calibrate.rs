@@ -6,13 +6,13 @@ use super::calibrate_report::{
     print_comparison, shear_charts, tension_charts, Comparison, RunInfo,
 };
 use super::cli::{CalibrateArgs, CalibrateTest, MaterialTestArgs, SceneArgs};
-use super::{load_scene, set_threads, PackingCache};
 use crate::config::{SceneConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
 use crate::measure::{
     affine_moduli, shear_properties, tension_properties, DEFAULT_FIT_STRAIN,
     DEFAULT_SHEAR_FIT_STRAIN,
 };
 use crate::output::{RunDir, SeriesWriter};
+use crate::runner::{load_scene, set_threads, PackingCache};
 use crate::scene::{build_scene, Scene, StrainLoad, StrainSample};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -43,7 +43,7 @@ pub(super) fn load_calibration_scene(
         overrides.push(format!("seed={s}"));
     }
     let config = SceneConfig::parse(embedded.0, embedded.1, &overrides)?;
-    super::memory::check_scene_size(&config, embedded.1)?;
+    crate::runner::check_scene_size(&config, embedded.1)?;
     Ok((config, embedded.1.to_string()))
 }
 

@@ -1,7 +1,8 @@
 //! `thirdbody check`: the derived quantities of scene files.
 
 use super::cli::CheckArgs;
-use super::load_scene;
+use crate::output::human_duration;
+use crate::runner::load_scene;
 use crate::scene::{Derived, LayerProfile};
 
 /// Prints the derived quantities of each scene; fails at the first invalid one.
@@ -82,17 +83,5 @@ fn normal_control(s: &crate::config::SlidingConfig) -> String {
             "gap: closed by {} L over the first {} L of sliding, then held; p_N measured",
             s.gap_change, s.gap_ramp
         ),
-    }
-}
-
-/// "1 h 02 min", "3 min 05 s", "12 s".
-pub fn human_duration(seconds: f64) -> String {
-    let s = seconds.max(0.0).round() as u64;
-    if s >= 3600 {
-        format!("{} h {:02} min", s / 3600, (s % 3600) / 60)
-    } else if s >= 60 {
-        format!("{} min {:02} s", s / 60, s % 60)
-    } else {
-        format!("{s} s")
     }
 }

@@ -355,7 +355,7 @@ pub struct RunArgs {
     /// sliding distance (`2.5L`) or wall time (`10min`). A run always writes one when
     /// it ends or is interrupted (Ctrl-C, SIGTERM).
     #[arg(long, value_name = "INTERVAL")]
-    pub checkpoint_every: Option<super::schedule::Every>,
+    pub checkpoint_every: Option<crate::runner::Every>,
     /// Continue the run in RUN_DIR from its checkpoint, bit-identically, appending to
     /// its outputs. `--steps`/`--distance` then set a new total length (from step 0).
     #[arg(long, value_name = "RUN_DIR", conflicts_with = "out")]

@@ -3,10 +3,10 @@
 //! XYZ file.
 
 use super::cli::ExportArgs;
-use super::resume::restore_checkpoint;
-use super::{load_scene, PackingCache};
 use crate::frame::ParticleDump;
 use crate::output::{write_lammps_data, write_xyz, DumpWear};
+use crate::runner::restore_checkpoint;
+use crate::runner::{load_scene, PackingCache};
 use crate::scene::build_scene;
 use anyhow::Context;
 use std::io::Write;

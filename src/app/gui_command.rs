@@ -26,8 +26,8 @@ pub fn gui(args: &GuiArgs, command_line: &str) -> anyhow::Result<()> {
         overrides.push(format!("run = {{ steps = {s} }}"));
     }
     let (config, source) =
-        super::load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
-    let options = super::live_session::SessionOptions {
+        crate::runner::load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    let options = crate::runner::SessionOptions {
         config,
         source,
         out: args.out.clone(),
@@ -35,7 +35,33 @@ pub fn gui(args: &GuiArgs, command_line: &str) -> anyhow::Result<()> {
         exit_at_end: args.exit_at_end,
         command_line: command_line.to_string(),
     };
-    crate::gui::run_panel(options, args)
+    let panel = crate::gui::PanelOptions {
+        continuous_redraw: args.continuous_redraw,
+        exit_at_end: args.exit_at_end,
+    };
+    crate::gui::run_panel(options, panel, other_views(args))
+}
+
+/// Rerun's sinks, when a viewer flag was given (the panel is the only view otherwise).
+#[cfg(feature = "gui")]
+fn other_views(args: &GuiArgs) -> crate::gui::OtherViews {
+    #[cfg(feature = "rerun")]
+    {
+        let v = args.viewer.clone();
+        Box::new(move |config, dir, cell| {
+            let asked = v.spawn || v.connect.is_some() || v.save.is_some() || v.stdout;
+            if !asked || v.headless {
+                return Ok(Vec::new());
+            }
+            let say = |s: String| eprintln!("{s}");
+            super::viewer::start_sinks(&v, config, dir, cell, &say)
+        })
+    }
+    #[cfg(not(feature = "rerun"))]
+    {
+        let _ = args;
+        Box::new(|_, _, _| Ok(Vec::new()))
+    }
 }
 
 /// Without the panel: say how to build it.

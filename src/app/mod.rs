@@ -10,24 +10,13 @@ mod calibrate;
 mod calibrate_junction;
 mod calibrate_report;
 mod check;
-mod checkpoint_file;
 pub mod cli;
 mod cli_examples;
 mod export;
 pub mod gui_command;
-pub mod live_session;
-mod memory;
-mod packing_cache;
-mod recorder;
-mod recorder_state;
-mod report;
-mod resume;
-mod run;
-mod run_metadata;
-mod run_new;
+pub mod report;
+mod run_command;
 mod run_tables;
-pub mod schedule;
-mod session_driver;
 mod sweep;
 mod tradeoff;
 mod tradeoff_plot;
@@ -38,13 +27,9 @@ mod video;
 #[cfg(feature = "rerun")]
 pub mod viewer;
 
-pub use packing_cache::PackingCache;
-#[cfg(feature = "gui")]
-pub(crate) use run::interrupt_flag;
-pub use run::{run, RunOutcome};
+pub use run_command::run;
 
-use crate::config::SceneConfig;
-use anyhow::Context;
+use crate::runner::{in_pool, set_threads};
 use clap::Parser;
 use std::process::ExitCode;
 
@@ -94,12 +79,6 @@ pub fn main() -> ExitCode {
     exit_code(result)
 }
 
-/// Throughput of `steps` steps of `particles` particles in `seconds` [1/s] (0 s counts
-/// as 1 ns, so an empty run gives 0, not NaN).
-pub(crate) fn particle_steps_per_second(particles: usize, steps: u64, seconds: f64) -> f64 {
-    particles as f64 * steps as f64 / seconds.max(1e-9)
-}
-
 fn exit_code(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -108,53 +87,4 @@ fn exit_code(result: anyhow::Result<()>) -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-/// Reads a scene file (or the embedded default) with overrides; returns the config and
-/// a name for its source.
-pub fn load_scene(
-    path: Option<&std::path::Path>,
-    overrides: &[String],
-    seed: Option<u64>,
-) -> anyhow::Result<(SceneConfig, String)> {
-    let mut all = overrides.to_vec();
-    if let Some(s) = seed {
-        all.push(format!("seed={s}"));
-    }
-    let (config, name) = match path {
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .with_context(|| format!("cannot read scene file {}", p.display()))?;
-            let name = p.display().to_string();
-            (SceneConfig::parse(&text, &name, &all)?, name)
-        }
-        None => (
-            SceneConfig::default_scene(&all)?,
-            "<embedded default scene>".to_string(),
-        ),
-    };
-    // Sizes before anything is built: an absurd length is refused here, with its key.
-    memory::check_scene_size(&config, &name)?;
-    Ok((config, name))
-}
-
-/// Runs `f` on a worker thread of rayon's global pool and returns its result.
-pub fn in_pool<T: Send>(f: impl FnOnce() -> T + Send) -> T {
-    let mut out = None;
-    rayon::scope(|_| out = Some(f()));
-    out.expect("the scope ran the closure")
-}
-
-/// Sets the size of rayon's global pool (once per process).
-pub fn set_threads(threads: Option<usize>) -> anyhow::Result<usize> {
-    if let Some(n) = threads {
-        if n == 0 {
-            anyhow::bail!("--threads must be at least 1");
-        }
-        // A second call in the same process (tests) keeps the first pool.
-        let _ = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global();
-    }
-    Ok(rayon::current_num_threads())
 }

@@ -5,11 +5,11 @@
 //! processes; `--member K` runs member K in this process (a scheduler's array task);
 //! `--emit-slurm` prints a Slurm array script doing that.
 
-use super::check::human_duration;
-use super::checkpoint_file::CHECKPOINT_FILE;
 use super::cli::{RunArgs, SceneArgs, SweepArgs};
-use super::run::interrupt_flag;
 use crate::config::{Member, RunConfig, SceneConfig, SweepFile};
+use crate::output::human_duration;
+use crate::runner::interrupt_flag;
+use crate::runner::CHECKPOINT_FILE;
 use crate::scene::{run_and_frame_steps, scene_time_step};
 use anyhow::{bail, Context};
 use std::path::{Path, PathBuf};
@@ -67,7 +67,7 @@ fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
         std::fs::read_to_string(&path).with_context(|| format!("cannot read sweep file {name}"))?;
     let file = SweepFile::parse(&text, &name)?;
     if let Some(c) = &file.checkpoint_every {
-        c.parse::<super::schedule::Every>()
+        c.parse::<crate::runner::Every>()
             .map_err(|e| anyhow::anyhow!("{name}: key `checkpoint_every`: {e}"))?;
     }
     let base = path.parent().unwrap_or(Path::new("."));
@@ -80,7 +80,7 @@ fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
     let mut members = Vec::new();
     for mut member in file.members(&name)? {
         member.set.extend(args.set.iter().cloned());
-        let (config, _) = super::load_scene(scene.as_deref(), &member.set, None)
+        let (config, _) = crate::runner::load_scene(scene.as_deref(), &member.set, None)
             .with_context(|| format!("sweep member {} `{}`", member.index, member.label))?;
         let dt = scene_time_step(&config)?;
         let (run_steps, _) = run_and_frame_steps(&config, dt)?;

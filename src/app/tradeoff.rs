@@ -10,8 +10,8 @@ use super::tradeoff_plot::{
 use super::tradeoff_table::{csv, markdown, SceneResult};
 use super::tradeoff_trial::run_trial;
 use super::tradeoff_variants::{select, standard_variants};
-use super::{load_scene, set_threads, PackingCache};
 use crate::output::RunDir;
+use crate::runner::{load_scene, set_threads, PackingCache};
 
 /// Runs every variant of every scene and writes the tables and charts.
 pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {

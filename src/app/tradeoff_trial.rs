@@ -2,11 +2,11 @@
 //! it to the end with a frame every `frame_steps`, measure every frame as `run` does,
 //! and time the stepping alone (CPU and wall).
 
-use super::PackingCache;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, FrameContent};
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint, WearSettings};
 use crate::output::process_cpu_seconds;
+use crate::runner::PackingCache;
 use crate::scene::{build_scene, SceneKind};
 use crate::sim::EnergyBalance;
 use crate::window_capture::{window_steps, WindowCapture};

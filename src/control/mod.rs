@@ -1,20 +1,21 @@
 //! Control of a running scene: the messages a panel sends (parameter changes, pause,
 //! step, reset, checkpoint, export), their validation by the scene file's own rules,
-//! and their application between two steps. No files, no window: the application
-//! owns the threads and channels, and a test can drive a [`LiveRun`] directly.
+//! and their application between two steps. No files, no window: the run loop of a
+//! panel's scene is [`crate::runner::LiveRun`], its thread and channels
+//! [`crate::runner::Session`].
 
 mod change;
 mod export;
-mod live_run;
 mod message;
 mod parameters;
+mod reason;
 mod retune;
 
 pub use change::Change;
 pub use export::scene_file_text;
-pub use live_run::{reason_of, Advance, LiveRun, PANEL_SOURCE};
 pub use message::{Control, Event, Mode};
 pub use parameters::{CohesionKey, LiveParameters};
+pub use reason::{reason_of, PANEL_SOURCE};
 pub use retune::{retune, Retuned};
 
 use crate::config::SceneConfig;

@@ -5,9 +5,9 @@
 
 use super::display_frame::{DisplayBuilder, DisplayFrame};
 use crate::analysis::Regime;
-use crate::app::live_session::Waker;
 use crate::config::SceneConfig;
 use crate::output::{Delivery, FrameConsumer, FrameSink, MeasuredFrame, ViewSettings};
+use crate::runner::Waker;
 use std::sync::{Arc, Mutex};
 
 /// Frames waiting for the panel's sink thread: one (a busy panel drops the rest).

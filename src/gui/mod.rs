@@ -1,7 +1,8 @@
 //! The egui panel (feature `gui`): a window on a running scene. It is one more
 //! consumer of frames (a drop-when-busy sink, like a live viewer) and one producer of
 //! control messages ([`crate::control::Control`]); the simulation runs in
-//! [`crate::app::live_session`], exactly as `run` would run it.
+//! [`crate::runner::Session`], exactly as `run` would run it. The panel knows the
+//! runner only: the application hands it its options and any other view sinks.
 
 mod app;
 pub mod disc_raster;
@@ -13,10 +14,12 @@ mod particle_canvas;
 mod plots;
 pub mod redraw_stats;
 
-use crate::app::cli::GuiArgs;
-use crate::app::live_session::{Session, SessionOptions, SinkFactory, Waker};
+use crate::config::SceneConfig;
+use crate::output::{FrameSink, RunDir};
+use crate::runner::{Session, SessionOptions, SinkFactory, Waker};
 use eframe::egui;
 use feed::PanelFeed;
+use glam::DVec3;
 use redraw_stats::RedrawStats;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
@@ -25,9 +28,28 @@ use std::sync::{Arc, Mutex, OnceLock};
 /// immediate to the eye, non-zero so that egui paints once per wake, not twice.
 const WAKE_DELAY: std::time::Duration = std::time::Duration::from_millis(5);
 
+/// How the panel's window behaves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct PanelOptions {
+    /// Redraw continuously instead of on new data (to measure the redraw rate).
+    pub continuous_redraw: bool,
+    /// Close the panel when the run length is reached (scripts, measurements).
+    pub exit_at_end: bool,
+}
+
+/// Makes the view sinks besides the panel of each scene the session builds (Rerun's,
+/// when the command line asks for them) from the configuration, the run folder and the
+/// cell (lengths and origin [L]).
+pub type OtherViews =
+    Box<dyn FnMut(&SceneConfig, &RunDir, (DVec3, DVec3)) -> anyhow::Result<Vec<FrameSink>> + Send>;
+
 /// Opens the panel on the scene of `options` and returns when its window is closed
 /// (the session is then ended like a finished run: summary and status written).
-pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> {
+pub fn run_panel(
+    options: SessionOptions,
+    panel: PanelOptions,
+    other_views: OtherViews,
+) -> anyhow::Result<()> {
     let context: Arc<OnceLock<egui::Context>> = Arc::new(OnceLock::new());
     let ctx = context.clone();
     let wake: Waker = Arc::new(move || {
@@ -41,12 +63,12 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
     let feed = PanelFeed::default();
     let highlight = options.config.output.highlight_wear_particles;
     let title = format!("thirdbody — {}", options.config.name);
-    let sinks = sink_factory(feed.clone(), wake.clone(), args);
+    let sinks = sink_factory(feed.clone(), wake.clone(), other_views);
     let wake_for_interrupt = wake.clone();
     let session = Session::start(options, sinks, wake)?;
     // SIGINT/SIGTERM: the panel asks for a checkpoint and closes, as a closed window
     // does, so the outputs are complete and the run resumes with `run --resume`.
-    let interrupted = crate::app::interrupt_flag();
+    let interrupted = crate::runner::interrupt_flag();
     let window_open = Arc::new(AtomicBool::new(true));
     wake_on_interrupt(interrupted.clone(), window_open.clone(), wake_for_interrupt);
     let stats = Arc::new(Mutex::new(RedrawStats::default()));
@@ -57,11 +79,11 @@ pub fn run_panel(options: SessionOptions, args: &GuiArgs) -> anyhow::Result<()> 
         ..Default::default()
     };
     // Redraw as fast as asked when measuring; otherwise the display's rate caps it.
-    native.glow_options.vsync = !args.continuous_redraw;
+    native.glow_options.vsync = !panel.continuous_redraw;
     // No dithering: the panel has no gradients to smooth, and the per-pixel noise is
     // one more cost of every redraw with software OpenGL.
     native.dithering = false;
-    let (continuous, exit_at_end) = (args.continuous_redraw, args.exit_at_end);
+    let (continuous, exit_at_end) = (panel.continuous_redraw, panel.exit_at_end);
     let app_stats = stats.clone();
     let session_ref = &session;
     let shown = eframe::run_native(
@@ -119,32 +141,13 @@ fn wake_on_interrupt(interrupted: Arc<AtomicBool>, open: Arc<AtomicBool>, wake: 
     });
 }
 
-/// The sinks of every scene the session builds: the panel, and Rerun when a viewer
-/// flag was given.
-fn sink_factory(feed: PanelFeed, wake: Waker, args: &GuiArgs) -> SinkFactory {
-    #[cfg(feature = "rerun")]
-    let viewer = args.viewer.clone();
-    #[cfg(not(feature = "rerun"))]
-    let _ = args;
+/// The sinks of every scene the session builds: the panel, then the others.
+fn sink_factory(feed: PanelFeed, wake: Waker, mut others: OtherViews) -> SinkFactory {
     Box::new(move |config, dir, first| {
-        let panel = feed.sink(config, wake.clone())?;
-        #[cfg(feature = "rerun")]
-        {
-            let v = &viewer;
-            let asked = v.spawn || v.connect.is_some() || v.save.is_some() || v.stdout;
-            let mut sinks = vec![panel];
-            if asked && !v.headless {
-                let say = |s: String| eprintln!("{s}");
-                let bottom = first.sliding.as_ref().map_or(0.0, |s| s.bottom);
-                let cell = (first.lengths, glam::DVec3::new(0.0, bottom, 0.0));
-                sinks.extend(crate::app::viewer::start_sinks(v, config, dir, cell, &say)?);
-            }
-            Ok(sinks)
-        }
-        #[cfg(not(feature = "rerun"))]
-        {
-            let _ = (dir, first);
-            Ok(vec![panel])
-        }
+        let mut sinks = vec![feed.sink(config, wake.clone())?];
+        let bottom = first.sliding.as_ref().map_or(0.0, |s| s.bottom);
+        let cell = (first.lengths, DVec3::new(0.0, bottom, 0.0));
+        sinks.extend(others(config, dir, cell)?);
+        Ok(sinks)
     })
 }

@@ -7,6 +7,7 @@ pub mod colormap;
 mod cpu_clock;
 mod figures;
 mod frame_sink;
+mod human_duration;
 mod lammps_data;
 mod log_chart;
 mod particle_view;
@@ -24,6 +25,7 @@ mod xyz_read;
 pub use cpu_clock::{process_cpu_seconds, thread_cpu_seconds};
 pub use figures::{write_figure, Figure, Mark, Marker, Series};
 pub use frame_sink::{Delivery, FrameConsumer, FrameSink, MeasuredFrame, SinkReport};
+pub use human_duration::human_duration;
 pub use lammps_data::write_lammps_data;
 pub use log_chart::{draw_log_chart, LogChart, LogSeries};
 pub use particle_view::{

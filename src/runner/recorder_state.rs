@@ -184,12 +184,10 @@ impl State {
         bar: &ProgressBar,
         out: &mut Recording,
     ) -> anyhow::Result<Option<Observation>> {
-        if self.series_before_stop.is_some() {
-            anyhow::bail!(
-                "internal: a frame at step {} after the run's stop row",
-                frame.step
-            );
-        }
+        // A frame after a stop row (a panel's scene stepped on after single steps or
+        // its run length): the stop row stays, marked, and a checkpoint from here on
+        // keeps it.
+        self.series_before_stop = None;
         let t0 = std::time::Instant::now();
         let observation = self.analyzer.as_mut().and_then(|a| {
             RawMeasurement::from_frame(frame, m.bins, &WearSettings::from(m)).map(|raw| a.push(raw))

@@ -2,91 +2,22 @@
 //! that the checkpoint belongs to the folder and to this program.
 
 use super::checkpoint_file::read_checkpoint;
-use super::cli::RunArgs;
-use super::run::Prepared;
-use crate::checkpoint::{Checkpoint, Reader};
+use super::prepared::Prepared;
+use super::restore::{check_time_step, decode_simulation, without_run};
+use super::RunOptions;
 use crate::config::{RunConfig, SceneConfig};
-use crate::model::PairLaw;
 use crate::output::{timestamp, RunDir};
-use crate::scene::{run_and_frame_steps, scene_time_step, SceneKind};
-use crate::sim::Simulation;
+use crate::scene::run_and_frame_steps;
 use anyhow::{bail, Context};
 use std::path::Path;
 
-/// The configuration without its run length (what must match for a resume).
-fn without_run(c: &SceneConfig) -> SceneConfig {
-    SceneConfig {
-        run: RunConfig::default(),
-        ..c.clone()
-    }
-}
-
-/// The simulation state of a checkpoint of a run configured by `config` (`ck_name`
-/// names the checkpoint in errors).
-fn decode_simulation(
-    checkpoint: &Checkpoint,
-    config: &SceneConfig,
-    ck_name: &str,
-) -> anyhow::Result<Simulation> {
-    let law = PairLaw::new(&config.material()?);
-    let mut r = Reader::new(&checkpoint.simulation);
-    let sim =
-        Simulation::decode_state(&mut r, law).with_context(|| format!("{ck_name}: refused"))?;
-    r.finish("simulation state")
-        .with_context(|| format!("{ck_name}: refused"))?;
-    Ok(sim)
-}
-
-/// Refuses a restored state whose time step is not the one this program derives from
-/// its configuration (it would not continue as the run did).
-pub(super) fn check_time_step(
-    sim: &Simulation,
-    config: &SceneConfig,
-    ck_name: &str,
-) -> anyhow::Result<()> {
-    let dt = scene_time_step(config)?;
-    if dt.to_bits() != sim.settings.dt.to_bits() {
-        bail!(
-            "{ck_name}: refused: its time step {:e} differs from the {:e} this program derives from the configuration",
-            sim.settings.dt,
-            dt
-        );
-    }
-    Ok(())
-}
-
-/// A checkpoint of a run folder restored (for `bench --from` and `export
-/// --checkpoint`): the configuration, the simulation state exactly as the run would
-/// continue from it, and the scene's kind.
-pub(super) struct RestoredCheckpoint {
-    pub config: SceneConfig,
-    pub sim: Simulation,
-    pub kind: SceneKind,
-    /// How errors name the checkpoint.
-    pub name: String,
-}
-
-/// Reads and decodes the checkpoint in run folder `dir`.
-pub(super) fn restore_checkpoint(dir: &Path) -> anyhow::Result<RestoredCheckpoint> {
-    let checkpoint = read_checkpoint(dir)?;
-    let name = format!("{} (checkpoint)", dir.display());
-    let config = SceneConfig::parse(&checkpoint.config_toml, &name, &[])?;
-    let sim = decode_simulation(&checkpoint, &config, &name)?;
-    Ok(RestoredCheckpoint {
-        config,
-        sim,
-        kind: checkpoint.kind,
-        name,
-    })
-}
-
 /// Restores the run in `dir`. None when it is already at its end (nothing to do).
 pub(super) fn prepare_resume(
-    args: &RunArgs,
+    args: &RunOptions,
     dir: &Path,
-    command_line: &str,
     threads: usize,
 ) -> anyhow::Result<Option<Prepared>> {
+    let command_line = &args.command_line;
     if args.scene.selects_a_scene() {
         bail!(
             "--resume continues the run as it was configured: a scene file, --set and --seed are not accepted (only --steps or --distance, to change its length, --threads and --checkpoint-every)"

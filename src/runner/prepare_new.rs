@@ -2,21 +2,17 @@
 //! (packings from the cache), report the packings, create the run folder with its
 //! effective configuration and metadata.
 
-use super::cli::RunArgs;
-use super::run::Prepared;
+use super::prepared::Prepared;
 use super::run_metadata::run_metadata;
-use super::{load_scene, PackingCache};
+use super::{load_scene, PackingCache, RunOptions};
 use crate::output::RunDir;
 use crate::scene::{build_scene, PackingProgress};
 use indicatif::ProgressBar;
 use std::time::Instant;
 
 /// A new run of the scene the command line names, ready to step.
-pub(super) fn prepare_new(
-    args: &RunArgs,
-    command_line: &str,
-    threads: usize,
-) -> anyhow::Result<Prepared> {
+pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<Prepared> {
+    let command_line = &args.command_line;
     let mut overrides = args.scene.set.clone();
     if let Some(d) = args.distance {
         overrides.push(format!("run = {{ distance = {d:?} }}"));
@@ -24,7 +20,7 @@ pub(super) fn prepare_new(
     if let Some(s) = args.steps {
         overrides.push(format!("run = {{ steps = {s} }}"));
     }
-    let (config, source) = load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+    let (config, source) = load_scene(args.scene.path.as_deref(), &overrides, args.scene.seed)?;
     if let Some(s) = &config.strain {
         anyhow::bail!(
             "{source}: a material test ([strain]) deforms its box as it runs: use `thirdbody calibrate {}`",

@@ -4,13 +4,15 @@
 //! `run` plus `controls.csv`.
 
 use super::checkpoint_file::CHECKPOINT_FILE;
-use super::live_session::{SessionOptions, SessionReport, SinkFactory, Status, Waker};
+use super::checkpoints::state_record;
 use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
 use super::run_metadata::run_metadata;
-use super::{in_pool, PackingCache};
+use super::session_types::{SessionOptions, SessionReport, SinkFactory, Status, Waker};
+use super::status::{RunStatus, STATUS_FILE};
+use super::{in_pool, LiveRun, PackingCache};
 use crate::config::SceneConfig;
-use crate::control::{scene_file_text, Control, Event, LiveRun};
-use crate::output::{timestamp, RunDir, SeriesWriter};
+use crate::control::{scene_file_text, Control, Event};
+use crate::output::{RunDir, SeriesWriter};
 use crate::scene::{build_scene, PackingProgress, SceneKind};
 use anyhow::Context;
 use indicatif::ProgressBar;
@@ -59,6 +61,8 @@ pub(super) struct Driver {
     wake: Waker,
     cache: PackingCache,
     report: SessionReport,
+    /// Steps per advance of the run loop, from the pace of the last one.
+    chunk: u64,
 }
 
 impl Driver {
@@ -83,6 +87,7 @@ impl Driver {
             wake,
             cache,
             report: SessionReport::default(),
+            chunk: 1,
         };
         let out = d.options.out.clone();
         d.begin_segment(out)?;
@@ -148,24 +153,18 @@ impl Driver {
         let stepping = self.report.stepping_seconds - seg.stepping_at_start;
         let steps = sim.step - seg.first_step;
         let rate = super::particle_steps_per_second(sim.len(), steps, stepping);
-        let outcome = serde_json::json!({
-            "status": status,
-            "steps": steps,
-            "step": sim.step,
-            "frames": recording.frames,
-            "changes": self.live.changes().len(),
-            "time": sim.time,
-            "wall_seconds": seg.started.elapsed().as_secs_f64(),
-            "stepping_seconds": stepping,
-            "particle_steps_per_second": rate,
-            "measurement_seconds": recording.measure_seconds,
-            "write_seconds": recording.write_seconds,
-            "views": recording.sinks,
-            "view_frames_dropped": recording.sinks.iter().map(|s| s.frames_dropped).sum::<u64>(),
-            "finished": timestamp(),
-        });
-        seg.dir
-            .write("status.json", &serde_json::to_string_pretty(&outcome)?)?;
+        let mut outcome = RunStatus::new(status, sim.step);
+        outcome.steps = Some(steps);
+        outcome.frames = Some(recording.frames);
+        outcome.changes = Some(self.live.changes().len());
+        outcome.time = Some(sim.time);
+        outcome.wall_seconds = Some(seg.started.elapsed().as_secs_f64());
+        outcome.stepping_seconds = Some(stepping);
+        outcome.particle_steps_per_second = Some(rate);
+        outcome.measurement_seconds = Some(recording.measure_seconds);
+        outcome.write_seconds = Some(recording.write_seconds);
+        outcome.set_views(&recording.sinks);
+        seg.dir.write(STATUS_FILE, &outcome.to_json())?;
         Ok(())
     }
 
@@ -192,10 +191,8 @@ impl Driver {
         };
         seg.dir.write("config.toml", &context.config_toml)?;
         seg.recorder.send(Record::Context(Box::new(context)))?;
-        seg.recorder.send(super::run::checkpoint_record(
-            self.live.simulation(),
-            self.live.window(),
-        ))?;
+        seg.recorder
+            .send(state_record(self.live.simulation(), self.live.window()))?;
         self.emit(Event::CheckpointSaved {
             path: seg.dir.file(CHECKPOINT_FILE),
             step: self.live.simulation().step,
@@ -399,31 +396,40 @@ impl Driver {
         Ok(self.report.clone())
     }
 
-    /// Steps for up to [`BATCH_SECONDS`] inside the thread pool, sending due frames.
+    /// Steps for up to [`BATCH_SECONDS`] inside the thread pool, in advances of the run
+    /// loop sized from the last one's pace, sending the frames they give.
     fn step_batch(&mut self) -> anyhow::Result<Batch> {
         let Some(seg) = self.segment.as_ref() else {
             anyhow::bail!("no scene to step");
         };
         let live = &mut self.live;
         let recorder = &seg.recorder;
+        let chunk = &mut self.chunk;
         in_pool(move || -> anyhow::Result<Batch> {
             let t0 = Instant::now();
             let mut batch = Batch::default();
             while live.wants_step() && t0.elapsed().as_secs_f64() < BATCH_SECONDS {
-                match live.advance() {
-                    Ok(a) => {
-                        batch.steps += a.stepped as u64;
-                        if let Some(f) = a.frame {
-                            recorder.send(Record::Frame(Box::new(f)))?;
-                        }
-                        batch.events.extend(a.event);
-                    }
-                    Err(e) => {
-                        // The state before the failed step is gone; keep what was
-                        // recorded and say so.
-                        batch.events.push(Event::BlewUp(e.to_string()));
-                        break;
-                    }
+                let t = Instant::now();
+                let a = live.advance(*chunk);
+                let seconds = t.elapsed().as_secs_f64();
+                batch.steps += a.stepped;
+                for f in a.frames {
+                    recorder.send(Record::Frame(Box::new(f)))?;
+                }
+                if let Some(f) = a.stop_frame {
+                    recorder.send(Record::Stop(Box::new(f)))?;
+                }
+                batch.events.extend(a.event);
+                if let Some(e) = a.blew_up {
+                    // The state before the failed step is gone; keep what was
+                    // recorded and say so.
+                    batch.events.push(Event::BlewUp(e.to_string()));
+                    break;
+                }
+                // About a quarter of a batch per advance, so a request waits little.
+                if a.stepped > 0 {
+                    let per_step = seconds / a.stepped as f64;
+                    *chunk = ((0.25 * BATCH_SECONDS / per_step.max(1e-9)) as u64).clamp(1, 1 << 20);
                 }
             }
             batch.seconds = t0.elapsed().as_secs_f64();

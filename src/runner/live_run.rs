@@ -1,34 +1,62 @@
 //! A scene that runs under control: parameter changes, pause, single steps, applied
-//! between two steps. The caller owns the thread and the channels; this is the state
-//! machine and the simulation, with no files and no window.
+//! between two batches of steps, which the run loop ([`Runner`]) does as it does for
+//! `run`: the same frames, wear windows and stop frames. The caller owns the thread
+//! and the channels; this is the state machine and the simulation, with no files and
+//! no window.
 
-use super::{retune, Change, ChangeRecord, Control, Event, LiveParameters, Mode};
-use crate::config::{ConfigError, SceneConfig};
-use crate::frame::{Frame, FrameContent};
+use super::{AdvanceError, Flow, FrameDue, FrameObserver, Runner};
+use crate::config::SceneConfig;
+use crate::control::{
+    config_value, reason_of, retune, Change, ChangeRecord, Control, Event, LiveParameters, Mode,
+    PANEL_SOURCE,
+};
+use crate::frame::Frame;
 use crate::scene::{run_and_frame_steps, Scene, SceneKind};
 use crate::sim::{BlowUp, Simulation};
 use crate::window_capture::{window_steps, WindowCapture};
 
-/// Name of the panel in validation messages.
-pub const PANEL_SOURCE: &str = "<panel>";
-
 /// What one call of [`LiveRun::advance`] gave.
 #[derive(Debug, Default)]
 pub struct Advance {
-    /// A step was done.
-    pub stepped: bool,
-    /// A frame, when one was due (the frame interval, the end of a single-step batch,
-    /// the run length).
-    pub frame: Option<Frame>,
+    /// Steps done.
+    pub stepped: u64,
+    /// The frames due on the frame schedule (the multiples of the interval from step 0).
+    pub frames: Vec<Frame>,
+    /// The stop frame at the end of a batch of single steps or at the run length, when
+    /// that is off the frame schedule: a stop row, left out of every average.
+    pub stop_frame: Option<Frame>,
     /// Something the panel should know (the run length reached, a batch of steps done).
     pub event: Option<Event>,
+    /// The blow-up that ended the batch: the scene then stays paused until a reset.
+    pub blew_up: Option<BlowUp>,
+}
+
+/// The frames of a panel's scene: at the multiples of the interval, and a stop frame
+/// where the advance asks for one.
+struct LiveFrames<'a> {
+    frame_steps: u64,
+    out: &'a mut Advance,
+}
+
+impl FrameObserver for LiveFrames<'_> {
+    fn next_frame(&self, step: u64) -> u64 {
+        let every = self.frame_steps.max(1);
+        (step / every + 1) * every
+    }
+
+    fn frame(&mut self, runner: &mut Runner<'_>, due: FrameDue) -> anyhow::Result<Flow> {
+        match due {
+            FrameDue::Regular => self.out.frames.push(runner.capture_frame()),
+            FrameDue::Stop => self.out.stop_frame = Some(runner.capture_stop_frame()),
+        }
+        Ok(Flow::Continue)
+    }
 }
 
 /// A running scene and its current parameters.
 pub struct LiveRun {
     config: SceneConfig,
     scene: Scene,
-    content: FrameContent,
     mode: Mode,
     end_step: u64,
     finished: bool,
@@ -42,7 +70,6 @@ impl LiveRun {
     /// unless `paused`. Sliding scenes' frames carry particles and pairs (they are
     /// measured), as in `run`.
     pub fn new(config: SceneConfig, scene: Scene, paused: bool) -> Self {
-        let sliding = matches!(scene.kind, SceneKind::Sliding { .. });
         let mut window = WindowCapture::new(scene_window_steps(&config, &scene));
         let next = next_frame(&scene);
         window.prepare(&scene.sim, next);
@@ -51,10 +78,6 @@ impl LiveRun {
             end_step: scene.run_steps,
             config,
             scene,
-            content: FrameContent {
-                particles: sliding,
-                pairs: sliding,
-            },
             mode: if paused { Mode::Paused } else { Mode::Running },
             finished: false,
             blown: None,
@@ -114,9 +137,7 @@ impl LiveRun {
     /// The frame of the current state (as at the start of a run), with its wear window
     /// when one was captured before it.
     pub fn capture(&mut self) -> Frame {
-        let mut frame = Frame::capture(&mut self.scene.sim, &self.scene.kind, self.content);
-        self.window.attach(&mut frame, &self.scene.sim);
-        frame
+        Runner::new(&mut self.scene.sim, &self.scene.kind, &mut self.window).capture_frame()
     }
 
     /// True while steps are to be done.
@@ -182,8 +203,8 @@ impl LiveRun {
             time: sim.time,
             distance,
             key: change.key(),
-            old: super::config_value(&self.config, change.key()),
-            new: super::config_value(&new, change.key()),
+            old: config_value(&self.config, change.key()),
+            new: config_value(&new, change.key()),
         };
         scene.frame_steps = retuned.frame_steps.1;
         scene.large_pair_fraction = retuned.large_pair_fraction;
@@ -203,45 +224,64 @@ impl LiveRun {
         }
     }
 
-    /// Does one step if stepping; returns the frame when one is due. A blow-up pauses
-    /// the scene for good (until a reset) and is returned.
-    pub fn advance(&mut self) -> Result<Advance, BlowUp> {
+    /// Steps up to `max_steps` steps if stepping (fewer at the end of a batch of single
+    /// steps or at the run length, where the scene pauses), through the run loop;
+    /// returns the frames due and the stop frame of such an end when it is off the frame
+    /// schedule. A blow-up pauses the scene for good (until a reset); the frames before
+    /// it are returned with it.
+    pub fn advance(&mut self, max_steps: u64) -> Advance {
         let mut out = Advance::default();
-        if !self.wants_step() {
-            return Ok(out);
+        if !self.wants_step() || max_steps == 0 {
+            return out;
         }
-        if let Err(e) = self.scene.sim.step() {
-            self.blown = Some(e.to_string());
-            self.mode = Mode::Paused;
-            return Err(e);
-        }
-        out.stepped = true;
-        // Frames at multiples of the interval from step 0, as `run` puts them (a
-        // resumed run writes them where an uninterrupted one would); extra frames at
-        // the end of single steps and of the run length do not shift them.
-        let step = self.scene.sim.step;
-        let mut due = step.is_multiple_of(self.scene.frame_steps.max(1));
+        let start = self.scene.sim.step;
+        let mut target = start.saturating_add(max_steps);
+        let mut ends_singles = false;
         if let Mode::Stepping(n) = self.mode {
-            if n <= 1 {
-                due = true;
-                out.event = Some(self.set_mode(Mode::Paused));
-            } else {
-                self.mode = Mode::Stepping(n - 1);
+            if start.saturating_add(n) <= target {
+                target = start.saturating_add(n);
+                ends_singles = true;
             }
         }
-        if step >= self.end_step && !self.finished {
+        let at_end = !self.finished && self.end_step > start && self.end_step <= target;
+        if at_end {
+            target = self.end_step;
+        }
+        let frame_steps = self.scene.frame_steps;
+        let mut frames = LiveFrames {
+            frame_steps,
+            out: &mut out,
+        };
+        let scene = &mut self.scene;
+        let mut runner = Runner::new(&mut scene.sim, &scene.kind, &mut self.window);
+        let reached = runner.advance_to(
+            target,
+            at_end || ends_singles,
+            &mut frames,
+            &mut [],
+            &mut |_| true,
+        );
+        let step = self.scene.sim.step;
+        out.stepped = step - start;
+        if let Err(AdvanceError::BlowUp(b)) = reached {
+            self.blown = Some(b.to_string());
+            self.mode = Mode::Paused;
+            out.blew_up = Some(b);
+            return out;
+        }
+        if let Mode::Stepping(n) = self.mode {
+            if out.stepped >= n {
+                out.event = Some(self.set_mode(Mode::Paused));
+            } else {
+                self.mode = Mode::Stepping(n - out.stepped);
+            }
+        }
+        if at_end && step >= self.end_step {
             self.finished = true;
-            due = true;
             self.mode = Mode::Paused;
             out.event = Some(Event::Finished { step });
         }
-        if due {
-            out.frame = Some(self.capture());
-        }
-        // The capture of the next regular frame's window, when its step is reached.
-        let next = next_frame(&self.scene);
-        self.window.prepare(&self.scene.sim, next);
-        Ok(out)
+        out
     }
 
     /// Replaces the scene by one built anew from [`LiveRun::config`] (a reset): step 0,
@@ -313,22 +353,5 @@ fn remaining_end_step(config: &SceneConfig, sim: &Simulation, kind: &SceneKind, 
         sim.step + left as u64
     } else {
         old
-    }
-}
-
-/// A validation error as the panel shows it: the key, the value and the accepted
-/// range, without the file name (it is the panel).
-pub fn reason_of(e: &ConfigError) -> String {
-    match e {
-        ConfigError::Range {
-            key,
-            value,
-            accepted,
-            ..
-        } => format!("`{key}` = {value} is out of range: accepted {accepted}"),
-        ConfigError::Parse { message, .. } | ConfigError::Conflict { message, .. } => {
-            message.clone()
-        }
-        ConfigError::Override { message, .. } => message.clone(),
     }
 }
