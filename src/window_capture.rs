@@ -20,7 +20,7 @@
 //! checkpoint's run state ([`WindowCapture::encode_state`]), so a run resumed between a
 //! capture and its frame measures that frame as an uninterrupted run does.
 
-use crate::checkpoint::{DecodeError, Reader, Writer};
+use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;
 use crate::scene::{SceneKind, TOP};

@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use glam::DVec3;
 use thirdbody::app::PackingCache;
-use thirdbody::checkpoint::{Reader, Writer};
+use thirdbody::codec::{Reader, Writer};
 use thirdbody::config::SceneConfig;
 use thirdbody::frame::{Frame, FrameContent};
 use thirdbody::measure::{RawMeasurement, WearSettings};

@@ -99,7 +99,7 @@ pub fn steady_mean(values: &[f64], skip_fraction: f64) -> Option<f64> {
 
 impl MovingAverage {
     /// Appends the exact state (the retained samples and the ring position).
-    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+    pub fn encode_state(&self, w: &mut crate::codec::Writer) {
         w.seq(&self.ring, |w, &x| w.f64(x));
         w.usize(self.next);
     }
@@ -108,12 +108,12 @@ impl MovingAverage {
     /// the same window.
     pub fn decode_state(
         &mut self,
-        r: &mut crate::checkpoint::Reader,
-    ) -> Result<(), crate::checkpoint::DecodeError> {
+        r: &mut crate::codec::Reader,
+    ) -> Result<(), crate::codec::DecodeError> {
         let ring = r.seq("moving average", 8, |r| r.f64("moving average sample"))?;
         let next = r.usize("moving average slot")?;
         if ring.len() > self.window || next >= self.window {
-            return Err(crate::checkpoint::DecodeError::Invalid {
+            return Err(crate::codec::DecodeError::Invalid {
                 what: "moving average",
                 detail: format!(
                     "{} samples at slot {next} for a window of {}",

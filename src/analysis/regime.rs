@@ -240,7 +240,7 @@ impl RegimeTracker {
 
 impl RegimeTracker {
     /// Appends the exact state (current label, time and frames per regime, changes).
-    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+    pub fn encode_state(&self, w: &mut crate::codec::Writer) {
         w.u8(self.current.map_or(u8::MAX, |r| r.index() as u8));
         self.time.iter().for_each(|&t| w.f64(t));
         self.frames.iter().for_each(|&f| w.u64(f));
@@ -248,14 +248,11 @@ impl RegimeTracker {
     }
 
     /// Reads a state written by [`RegimeTracker::encode_state`].
-    pub fn decode_state(
-        r: &mut crate::checkpoint::Reader,
-    ) -> Result<Self, crate::checkpoint::DecodeError> {
+    pub fn decode_state(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
         let current = match r.u8("regime")? {
             u8::MAX => None,
             k => Some(
-                Regime::from_index(k)
-                    .ok_or_else(|| crate::checkpoint::DecodeError::tag("regime", k))?,
+                Regime::from_index(k).ok_or_else(|| crate::codec::DecodeError::tag("regime", k))?,
             ),
         };
         let mut t = RegimeTracker {

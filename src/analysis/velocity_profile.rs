@@ -227,7 +227,7 @@ impl WindowedProfile {
 
 impl WindowedProfile {
     /// Appends the exact state (the ring of per-frame sums and counts).
-    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+    pub fn encode_state(&self, w: &mut crate::codec::Writer) {
         w.seq(&self.sums, |w, &x| w.f64(x));
         w.seq(&self.counts, |w, &c| w.u32(c));
         w.usize(self.next);
@@ -238,9 +238,9 @@ impl WindowedProfile {
     /// the same bins and window.
     pub fn decode_state(
         &mut self,
-        r: &mut crate::checkpoint::Reader,
-    ) -> Result<(), crate::checkpoint::DecodeError> {
-        use crate::checkpoint::expect_len;
+        r: &mut crate::codec::Reader,
+    ) -> Result<(), crate::codec::DecodeError> {
+        use crate::codec::expect_len;
         let sums = r.seq("velocity profile sums", 8, |r| r.f64("velocity sum"))?;
         expect_len("velocity profile sums", sums.len(), self.sums.len())?;
         let counts = r.seq("velocity profile counts", 4, |r| r.u32("velocity count"))?;
@@ -248,7 +248,7 @@ impl WindowedProfile {
         let next = r.usize("velocity profile slot")?;
         let filled = r.usize("velocity profile frames")?;
         if next >= self.window || filled > self.window {
-            return Err(crate::checkpoint::DecodeError::Invalid {
+            return Err(crate::codec::DecodeError::Invalid {
                 what: "velocity profile",
                 detail: format!(
                     "slot {next}, {filled} frames for a window of {}",

@@ -3,7 +3,7 @@
 //! `wear_particles.csv` and `events.csv`.
 
 use super::recorder::Recording;
-use crate::checkpoint::{DecodeError, Reader, Writer};
+use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;
 use crate::measure::{

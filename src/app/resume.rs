@@ -4,7 +4,8 @@
 use super::checkpoint_file::read_checkpoint;
 use super::cli::RunArgs;
 use super::run::Prepared;
-use crate::checkpoint::{Checkpoint, Reader};
+use crate::checkpoint::Checkpoint;
+use crate::codec::Reader;
 use crate::config::{RunConfig, SceneConfig};
 use crate::model::PairLaw;
 use crate::output::{timestamp, RunDir};

@@ -189,7 +189,7 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
             let window = if run_state.is_empty() {
                 WindowCapture::new(steps)
             } else {
-                let mut reader = crate::checkpoint::Reader::new(&run_state);
+                let mut reader = crate::codec::Reader::new(&run_state);
                 let w = WindowCapture::decode_state(&mut reader, steps).with_context(refused)?;
                 reader.finish("run state").with_context(refused)?;
                 w
@@ -378,9 +378,9 @@ fn drive(p: Prepared, args: &RunArgs) -> anyhow::Result<RunOutcome> {
 /// The checkpoint of a run at its current step: the simulation state and the run
 /// loop's (the pending wear-window capture).
 pub(super) fn checkpoint_record(sim: &Simulation, window: &WindowCapture) -> Record {
-    let mut w = crate::checkpoint::Writer::new();
+    let mut w = crate::codec::Writer::new();
     sim.encode_state(&mut w);
-    let mut run = crate::checkpoint::Writer::new();
+    let mut run = crate::codec::Writer::new();
     window.encode_state(&mut run);
     Record::Checkpoint {
         step: sim.step,

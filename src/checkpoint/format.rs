@@ -6,7 +6,7 @@
 //! 0       8     magic "TBCHKPT\0"
 //! 8       4     format version (u32, little endian) = 1
 //! 12      8     payload length P (u64)
-//! 20      P     payload (fields below, encoded by `checkpoint::codec`)
+//! 20      P     payload (fields below, encoded by `crate::codec`)
 //! 20+P    8     FNV-1a 64 checksum of bytes 0 .. 20+P
 //! ```
 //!
@@ -17,8 +17,8 @@
 //! length-prefixed. Reading checks the magic, the version, the length and the checksum
 //! before anything else, and names what failed.
 
-use super::{DecodeError, Reader, Writer};
-use crate::scene::{fnv1a, SceneKind};
+use crate::codec::{fnv1a, DecodeError, Reader, Writer};
+use crate::scene::SceneKind;
 use thiserror::Error;
 
 /// Magic bytes at the start of a checkpoint.

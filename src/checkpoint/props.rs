@@ -4,10 +4,12 @@
 //! Flips are also tried with the checksum recomputed, so that the damage reaches the
 //! payload and the simulation state decoder behind it.
 
-use super::{Checkpoint, Reader, Writer};
+use super::Checkpoint;
+use crate::codec::reseal;
+use crate::codec::{Reader, Writer};
 use crate::config::SceneConfig;
 use crate::model::PairLaw;
-use crate::scene::{build_scene, reseal, GeneratePackings};
+use crate::scene::{build_scene, GeneratePackings};
 use crate::sim::Simulation;
 use proptest::prelude::*;
 use std::sync::OnceLock;

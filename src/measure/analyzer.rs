@@ -170,7 +170,7 @@ impl Analyzer {
 impl Analyzer {
     /// Appends the exact state of the windows, the regime tracker and the last frame
     /// time, so that a resumed run observes its next frames as an uninterrupted run would.
-    pub fn encode_state(&self, w: &mut crate::checkpoint::Writer) {
+    pub fn encode_state(&self, w: &mut crate::codec::Writer) {
         self.profile.encode_state(w);
         self.thickness.encode_state(w);
         self.tracker.encode_state(w);
@@ -181,8 +181,8 @@ impl Analyzer {
     /// the same settings.
     pub fn decode_state(
         &mut self,
-        r: &mut crate::checkpoint::Reader,
-    ) -> Result<(), crate::checkpoint::DecodeError> {
+        r: &mut crate::codec::Reader,
+    ) -> Result<(), crate::codec::DecodeError> {
         self.profile.decode_state(r)?;
         self.thickness.decode_state(r)?;
         self.tracker = RegimeTracker::decode_state(r)?;

@@ -132,7 +132,7 @@ impl Summary {
 
 impl SummaryPoint {
     /// Appends the point, bit for bit.
-    pub fn encode(&self, w: &mut crate::checkpoint::Writer) {
+    pub fn encode(&self, w: &mut crate::codec::Writer) {
         for v in [self.distance, self.time, self.h_tbl_over_h] {
             w.f64(v);
         }
@@ -143,9 +143,7 @@ impl SummaryPoint {
     }
 
     /// Reads a point written by [`SummaryPoint::encode`].
-    pub fn decode(
-        r: &mut crate::checkpoint::Reader,
-    ) -> Result<Self, crate::checkpoint::DecodeError> {
+    pub fn decode(r: &mut crate::codec::Reader) -> Result<Self, crate::codec::DecodeError> {
         Ok(SummaryPoint {
             distance: r.f64("summary distance")?,
             time: r.f64("summary time")?,
@@ -156,7 +154,7 @@ impl SummaryPoint {
             regime: {
                 let k = r.u8("summary regime")?;
                 Regime::from_index(k)
-                    .ok_or_else(|| crate::checkpoint::DecodeError::tag("summary regime", k))?
+                    .ok_or_else(|| crate::codec::DecodeError::tag("summary regime", k))?
             },
         })
     }

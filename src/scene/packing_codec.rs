@@ -1,7 +1,8 @@
 //! The byte format of a cached packing (`Packing::to_bytes`, `Packing::from_bytes`):
 //! little endian, a magic header and an FNV-1a checksum, bit-exact.
 
-use super::packing::{fnv1a, Packing, PackingReport};
+use super::packing::{Packing, PackingReport};
+use crate::codec::fnv1a;
 use glam::DVec3;
 
 impl Packing {
@@ -126,7 +127,8 @@ mod props {
     //! that the damage reaches the decoder) give None or a usable packing, never a
     //! panic nor an allocation sized by an unchecked count.
 
-    use super::super::packing::{reseal, Packing, PackingReport};
+    use super::super::packing::{Packing, PackingReport};
+    use crate::codec::reseal;
     use glam::DVec3;
     use proptest::prelude::*;
 

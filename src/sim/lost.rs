@@ -130,7 +130,7 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::checkpoint::{Reader, Writer};
+    use crate::codec::{Reader, Writer};
     use crate::model::{LargePairRule, Material, PairLaw};
     use crate::sim::{Domain, Particles, Precision, RigidBody, SimulationSettings};
 

@@ -12,7 +12,7 @@
 
 use super::{BodyKind, Domain, LostParticle, Particles, RigidBody, Simulation};
 use super::{Precision, SimulationSettings, MAX_BODIES};
-use crate::checkpoint::{expect_len, DecodeError, Reader, Writer};
+use crate::codec::{expect_len, DecodeError, Reader, Writer};
 use crate::model::PairLaw;
 use thiserror::Error;
 
