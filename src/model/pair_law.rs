@@ -1,7 +1,10 @@
-//! The normal pair force of SPEC §2 and the per-pair constants derived from two radii;
-//! the tangential part of the full 2022 law is in `tangential_law.rs`.
+//! A material's pair law: its parameters, pre-combined from the material, and the
+//! choice of the normal law they are evaluated with ([`PairLaw::variant`]). The normal
+//! law itself (reference force, the kernel's per-pair constants and evaluation) is in
+//! `cohesive_law.rs`, registered in `law_variant.rs`; the tangential part of the full
+//! 2022 law is in `tangential_law.rs`.
 
-use super::{LargePairRule, Material, TangentialConstants};
+use super::{LargePairRule, LawVariant, LawVisitor, Material, NormalLaw, PairConstants};
 
 /// Material constants pre-combined for fast evaluation of the pair law.
 ///
@@ -57,36 +60,6 @@ pub fn tangential_ratio(poisson_ratio: f64) -> f64 {
 /// together, I = (2/5) m r²) at ω² = k_t (1/m + r²/I) = 3.5 k_t/m, normally at k_n/m.
 const TANGENTIAL_MODE_FACTOR: f64 = 3.5;
 
-/// Constants of one pair of radii (r_i, r_j).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PairConstants {
-    /// Stiffness k = A_eff E/(r_i + r_j), A_eff = 2√2 min(r_i, r_j)² [E·L].
-    pub stiffness: f64,
-    /// Elastic limit δ_e [L].
-    pub elastic_limit: f64,
-    /// End of the interaction δ_cut [L]: δ_f for regular pairs, δ_e ρ^(−s) for large ones.
-    pub cutoff: f64,
-    /// Slope magnitude of the softening branch k δ_e/(δ_f − δ_e) [E·L]; 0 for large pairs.
-    pub softening_slope: f64,
-    /// Fracture distance δ_f [L] (end of the softening branch).
-    pub fracture_distance: f64,
-}
-
-/// The variants of a pair law, as [`PairLaw::variant`] names them (a const parameter of
-/// [`PairLaw::constants_for`]).
-pub struct LawVariant;
-
-impl LawVariant {
-    /// Cohesion off: repulsion only.
-    pub const NO_COHESION: u8 = 0;
-    /// Cohesive, large pairs under [`LargePairRule::Strength`].
-    pub const STRENGTH: u8 = 1;
-    /// Cohesive, large pairs under [`LargePairRule::Energy`].
-    pub const ENERGY: u8 = 2;
-    /// Cohesive, large pairs under [`LargePairRule::Range`].
-    pub const RANGE: u8 = 3;
-}
-
 impl PairLaw {
     /// The pair law of a material.
     pub fn new(material: &Material) -> Self {
@@ -110,41 +83,6 @@ impl PairLaw {
     #[inline(always)]
     pub fn is_tangential(&self) -> bool {
         self.tangential_ratio > 0.0
-    }
-
-    /// The tangential constants of a pair of radii whose sum is `sum`, whose smaller is
-    /// `r_eff` [L] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
-    /// those of [`PairLaw::tangential_of`] with the pair's normal constants.
-    #[inline(always)]
-    pub fn tangential_constants(
-        &self,
-        sum: f64,
-        r_eff: f64,
-        inv_mass_sum: f64,
-    ) -> TangentialConstants {
-        let normal = self.constants_of(sum, r_eff).stiffness;
-        let damping = self.damping_of_sum(normal, inv_mass_sum);
-        self.tangential_of(normal, damping, sum)
-    }
-
-    /// The tangential constants of a pair of normal stiffness `normal_stiffness` k_n
-    /// [E·L], normal damping `normal_damping` c_n [√(Eρ)·L²] and radii summing to `sum`
-    /// [L]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
-    /// 2(1 − η)/π √(k_t m_eff), cap A_t σ_t,max = k_t (r_i + r_j) σ_t,max/E. (The
-    /// kernel derives them from the normal constants it already has.)
-    #[inline(always)]
-    pub fn tangential_of(
-        &self,
-        normal_stiffness: f64,
-        normal_damping: f64,
-        sum: f64,
-    ) -> TangentialConstants {
-        let stiffness = normal_stiffness * self.tangential_ratio;
-        TangentialConstants {
-            stiffness,
-            damping: normal_damping * self.tangential_damping_ratio,
-            cap: stiffness * sum * (self.shear_strength / self.youngs_modulus),
-        }
     }
 
     /// The same law without cohesion: F_N = k δ for δ ≤ 0, nothing at positive gaps, and
@@ -172,61 +110,27 @@ impl PairLaw {
     /// `r_eff` = min(r_i, r_j) [L] (what [`PairLaw::constants`] computes from the radii).
     #[inline(always)]
     pub fn constants_of(&self, sum: f64, r_eff: f64) -> PairConstants {
-        match self.variant() {
-            LawVariant::NO_COHESION => {
-                self.constants_for::<{ LawVariant::NO_COHESION }>(sum, r_eff)
+        /// [`NormalLaw::constants`] of the law the variant names.
+        struct Constants<'a>(&'a PairLaw, f64, f64);
+        impl LawVisitor for Constants<'_> {
+            type Output = PairConstants;
+            #[inline(always)]
+            fn visit<L: NormalLaw>(self) -> PairConstants {
+                L::constants(self.0, self.1, self.2)
             }
-            LawVariant::STRENGTH => self.constants_for::<{ LawVariant::STRENGTH }>(sum, r_eff),
-            LawVariant::ENERGY => self.constants_for::<{ LawVariant::ENERGY }>(sum, r_eff),
-            _ => self.constants_for::<{ LawVariant::RANGE }>(sum, r_eff),
         }
+        self.variant().dispatch(Constants(self, sum, r_eff))
     }
 
-    /// Which branches of the law apply ([`LawVariant`]): cohesion off, or the large-pair
-    /// rule in use.
+    /// Which normal law applies ([`LawVariant`]): cohesion off, or the cohesive law
+    /// under the large-pair rule in use.
     #[inline(always)]
-    pub fn variant(&self) -> u8 {
+    pub fn variant(&self) -> LawVariant {
         match (self.cohesive, self.large_pair_rule) {
-            (false, _) => LawVariant::NO_COHESION,
-            (true, LargePairRule::Strength) => LawVariant::STRENGTH,
-            (true, LargePairRule::Energy) => LawVariant::ENERGY,
-            (true, LargePairRule::Range) => LawVariant::RANGE,
-        }
-    }
-
-    /// [`PairLaw::constants_of`] for a law of variant `V` (= `self.variant()`), without
-    /// branches: a regular and a large pair's values are both computed and one is
-    /// selected, so that a loop over pairs runs at full vector width (the force kernel
-    /// calls it for every pair at every step). Regular pairs (r_i + r_j ≤ d_m) soften
-    /// down to δ_f; large ones end at the rule's δ_cut.
-    #[inline(always)]
-    pub fn constants_for<const V: u8>(&self, sum: f64, r_eff: f64) -> PairConstants {
-        let stiffness = self.normal_area * r_eff * r_eff * self.youngs_modulus / sum;
-        let elastic_limit = sum * self.strain_at_strength;
-        let delta_f = self.fracture_distance;
-        if V == LawVariant::NO_COHESION {
-            return PairConstants {
-                stiffness,
-                elastic_limit,
-                cutoff: 0.0,
-                softening_slope: 0.0,
-                fracture_distance: delta_f,
-            };
-        }
-        let ratio = sum / self.max_pair_diameter;
-        let large_cutoff = match V {
-            LawVariant::STRENGTH => elastic_limit,
-            LawVariant::ENERGY => elastic_limit / ratio.sqrt(),
-            _ => elastic_limit / ratio,
-        };
-        let softening_slope = stiffness * elastic_limit / (delta_f - elastic_limit);
-        let regular = sum <= self.max_pair_diameter;
-        PairConstants {
-            stiffness,
-            elastic_limit,
-            cutoff: if regular { delta_f } else { large_cutoff },
-            softening_slope: if regular { softening_slope } else { 0.0 },
-            fracture_distance: delta_f,
+            (false, _) => LawVariant::NoCohesion,
+            (true, LargePairRule::Strength) => LawVariant::Strength,
+            (true, LargePairRule::Energy) => LawVariant::Energy,
+            (true, LargePairRule::Range) => LawVariant::Range,
         }
     }
 
@@ -279,127 +183,12 @@ impl PairLaw {
     }
 }
 
-impl PairConstants {
-    /// The elastic/cohesive normal force F_N(δ) at gap δ [L] (negative δ = overlap) [E·L²].
-    /// Positive values attract (force on i along +n, towards j).
-    #[inline(always)]
-    pub fn force(&self, gap: f64) -> f64 {
-        if gap > self.cutoff {
-            0.0
-        } else if gap <= self.elastic_limit {
-            self.stiffness * gap
-        } else {
-            self.softening_slope * (self.fracture_distance - gap)
-        }
-    }
-
-    /// Pair potential U(δ) with F_N = dU/dδ and U = 0 beyond the cutoff [E·L³].
-    pub fn potential(&self, gap: f64) -> f64 {
-        let k = self.stiffness;
-        if gap > self.cutoff {
-            0.0
-        } else if self.cutoff > self.elastic_limit {
-            // Regular pair: softening branch up to δ_f.
-            let de = self.elastic_limit;
-            let df = self.fracture_distance;
-            if gap <= de {
-                0.5 * k * gap * gap - 0.5 * k * de * df
-            } else {
-                -0.5 * k * de * (df - gap) * (df - gap) / (df - de)
-            }
-        } else {
-            0.5 * k * (gap * gap - self.cutoff * self.cutoff)
-        }
-    }
-
-    /// Work needed to separate the pair from zero gap to beyond the cutoff [E·L³].
-    pub fn work_of_separation(&self) -> f64 {
-        -self.potential(0.0)
-    }
-
-    /// Peak attractive force [E·L²].
-    pub fn peak_force(&self) -> f64 {
-        self.stiffness * self.elastic_limit.min(self.cutoff)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn law(sigma: f64, gamma: f64, rule: LargePairRule) -> PairLaw {
         PairLaw::new(&Material::new(sigma, gamma, 0.95, rule).unwrap())
-    }
-
-    #[test]
-    fn branches_match_hand_computed_values() {
-        // σ_m = 0.1, γ = 3.125e-5: δ_f = 1.25e-3, d_m = 0.0125.
-        let l = law(0.1, 3.125e-5, LargePairRule::Strength);
-        let (ri, rj) = (0.005, 0.004);
-        let c = l.constants(ri, rj);
-        let k = 2.0 * 2f64.sqrt() * 0.004 * 0.004 / 0.009;
-        assert!((c.stiffness - k).abs() < 1e-15);
-        assert!((c.elastic_limit - 0.009 * 0.1).abs() < 1e-18);
-        assert_eq!(c.cutoff, 1.25e-3);
-        // Overlap: repulsive, linear.
-        assert!((c.force(-1e-4) - (-k * 1e-4)).abs() < 1e-18);
-        // Elastic cohesion.
-        assert!((c.force(5e-4) - k * 5e-4).abs() < 1e-18);
-        // Softening: −k δe (δ − δf)/(δf − δe) at δ = 1.1e-3.
-        let de = 9e-4;
-        let soft = -k * de * (1.1e-3 - 1.25e-3) / (1.25e-3 - de);
-        assert!((c.force(1.1e-3) - soft).abs() < 1e-15 * k);
-        // Cut-off.
-        assert_eq!(c.force(1.2500001e-3), 0.0);
-        assert_eq!(c.force(1.0), 0.0);
-        assert!(c.force(1.25e-3).abs() < 1e-18);
-    }
-
-    #[test]
-    fn force_is_continuous_at_the_elastic_limit() {
-        let l = law(0.1, 3.125e-5, LargePairRule::Strength);
-        let c = l.constants(0.005, 0.005);
-        let de = c.elastic_limit;
-        let below = c.force(de * (1.0 - 1e-12));
-        let above = c.force(de * (1.0 + 1e-12));
-        assert!((below - above).abs() < 1e-9 * c.peak_force());
-    }
-
-    #[test]
-    fn potential_is_the_integral_of_the_force() {
-        let l = law(0.1, 3.125e-5, LargePairRule::Strength);
-        let c = l.constants(0.0055, 0.0045);
-        let n = 20000;
-        let (a, b) = (-2e-4, 1.3e-3);
-        let h = (b - a) / n as f64;
-        let mut integral = 0.0;
-        for s in 0..n {
-            let x = a + (s as f64 + 0.5) * h;
-            integral += c.force(x) * h;
-        }
-        let du = c.potential(b) - c.potential(a);
-        assert!((integral - du).abs() < 1e-6 * du.abs());
-    }
-
-    #[test]
-    fn large_pair_rules_keep_what_they_promise() {
-        // σ_m = 0.1, γ = 1.5625e-5 (d* = 0.05): d_m = 0.00625, δ_f = 6.25e-4.
-        let (ri, rj) = (0.005, 0.005);
-        let reference = law(0.1, 1.5625e-5, LargePairRule::Strength);
-        let c_strength = reference.constants(ri, rj);
-        let k = c_strength.stiffness;
-        let de = 0.01 * 0.1;
-        // strength: peak force k δ_e kept, nothing after.
-        assert!((c_strength.peak_force() - k * de).abs() < 1e-15);
-        assert_eq!(c_strength.cutoff, de);
-        assert_eq!(c_strength.force(de * 1.0000001), 0.0);
-        // energy: work of separation ½ k δe δf kept.
-        let c_energy = law(0.1, 1.5625e-5, LargePairRule::Energy).constants(ri, rj);
-        let target = 0.5 * k * de * 6.25e-4;
-        assert!((c_energy.work_of_separation() - target).abs() < 1e-12 * target);
-        // range: cut at δ_f.
-        let c_range = law(0.1, 1.5625e-5, LargePairRule::Range).constants(ri, rj);
-        assert!((c_range.cutoff - 6.25e-4).abs() < 1e-15);
     }
 
     #[test]

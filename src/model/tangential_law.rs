@@ -10,6 +10,7 @@
 //! I = (2/5) m r², both particles' spins change at the rate (n × F_t)/((2/5) m): the
 //! kernel adds the same vector G = n × F_t to both ([`TangentialPair::spin_force`]).
 
+use super::PairLaw;
 use glam::DVec3;
 
 /// The tangential constants of one pair.
@@ -99,6 +100,65 @@ impl TangentialConstants {
     /// Elastic energy stored in the tangential spring ½ k_t |ξ|² [E·L³].
     pub fn energy(&self, history: DVec3) -> f64 {
         0.5 * self.stiffness * history.length_squared()
+    }
+}
+
+impl TangentialPair {
+    /// The power the pair's tangential force takes from the particles' motion without
+    /// storing it in the spring over a step of `dt` [L/√(E/ρ)] (0: an evaluation that
+    /// does not advance the history) [E·L²·√(E/ρ)], from its stiffness k_t [E·L] and
+    /// the history `old` before this evaluation [L]: the dashpot's (F_t − k_t ξ)·v_t,
+    /// and the spring's work at its mean force ½ k_t (ξ_old + ξ)·v_t less the change of
+    /// its energy ½ k_t (|ξ|² − |ξ_old|²)/dt = ½ k_t (ξ_old + ξ)·(ξ − ξ_old)/dt. The
+    /// second term is zero while the history follows the slip, ξ = ξ_old + v_t dt; it is
+    /// the slip's loss at the cap, the release of the spring of a pair that leaves its
+    /// range, and what turning the history into the tangent plane removes.
+    #[inline(always)]
+    pub fn dissipated_power(&self, stiffness: f64, old: DVec3, dt: f64) -> f64 {
+        let dashpot = (self.force - stiffness * self.history).dot(self.slip);
+        if dt > 0.0 {
+            let mean = 0.5 * stiffness * (old + self.history);
+            dashpot + mean.dot(self.slip - (self.history - old) / dt)
+        } else {
+            dashpot
+        }
+    }
+}
+
+impl PairLaw {
+    /// The tangential constants of a pair of radii whose sum is `sum`, whose smaller is
+    /// `r_eff` [L] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
+    /// those of [`PairLaw::tangential_of`] with the pair's normal constants.
+    #[inline(always)]
+    pub fn tangential_constants(
+        &self,
+        sum: f64,
+        r_eff: f64,
+        inv_mass_sum: f64,
+    ) -> TangentialConstants {
+        let normal = self.constants_of(sum, r_eff).stiffness;
+        let damping = self.damping_of_sum(normal, inv_mass_sum);
+        self.tangential_of(normal, damping, sum)
+    }
+
+    /// The tangential constants of a pair of normal stiffness `normal_stiffness` k_n
+    /// [E·L], normal damping `normal_damping` c_n [√(Eρ)·L²] and radii summing to `sum`
+    /// [L]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
+    /// 2(1 − η)/π √(k_t m_eff), cap A_t σ_t,max = k_t (r_i + r_j) σ_t,max/E. (The
+    /// kernel derives them from the normal constants it already has.)
+    #[inline(always)]
+    pub fn tangential_of(
+        &self,
+        normal_stiffness: f64,
+        normal_damping: f64,
+        sum: f64,
+    ) -> TangentialConstants {
+        let stiffness = normal_stiffness * self.tangential_ratio;
+        TangentialConstants {
+            stiffness,
+            damping: normal_damping * self.tangential_damping_ratio,
+            cap: stiffness * sum * (self.shear_strength / self.youngs_modulus),
+        }
     }
 }
 

@@ -2,8 +2,8 @@
 //! (pair potential energy, virial stress).
 
 use super::pair_block::{gather, scatter, BlockRows, Gathered, PairSources, Quad, SharedQuads};
-use super::{chunked_sum, has_avx512, Domain, NeighbourList, PairEntry, Particles, Real};
-use crate::model::{LawVariant, PairConstants, PairLaw};
+use super::{chunked_sum, has_avx512, Domain, NeighbourList, Particles};
+use crate::model::{LawVisitor, NormalLaw, PairConstants, PairEntry, PairLaw, Real};
 use glam::DMat3;
 use rayon::prelude::*;
 
@@ -178,29 +178,38 @@ unsafe fn block_forces_avx2<T: Real>(s: &mut Gathered, n: usize, law: &PairLaw) 
     block_forces_of_law::<T>(s, n, law)
 }
 
-/// The block's forces under the law's variant (one branch-free loop per variant).
+/// The block's forces under the law `law.variant()` names (one branch-free loop per
+/// law).
 #[inline(always)]
 fn block_forces_of_law<T: Real>(s: &mut Gathered, n: usize, law: &PairLaw) {
-    match law.variant() {
-        LawVariant::NO_COHESION => {
-            block_forces_portable::<T, { LawVariant::NO_COHESION }>(s, n, law)
+    /// [`block_forces_portable`] for the law the variant names.
+    struct BlockForces<'a, T>(
+        &'a mut Gathered,
+        usize,
+        &'a PairLaw,
+        std::marker::PhantomData<T>,
+    );
+    impl<T: Real> LawVisitor for BlockForces<'_, T> {
+        type Output = ();
+        #[inline(always)]
+        fn visit<L: NormalLaw>(self) {
+            block_forces_portable::<T, L>(self.0, self.1, self.2)
         }
-        LawVariant::STRENGTH => block_forces_portable::<T, { LawVariant::STRENGTH }>(s, n, law),
-        LawVariant::ENERGY => block_forces_portable::<T, { LawVariant::ENERGY }>(s, n, law),
-        _ => block_forces_portable::<T, { LawVariant::RANGE }>(s, n, law),
     }
+    law.variant()
+        .dispatch(BlockForces::<T>(s, n, law, std::marker::PhantomData))
 }
 
 #[inline(always)]
-fn block_forces_portable<T: Real, const V: u8>(s: &mut Gathered, n: usize, law: &PairLaw) {
+fn block_forces_portable<T: Real, L: NormalLaw>(s: &mut Gathered, n: usize, law: &PairLaw) {
     let df = T::from_f64(law.fracture_distance);
     let law = *law;
     let (d, v, r_eff, f) = (&s.d[..n], &s.v[..n], &s.r_eff[..n], &mut s.f[..n]);
     for k in 0..n {
         let (contact, inv_mass_sum) = (d[k].0[3], v[k].0[3]);
-        let c = PairEntry::from_sums_for::<V>(&law, contact, r_eff[k], inv_mass_sum).cast::<T>();
+        let c = PairEntry::from_sums_for::<L>(&law, contact, r_eff[k], inv_mass_sum).cast::<T>();
         let (dist2, vdot) = pair_geometry(d[k], v[k]);
-        let scale = pair_force_scale(&c, dist2, vdot, df);
+        let scale = c.force_scale(dist2, vdot, df);
         // The force on i, s·d, each component rounded to T as the arithmetic is.
         let [x, y, z, _] = d[k].0;
         let component = |x: f64| (scale * T::from_f64(x)).to_f64();
@@ -217,36 +226,6 @@ pub(super) fn pair_geometry<T: Real>(d: Quad, v: Quad) -> (T, T) {
         T::from_f64(x * x + y * y + z * z),
         T::from_f64(vx * x + vy * y + vz * z),
     )
-}
-
-/// The pair force kernel. For a pair with constants `c`, squared distance `dist2` =
-/// |d|² (d = x_j − x_i) and `vdot` = (v_j − v_i)·d, under a law of fracture distance
-/// `fracture_distance` = δ_f [L], returns the scale s such that the force on i is s·d
-/// (and −s·d on j): s = (F_N + c·v_N)/|d| with v_N = vdot/|d|, and 0 beyond the cutoff.
-///
-/// Branch-free (selections, no jumps), one square root and one division.
-#[inline(always)]
-pub fn pair_force_scale<T: Real>(c: &PairEntry<T>, dist2: T, vdot: T, fracture_distance: T) -> T {
-    pair_force_terms(c, dist2, vdot, fracture_distance).0
-}
-
-/// [`pair_force_scale`]'s scale s, with the 1/|d| [1/L] and the gap δ [L] it computed
-/// on the way (the tangential kernel needs both).
-#[inline(always)]
-pub fn pair_force_terms<T: Real>(
-    c: &PairEntry<T>,
-    dist2: T,
-    vdot: T,
-    fracture_distance: T,
-) -> (T, T, T) {
-    let inv_dist = T::ONE / dist2.max(T::MIN_POSITIVE).sqrt();
-    let gap = dist2 * inv_dist - c.contact;
-    let elastic = c.stiffness * gap;
-    let soft = c.softening_slope * (fracture_distance - gap);
-    let force = if gap > c.elastic_limit { soft } else { elastic };
-    let s = (force + c.damping * vdot * inv_dist) * inv_dist;
-    let s = if gap <= c.cutoff { s } else { T::ZERO };
-    (s, inv_dist, gap)
 }
 
 /// Σ over every list entry of `f(gap, constants)`, the pair's current gap δ [L] and its
@@ -333,60 +312,4 @@ pub fn virial_stress(
     // Each pair appears once. A repulsive contact pushes j along +r, so f_j ⊗ r is
     // positive and the (compressive) stress negative.
     sum * (-1.0 / volume)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::{LargePairRule, Material};
-    use glam::DVec3;
-
-    /// The fast kernel agrees with the reference law (constants + damping) to round-off
-    /// in every branch.
-    #[test]
-    fn kernel_matches_the_reference_law() {
-        for (gamma, rule) in [
-            (3.125e-5, LargePairRule::Strength),
-            (1.5625e-5, LargePairRule::Strength),
-            (1.5625e-5, LargePairRule::Energy),
-            (1.5625e-5, LargePairRule::Range),
-        ] {
-            let law = PairLaw::new(&Material::new(0.1, gamma, 0.9, rule).unwrap());
-            let (ri, rj) = (0.0051, 0.0043);
-            let (mi, mj) = (2.1e-6, 7.0e-7);
-            let c = law.constants(ri, rj);
-            for s in 0..400 {
-                let gap = -3e-4 + 2e-3 * s as f64 / 400.0;
-                if (gap - c.cutoff).abs() < 1e-12 {
-                    continue; // exactly at the cut: either side is right to round-off
-                }
-                let d = DVec3::new(0.3, -0.8, 0.2).normalize() * (ri + rj + gap);
-                let entry = PairEntry::new(&law, ri, rj, 1.0 / mi, 1.0 / mj);
-                // At rest the scale is F_N/|d|; a normal velocity v adds c·v/|d| (v
-                // chosen so that c·v is as large as the peak force: no cancellation).
-                let dist = d.length();
-                let ref_damp = law.damping(c.stiffness, 1.0 / mi, 1.0 / mj);
-                let v = c.peak_force() / ref_damp;
-                let df = law.fracture_distance;
-                let at_rest = pair_force_scale(&entry, d.length_squared(), 0.0, df);
-                let moving = pair_force_scale(&entry, d.length_squared(), dist * v, df);
-                let (f, damp) = (at_rest * dist, (moving - at_rest) * dist / v);
-                let expected_force = c.force(gap);
-                match gap > c.cutoff {
-                    true => assert_eq!((f, damp), (0.0, 0.0), "gap {gap}"),
-                    false => {
-                        let scale = c.peak_force();
-                        assert!(
-                            (f - expected_force).abs() < 1e-12 * scale,
-                            "gap {gap}: {f} vs {expected_force}"
-                        );
-                        assert!(
-                            (damp - ref_damp).abs() < 1e-9 * ref_damp,
-                            "{damp} vs {ref_damp}"
-                        );
-                    }
-                }
-            }
-        }
-    }
 }

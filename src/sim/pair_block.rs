@@ -123,7 +123,7 @@ impl Gathered {
 /// Writes, for the block's k-th entry (partner j of row i, image code c),
 /// `d[k] = ((x_j − x_i) + shift_c, r_i + r_j)` [L], `v[k] = (v_j − v_i, q_i + q_j)`
 /// [√(E/ρ), 1/(ρL³)] and `r_eff[k] = min(r_i, r_j)` [L]: the sums and the minimum in
-/// the bits of [`crate::sim::PairEntry::new`]'s (IEEE addition and min commute).
+/// the bits of [`crate::model::PairEntry::new`]'s (IEEE addition and min commute).
 ///
 /// # Safety
 /// Every partner index of the block is below the length of every array of `src`

@@ -10,11 +10,11 @@
 //! arithmetic is f64 whatever the configured precision (`integration.precision =
 //! "mixed"` is refused with this law).
 
-use super::forces::{pair_force_terms, pair_geometry};
+use super::forces::pair_geometry;
 use super::neighbours::partner;
 use super::pair_block::{gather, BlockRows, Gathered, PairSources, Quad, SharedQuads};
-use super::{has_avx512, Domain, NeighbourList, PairEntry};
-use crate::model::{LawVariant, PairLaw, TangentialPair};
+use super::{has_avx512, Domain, NeighbourList};
+use crate::model::{LawVisitor, NormalLaw, PairEntry, PairLaw};
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -84,7 +84,7 @@ thread_local! {
 /// [L/√(E/ρ)] (without it the histories are read only: the evaluation at the start of a
 /// run or after a change of law). With `POWER` it returns the power the pairs take out
 /// of the particles' motion that they do not store: Σ c_n v_N² + the tangential part of
-/// [`dissipated_power`] [E·L²·√(E/ρ)]; else 0.
+/// [`crate::model::TangentialPair::dissipated_power`] [E·L²·√(E/ρ)]; else 0.
 ///
 /// Each slab is done in blocks of whole rows, as the normal kernel: the normal gather
 /// plus the pairs' spin sums and histories, every pair's forces in one branch-free loop,
@@ -237,6 +237,7 @@ unsafe fn block_tangential_avx2<const POWER: bool, const ADVANCE: bool>(
     block_tangential_of_law::<POWER, ADVANCE>(s, history, law, dt)
 }
 
+/// The block under the law `law.variant()` names (one branch-free loop per law).
 #[inline(always)]
 fn block_tangential_of_law<const POWER: bool, const ADVANCE: bool>(
     s: &mut TangentialScratch,
@@ -244,23 +245,30 @@ fn block_tangential_of_law<const POWER: bool, const ADVANCE: bool>(
     law: &PairLaw,
     dt: f64,
 ) -> f64 {
-    use LawVariant as L;
-    match law.variant() {
-        L::NO_COHESION => {
-            block_tangential_portable::<POWER, ADVANCE, { L::NO_COHESION }>(s, history, law, dt)
-        }
-        L::STRENGTH => {
-            block_tangential_portable::<POWER, ADVANCE, { L::STRENGTH }>(s, history, law, dt)
-        }
-        L::ENERGY => {
-            block_tangential_portable::<POWER, ADVANCE, { L::ENERGY }>(s, history, law, dt)
-        }
-        _ => block_tangential_portable::<POWER, ADVANCE, { L::RANGE }>(s, history, law, dt),
+    /// [`block_tangential_portable`] for the law the variant names.
+    struct Block<'a, const POWER: bool, const ADVANCE: bool> {
+        s: &'a mut TangentialScratch,
+        history: &'a mut [DVec3],
+        law: &'a PairLaw,
+        dt: f64,
     }
+    impl<const POWER: bool, const ADVANCE: bool> LawVisitor for Block<'_, POWER, ADVANCE> {
+        type Output = f64;
+        #[inline(always)]
+        fn visit<L: NormalLaw>(self) -> f64 {
+            block_tangential_portable::<POWER, ADVANCE, L>(self.s, self.history, self.law, self.dt)
+        }
+    }
+    law.variant().dispatch(Block::<POWER, ADVANCE> {
+        s,
+        history,
+        law,
+        dt,
+    })
 }
 
 #[inline(always)]
-fn block_tangential_portable<const POWER: bool, const ADVANCE: bool, const V: u8>(
+fn block_tangential_portable<const POWER: bool, const ADVANCE: bool, L: NormalLaw>(
     s: &mut TangentialScratch,
     h: &mut [DVec3],
     law: &PairLaw,
@@ -275,9 +283,9 @@ fn block_tangential_portable<const POWER: bool, const ADVANCE: bool, const V: u8
     let mut power = 0.0;
     for k in 0..n {
         let (contact, inv_mass_sum) = (d[k].0[3], v[k].0[3]);
-        let c = PairEntry::from_sums_for::<V>(&law, contact, r_eff[k], inv_mass_sum);
+        let c = PairEntry::from_sums_for::<L>(&law, contact, r_eff[k], inv_mass_sum);
         let (dist2, vdot): (f64, f64) = pair_geometry(d[k], v[k]);
-        let (scale, inv_dist, gap) = pair_force_terms(&c, dist2, vdot, df);
+        let (scale, inv_dist, gap) = c.force_terms(dist2, vdot, df);
         let dk = d[k].xyz();
         let t = law.tangential_of(c.stiffness, c.damping, contact);
         let pair = t.evaluate(dk * inv_dist, gap, c.cutoff, v[k].xyz(), w[k], h[k], dt);
@@ -288,7 +296,7 @@ fn block_tangential_portable<const POWER: bool, const ADVANCE: bool, const V: u8
             if gap <= c.cutoff {
                 power += c.damping * vdot * vdot / dist2;
             }
-            power += dissipated_power(t.stiffness, &pair, h[k], dt);
+            power += pair.dissipated_power(t.stiffness, h[k], dt);
         }
         if ADVANCE {
             h[k] = pair.history;
@@ -336,26 +344,6 @@ unsafe fn scatter_both(
             oi[c] += fi[c];
         }
         *out_g.add(i) += gi;
-    }
-}
-
-/// The power a pair's tangential force takes from the particles' motion without storing
-/// it in the spring over a step of `dt` [L/√(E/ρ)] (0: an evaluation that does not
-/// advance the history), from its stiffness k_t [E·L], the evaluation `pair` and the
-/// history `old` before it [E·L²·√(E/ρ)]: the dashpot's (F_t − k_t ξ)·v_t, and the
-/// spring's work at its mean force ½ k_t (ξ_old + ξ)·v_t less the change of its energy
-/// ½ k_t (|ξ|² − |ξ_old|²)/dt = ½ k_t (ξ_old + ξ)·(ξ − ξ_old)/dt. The second term is zero
-/// while the history follows the slip, ξ = ξ_old + v_t dt; it is the slip's loss at the
-/// cap, the release of the spring of a pair that leaves its range, and what turning the
-/// history into the tangent plane removes.
-#[inline(always)]
-fn dissipated_power(stiffness: f64, pair: &TangentialPair, old: DVec3, dt: f64) -> f64 {
-    let dashpot = (pair.force - stiffness * pair.history).dot(pair.slip);
-    if dt > 0.0 {
-        let mean = 0.5 * stiffness * (old + pair.history);
-        dashpot + mean.dot(pair.slip - (pair.history - old) / dt)
-    } else {
-        dashpot
     }
 }
 
