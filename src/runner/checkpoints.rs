@@ -54,9 +54,9 @@ pub fn checkpoint_record(runner: &Runner<'_>) -> Record {
 
 /// The checkpoint record of `sim` at its step with the run loop's wear-window state.
 pub fn state_record(sim: &Simulation, window: &WindowCapture) -> Record {
-    let mut w = crate::checkpoint::Writer::new();
+    let mut w = crate::codec::Writer::new();
     sim.encode_state(&mut w);
-    let mut run = crate::checkpoint::Writer::new();
+    let mut run = crate::codec::Writer::new();
     window.encode_state(&mut run);
     Record::Checkpoint {
         step: sim.step,

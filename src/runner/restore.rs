@@ -3,7 +3,8 @@
 //! the same time step (`run --resume`, `bench --from`, `export --checkpoint`).
 
 use super::checkpoint_file::read_checkpoint;
-use crate::checkpoint::{Checkpoint, Reader};
+use crate::checkpoint::Checkpoint;
+use crate::codec::Reader;
 use crate::config::{RunConfig, SceneConfig};
 use crate::model::PairLaw;
 use crate::scene::{scene_time_step, SceneKind};

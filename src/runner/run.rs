@@ -166,7 +166,7 @@ fn start_recording(
             let window = if run_state.is_empty() {
                 WindowCapture::new(steps)
             } else {
-                let mut reader = crate::checkpoint::Reader::new(&run_state);
+                let mut reader = crate::codec::Reader::new(&run_state);
                 let w = WindowCapture::decode_state(&mut reader, steps).with_context(refused)?;
                 reader.finish("run state").with_context(refused)?;
                 w
