@@ -21,4 +21,5 @@ pub mod output;
 pub mod runner;
 pub mod scene;
 pub mod sim;
+pub mod study;
 pub mod window_capture;

@@ -5,12 +5,12 @@
 use glam::DVec3;
 use thirdbody::config::{JunctionConfig, SceneConfig, StrainConfig, StrainTest, JUNCTION_SCENE};
 use thirdbody::measure::{
-    affine_moduli, bracket, run_junction, tension_properties, JunctionOutcome, JunctionResult,
-    DEFAULT_FIT_STRAIN,
+    affine_moduli, bracket, tension_properties, JunctionOutcome, JunctionResult, DEFAULT_FIT_STRAIN,
 };
 use thirdbody::model::{LargePairRule, Material, PairLaw};
 use thirdbody::scene::{time_step, StrainLoad, StrainSample};
 use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSettings};
+use thirdbody::study::run_junction;
 
 mod common;
 use common::{build, scene_config};

@@ -3,13 +3,13 @@
 //! while running, through a file sink on its own thread (it never drops a frame).
 
 use super::cli::VideoArgs;
-use super::run_tables::RunTables;
 use crate::config::SceneConfig;
 use crate::output::video::{
     thread_cpu_seconds, FrameRenderer, Picture, VideoStats, VideoStyle, VideoTarget, VideoWriter,
 };
 use crate::output::{read_xyz, XyzFrame};
 use crate::runner::video_report;
+use crate::study::RunTables;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};

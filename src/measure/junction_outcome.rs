@@ -4,10 +4,7 @@
 
 use super::JunctionWatch;
 use crate::analysis::find_clusters;
-use crate::config::JunctionConfig;
-use crate::frame::{Frame, FrameContent};
-use crate::scene::{SceneKind, TOP};
-use crate::sim::{BlowUp, Simulation};
+use crate::frame::Frame;
 use serde::Serialize;
 
 /// Consecutive checks a detached cluster must be seen in to count as the wear
@@ -111,75 +108,32 @@ pub fn check_frame(
     Some((report.bodies_connected, count, side))
 }
 
-/// Runs a junction test on a built junction scene: the top body travels
-/// `config.travel`·d, checked every `config.check_every`·d, with the end moved on to
-/// `config.after_separation`·d past a lasting separation; the test stops early once a
-/// wear particle has been confirmed ([`JunctionWatch`]). `progress` sees every check.
-pub fn run_junction(
-    sim: &mut Simulation,
-    kind: &SceneKind,
-    config: &JunctionConfig,
-    min_particles: u32,
-    progress: &mut dyn FnMut(&JunctionCheck),
-) -> Result<JunctionResult, BlowUp> {
-    let SceneKind::Junction {
-        size,
-        velocity,
-        thickness,
-        solid_fraction,
-    } = *kind
-    else {
-        panic!("run_junction needs a junction scene");
-    };
-    let dt = sim.settings.dt;
-    let every = ((config.check_every * size / (velocity * dt)).ceil() as u64).max(1);
-    let content = FrameContent {
-        particles: true,
-        pairs: true,
-    };
-    let mut watch = JunctionWatch::new(config, size, velocity * dt);
-    let start = sim.step;
-    sim.take_body_force_means();
-    while !watch.finished(sim.step - start) {
-        let done = sim.step - start;
-        sim.run(every.min(watch.end_step() - done))?;
-        let (means, _) = sim.take_body_force_means();
-        let frame = Frame::capture(sim, kind, content);
-        let (connected, debris_particles, debris_side) =
-            check_frame(&frame, thickness, solid_fraction, min_particles)
-                .expect("the frame carries particles and pairs");
-        let check = JunctionCheck {
-            step: sim.step,
-            travel: sim.bodies[TOP].displacement.x,
-            shear_force: -means[TOP].x,
-            bodies_connected: connected,
-            debris_particles,
-            debris_side,
-        };
-        progress(&check);
-        watch.record(check);
+impl JunctionResult {
+    /// The result of a finished junction test of side `size` and thickness `thickness`
+    /// from its watch.
+    pub fn from_watch(size: f64, thickness: f64, watch: JunctionWatch) -> Self {
+        let outcome = watch.outcome();
+        let (detached_at, separated_at) = (watch.detached_at(), watch.separated_at());
+        let checks = watch.into_checks();
+        let largest = checks
+            .iter()
+            .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
+            .copied();
+        let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
+        JunctionResult {
+            size,
+            thickness,
+            outcome,
+            largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
+            largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
+            detached_at,
+            separated_at,
+            peak_shear_force: peak,
+            peak_junction_stress: peak / (size * thickness),
+            bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
+            checks,
+        }
     }
-    let outcome = watch.outcome();
-    let (detached_at, separated_at) = (watch.detached_at(), watch.separated_at());
-    let checks = watch.into_checks();
-    let largest = checks
-        .iter()
-        .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
-        .copied();
-    let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
-    Ok(JunctionResult {
-        size,
-        thickness,
-        outcome,
-        largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
-        largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
-        detached_at,
-        separated_at,
-        peak_shear_force: peak,
-        peak_junction_stress: peak / (size * thickness),
-        bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
-        checks,
-    })
 }
 
 /// The bracket a sweep puts on d*.

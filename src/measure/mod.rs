@@ -11,7 +11,7 @@
 //!
 //! The calibration scenes (SPEC §7) are measured here too: the material tests'
 //! stress–strain curves ([`tension_properties`], [`shear_properties`], against the
-//! [`affine_moduli`] bound) and the junction test's outcome ([`run_junction`],
+//! [`affine_moduli`] bound) and the junction test's outcome ([`JunctionResult`],
 //! [`bracket`], over several realisations per size with [`tally`]).
 
 mod affine;
@@ -28,8 +28,8 @@ mod wear;
 pub use affine::{affine_moduli, AffineModuli};
 pub use analyzer::{Analyzer, AnalyzerSettings, Observation};
 pub use junction_outcome::{
-    bracket, check_frame, run_junction, DStarBracket, JunctionCheck, JunctionOutcome,
-    JunctionResult, CONFIRMING_CHECKS,
+    bracket, check_frame, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
+    CONFIRMING_CHECKS,
 };
 pub use junction_tally::{tally, SizeTally};
 pub use junction_watch::JunctionWatch;

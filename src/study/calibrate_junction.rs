@@ -3,16 +3,16 @@
 //! With `--realisations N` every size is tested N times, the junction cut at N x
 //! positions of the same packing, and the bracket uses each size's majority outcome.
 
-use super::calibrate::{build_calibration_scene, load_calibration_scene, progress_bar};
 use super::calibrate_report::{RunInfo, BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
-use super::cli::JunctionSweepArgs;
-use super::set_threads;
+use super::calibration_scene::{build_calibration_scene, load_calibration_scene, progress_bar};
+use super::options::JunctionSweepOptions;
 use crate::config::JUNCTION_SCENE;
 use crate::measure::{
-    bracket, run_junction, tally, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult,
-    SizeTally,
+    bracket, tally, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult, SizeTally,
 };
 use crate::output::{draw_chart, Chart, ChartSeries as Series, RunDir, SeriesWriter, Style};
+use crate::runner::set_threads;
+use crate::study::run_junction;
 use anyhow::Context;
 use std::time::Instant;
 
@@ -30,7 +30,7 @@ struct JunctionRun {
 }
 
 /// Runs the sweep and writes calibration.json, junction_checks.csv and the charts.
-pub fn junction_sweep(args: &JunctionSweepArgs, command_line: &str) -> anyhow::Result<()> {
+pub fn junction_sweep(args: &JunctionSweepOptions, command_line: &str) -> anyhow::Result<()> {
     let threads = set_threads(args.scene.threads)?;
     let (base, source) = load_calibration_scene(&args.scene, EMBEDDED, &[])?;
     base.junction

@@ -17,7 +17,7 @@
 //! other machines are included.
 
 use super::analyze::read_series;
-use super::cli::ReportArgs;
+use super::options::ReportOptions;
 use crate::config::SceneConfig;
 use crate::output::{write_figure, Figure, Mark, Marker, Series};
 use anyhow::{bail, Context};
@@ -77,10 +77,8 @@ fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
     };
     let summary: serde_json::Value = serde_json::from_str(&summary_text)
         .with_context(|| format!("{}: not JSON", dir.join("summary.json").display()))?;
-    let status = std::fs::read_to_string(dir.join("status.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-        .and_then(|s| s["status"].as_str().map(String::from))
+    let status = crate::runner::RunStatus::read(dir)
+        .map(|s| s.status)
         .unwrap_or_else(|| "running".into());
     let range = [
         summary["distance_range"][0].as_f64().unwrap_or(0.0),
@@ -370,7 +368,7 @@ fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 }
 
 /// Writes the report of a sweep folder.
-pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
+pub fn report(args: &ReportOptions) -> anyhow::Result<()> {
     let dir = &args.sweep_dir;
     let entries =
         std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;

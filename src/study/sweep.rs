@@ -5,11 +5,12 @@
 //! processes; `--member K` runs member K in this process (a scheduler's array task);
 //! `--emit-slurm` prints a Slurm array script doing that.
 
-use super::cli::{RunArgs, SceneArgs, SweepArgs};
+use super::options::SweepOptions;
 use crate::config::{Member, RunConfig, SceneConfig, SweepFile};
 use crate::output::human_duration;
 use crate::runner::interrupt_flag;
 use crate::runner::CHECKPOINT_FILE;
+use crate::runner::{RunOptions, RunStatus, SceneChoice, ViewFactory};
 use crate::scene::{run_and_frame_steps, scene_time_step};
 use anyhow::{bail, Context};
 use std::path::{Path, PathBuf};
@@ -59,7 +60,7 @@ impl MemberState {
     }
 }
 
-fn load(args: &SweepArgs) -> anyhow::Result<Sweep> {
+fn load(args: &SweepOptions) -> anyhow::Result<Sweep> {
     let path = std::fs::canonicalize(&args.file)
         .with_context(|| format!("cannot read sweep file {}", args.file.display()))?;
     let name = path.display().to_string();
@@ -120,11 +121,9 @@ fn state_of(p: &Planned) -> anyhow::Result<MemberState> {
             p.member.label
         );
     }
-    let status: Option<serde_json::Value> = std::fs::read_to_string(p.dir.join("status.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok());
-    let step = status.as_ref().and_then(|s| s["step"].as_u64());
-    match status.as_ref().and_then(|s| s["status"].as_str()) {
+    let status = RunStatus::read(&p.dir);
+    let step = status.as_ref().map(|s| s.step);
+    match status.as_ref().map(|s| s.status.as_str()) {
         Some("completed") if step.is_some_and(|s| s >= p.run_steps) => {
             return Ok(MemberState::Done)
         }
@@ -152,57 +151,47 @@ fn last_series_step(dir: &Path) -> Option<u64> {
         .find_map(|l| l.split(',').next().and_then(|s| s.parse().ok()))
 }
 
-/// The `run` arguments of a member: a new run, or a resume.
-fn run_args(
-    sweep: &Sweep,
-    p: &Planned,
-    threads: Option<usize>,
-    quiet: bool,
-) -> anyhow::Result<RunArgs> {
+/// The run of a member: a new run, or a resume.
+fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Result<RunOptions> {
     let resume = matches!(state_of(p)?, MemberState::Resumable(_));
     let checkpoint_every = match &sweep.file.checkpoint_every {
         Some(c) => Some(c.parse().map_err(|e: String| anyhow::anyhow!(e))?),
         None => None,
     };
     Ok(if resume {
-        RunArgs {
-            scene: SceneArgs {
-                threads,
-                ..SceneArgs::default()
-            },
+        RunOptions {
             steps: Some(p.run_steps),
             quiet,
             checkpoint_every,
             resume: Some(p.dir.clone()),
-            ..RunArgs::default()
+            ..RunOptions::default()
         }
     } else {
-        RunArgs {
-            scene: SceneArgs {
-                scene: sweep.scene.clone(),
+        RunOptions {
+            scene: SceneChoice {
+                path: sweep.scene.clone(),
                 set: p.member.set.clone(),
                 seed: None,
-                threads,
             },
             out: Some(p.dir.clone()),
             quiet,
             checkpoint_every,
-            ..RunArgs::default()
+            ..RunOptions::default()
         }
     })
 }
 
-/// The same arguments as a command line for a child process.
-fn command_for(exe: &Path, a: &RunArgs) -> Command {
+/// The same run as the command line of a child process on `threads` threads.
+fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) -> Command {
     let mut c = Command::new(exe);
     c.arg("run");
-    if let Some(s) = &a.scene.scene {
+    if let Some(s) = &a.scene.path {
         c.arg(s);
     }
     for s in &a.scene.set {
         c.arg("--set").arg(s);
     }
-    if let Some(t) = a.scene.threads {
+    if let Some(t) = threads {
         c.arg("--threads").arg(t.to_string());
     }
     if let Some(d) = &a.out {
@@ -242,8 +231,13 @@ fn write_index(sweep: &Sweep) -> anyhow::Result<()> {
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// Runs the sweep as the command line asks.
-pub fn sweep(args: &SweepArgs, command_line: &str) -> anyhow::Result<()> {
+/// Runs the sweep as `args` ask: every member in child processes, or member
+/// `args.member` in this process (its views from `views`, as `run` makes them).
+pub fn sweep(
+    args: &SweepOptions,
+    command_line: &str,
+    views: &mut ViewFactory<'_>,
+) -> anyhow::Result<()> {
     let sweep = load(args)?;
     if args.emit_slurm {
         print!("{}", slurm_script(&sweep, args)?);
@@ -282,8 +276,9 @@ pub fn sweep(args: &SweepArgs, command_line: &str) -> anyhow::Result<()> {
                 p.dir.display()
             ),
             _ => {
-                let a = run_args(&sweep, p, args.threads, args.quiet)?;
-                super::run(&a, command_line).map(|_| ())
+                let mut a = run_options(&sweep, p, args.quiet)?;
+                a.command_line = command_line.to_string();
+                crate::runner::run(&a, views).map(|_| ())
             }
         };
     }
@@ -296,7 +291,7 @@ struct Running {
     started: Instant,
 }
 
-fn run_all(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<()> {
+fn run_all(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<()> {
     let jobs = args.jobs.max(1);
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads = (args.threads.unwrap_or(cores) / jobs).max(1);
@@ -358,12 +353,12 @@ fn run_all(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<()> {
         while !stop && running.len() < jobs {
             let Some(k) = queue.pop() else { break };
             let p = &sweep.members[k];
-            let a = run_args(sweep, p, Some(threads), true)?;
+            let a = run_options(sweep, p, true)?;
             std::fs::create_dir_all(&p.dir)
                 .with_context(|| format!("cannot create {}", p.dir.display()))?;
             let log = std::fs::File::create(p.dir.join("run.log"))
                 .with_context(|| format!("cannot create {}", p.dir.join("run.log").display()))?;
-            let child = command_for(&exe, &a)
+            let child = command_for(&exe, &a, Some(threads))
                 .stdout(Stdio::null())
                 .stderr(log)
                 .spawn()
@@ -470,7 +465,7 @@ fn send_term(child: &Child) {
 #[cfg(not(unix))]
 fn send_term(_child: &Child) {}
 
-fn slurm_script(sweep: &Sweep, args: &SweepArgs) -> anyhow::Result<String> {
+fn slurm_script(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<String> {
     let exe = std::env::current_exe().context("cannot find the thirdbody executable")?;
     let out = std::path::absolute(&sweep.out)?;
     let n = sweep.members.len();

@@ -3,10 +3,10 @@
 //! and time the stepping alone (CPU and wall).
 
 use crate::config::SceneConfig;
-use crate::frame::{Frame, FrameContent};
+use crate::frame::FrameContent;
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint, WearSettings};
 use crate::output::process_cpu_seconds;
-use crate::runner::PackingCache;
+use crate::runner::{AdvanceError, Flow, FrameDue, FrameObserver, PackingCache, Runner};
 use crate::scene::{build_scene, SceneKind};
 use crate::sim::EnergyBalance;
 use crate::window_capture::{window_steps, WindowCapture};
@@ -62,47 +62,39 @@ pub fn run_trial(
     let (kind, run_steps, frame_steps) = (scene.kind, scene.run_steps, scene.frame_steps.max(1));
     let mut sim = scene.sim;
     sim.open_energy_ledger();
-    let mut analyzer = Analyzer::new(AnalyzerSettings::from(&config.measurements));
-    let m = &config.measurements;
-    let wear = WearSettings::from(m);
     let mut window = WindowCapture::new(window_steps(config, &kind, sim.settings.dt, frame_steps));
-    let content = FrameContent {
+    let mut frames = MeasuredFrames {
+        analyzer: Analyzer::new(AnalyzerSettings::from(&config.measurements)),
+        bins: config.measurements.bins,
+        wear: WearSettings::from(&config.measurements),
+        frame_steps,
+        run_steps,
+        points: Vec::new(),
+        measured: Measured {
+            cpu: Some(0.0),
+            wall: 0.0,
+        },
+    };
+    let mut runner = Runner::new(&mut sim, &kind, &mut window);
+    runner.content = FrameContent {
         particles: true,
         pairs: true,
     };
-    let mut points = Vec::new();
-    let next_frame = |s: u64| ((s / frame_steps + 1) * frame_steps).min(run_steps);
-    let mut measure = |sim: &mut crate::sim::Simulation, window: &mut WindowCapture| {
-        let mut frame = Frame::capture(sim, &kind, content);
-        window.attach(&mut frame, sim);
-        if let Some(raw) = RawMeasurement::from_frame(&frame, m.bins, &wear) {
-            points.push(SummaryPoint::from(&analyzer.push(raw)));
-        }
+    frames.measure(&mut runner);
+    // The stepping is timed: the whole advance less the frames' measurement.
+    let (c0, t0) = (process_cpu_seconds(), Instant::now());
+    let reached = runner.advance_to(run_steps, false, &mut frames, &mut [], &mut |_| true);
+    let wall = t0.elapsed().as_secs_f64() - frames.measured.wall;
+    let cpu = match (c0, process_cpu_seconds(), frames.measured.cpu) {
+        (Some(a), Some(b), Some(m)) => Some(b - a - m),
+        _ => None,
     };
-    measure(&mut sim, &mut window);
-    let mut capture_at = window.prepare(&sim, next_frame(sim.step));
-    let (mut cpu, mut wall) = (Some(0.0), 0.0);
-    let mut failure = None;
-    while sim.step < run_steps {
-        // Up to the next frame, or to the capture of its wear window.
-        let until = capture_at.unwrap_or(u64::MAX).min(next_frame(sim.step));
-        let n = until - sim.step;
-        let (c0, t0) = (process_cpu_seconds(), Instant::now());
-        let result = sim.run(n);
-        wall += t0.elapsed().as_secs_f64();
-        cpu = match (cpu, c0, process_cpu_seconds()) {
-            (Some(acc), Some(a), Some(b)) => Some(acc + b - a),
-            _ => None,
-        };
-        if let Err(e) = result {
-            failure = Some(e.to_string());
-            break;
-        }
-        if sim.step == next_frame(sim.step - 1) {
-            measure(&mut sim, &mut window);
-        }
-        capture_at = window.prepare(&sim, next_frame(sim.step));
-    }
+    let failure = match reached {
+        Err(AdvanceError::BlowUp(e)) => Some(e.to_string()),
+        Err(AdvanceError::Observer(e)) => return Err(e),
+        Ok(_) => None,
+    };
+    let points = frames.points;
     Ok(Trial {
         particles: sim.len(),
         steps: sim.step,
@@ -115,4 +107,50 @@ pub fn run_trial(
         energy: sim.energy_balance(),
         failure,
     })
+}
+
+/// The frames of a trial, measured as `run` measures them: at the multiples of the
+/// frame interval and at the run's end.
+struct MeasuredFrames {
+    analyzer: Analyzer,
+    bins: usize,
+    wear: WearSettings,
+    frame_steps: u64,
+    run_steps: u64,
+    points: Vec<SummaryPoint>,
+    /// Time spent measuring frames during the advance.
+    measured: Measured,
+}
+
+/// CPU (all threads; None without a CPU clock) and wall time [s].
+struct Measured {
+    cpu: Option<f64>,
+    wall: f64,
+}
+
+impl MeasuredFrames {
+    fn measure(&mut self, runner: &mut Runner<'_>) {
+        let frame = runner.capture_frame();
+        if let Some(raw) = RawMeasurement::from_frame(&frame, self.bins, &self.wear) {
+            self.points
+                .push(SummaryPoint::from(&self.analyzer.push(raw)));
+        }
+    }
+}
+
+impl FrameObserver for MeasuredFrames {
+    fn next_frame(&self, step: u64) -> u64 {
+        ((step / self.frame_steps + 1) * self.frame_steps).min(self.run_steps)
+    }
+
+    fn frame(&mut self, runner: &mut Runner<'_>, _due: FrameDue) -> anyhow::Result<Flow> {
+        let (c0, t0) = (process_cpu_seconds(), Instant::now());
+        self.measure(runner);
+        self.measured.wall += t0.elapsed().as_secs_f64();
+        self.measured.cpu = match (self.measured.cpu, c0, process_cpu_seconds()) {
+            (Some(acc), Some(a), Some(b)) => Some(acc + b - a),
+            _ => None,
+        };
+        Ok(Flow::Continue)
+    }
 }

@@ -2,7 +2,7 @@
 //! run from its outputs (`config.toml`, `series.csv`, `profiles.csv`) with other
 //! thresholds or windows, without re-running.
 
-use super::cli::AnalyzeArgs;
+use super::options::AnalyzeOptions;
 use crate::config::SceneConfig;
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary, SummaryPoint};
 use anyhow::{bail, Context};
@@ -53,7 +53,7 @@ fn column(header: &[String], name: &str, file: &str) -> anyhow::Result<usize> {
 
 /// Re-analyses a run folder; prints the summary and writes it to `--out` (default
 /// `RUN_DIR/summary-analyze.json`).
-pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
+pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<()> {
     let dir = &args.run_dir;
     let config_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&config_path)

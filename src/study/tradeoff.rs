@@ -3,7 +3,7 @@
 //! packing and seed over the same sliding distance; write `tradeoff.csv`,
 //! `tradeoff.md` and one chart per scene (`tradeoff-<scene>.png`).
 
-use super::cli::TradeoffArgs;
+use super::options::TradeoffOptions;
 use super::tradeoff_plot::{
     chart_files, chart_points_from_csv, write_scene_chart, write_tradeoff_chart,
 };
@@ -14,7 +14,7 @@ use crate::output::RunDir;
 use crate::runner::{load_scene, set_threads, PackingCache};
 
 /// Runs every variant of every scene and writes the tables and charts.
-pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
+pub fn tradeoff(args: &TradeoffOptions, command_line: &str) -> anyhow::Result<()> {
     if let Some(dir) = &args.replot {
         return replot(dir);
     }

@@ -1,109 +1,27 @@
-//! `thirdbody calibrate tension|shear|junction`: the calibration scenes (SPEC §7). This
-//! file runs the material tests; the junction sweep is in `calibrate_junction.rs`, the
-//! charts and the measured-against-target table in `calibrate_report.rs`.
+//! `thirdbody calibrate tension|shear`: the material tests of the calibration (SPEC §7).
+//! The scene loading they share with the junction sweep is in `calibration_scene.rs`,
+//! the sweep in `calibrate_junction.rs`, the charts and the measured-against-target
+//! table in `calibrate_report.rs`.
 
 use super::calibrate_report::{
     print_comparison, shear_charts, tension_charts, Comparison, RunInfo,
 };
-use super::cli::{CalibrateArgs, CalibrateTest, MaterialTestArgs, SceneArgs};
-use crate::config::{SceneConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
+use super::calibration_scene::{build_calibration_scene, load_calibration_scene, progress_bar};
+use super::options::MaterialTestOptions;
+use crate::config::{StrainTest, SHEAR_SCENE, TENSION_SCENE};
 use crate::measure::{
     affine_moduli, shear_properties, tension_properties, DEFAULT_FIT_STRAIN,
     DEFAULT_SHEAR_FIT_STRAIN,
 };
 use crate::output::{RunDir, SeriesWriter};
-use crate::runner::{load_scene, set_threads, PackingCache};
-use crate::scene::{build_scene, Scene, StrainLoad, StrainSample};
+use crate::runner::set_threads;
+use crate::scene::{StrainLoad, StrainSample};
 use anyhow::Context;
-use indicatif::{ProgressBar, ProgressStyle};
 use std::time::Instant;
 
-/// Runs the calibration test the command line names.
-pub fn calibrate(args: &CalibrateArgs, command_line: &str) -> anyhow::Result<()> {
-    match &args.test {
-        CalibrateTest::Tension(a) => material_test(a, StrainTest::Tension, command_line),
-        CalibrateTest::Shear(a) => material_test(a, StrainTest::Shear, command_line),
-        CalibrateTest::Junction(a) => super::calibrate_junction::junction_sweep(a, command_line),
-    }
-}
-
-/// Loads the scene file, or the embedded `(text, name)` when none is given, with the
-/// command line's overrides and then `extra` ones.
-pub(super) fn load_calibration_scene(
-    args: &SceneArgs,
-    embedded: (&str, &str),
-    extra: &[String],
-) -> anyhow::Result<(SceneConfig, String)> {
-    let mut overrides = args.set.clone();
-    overrides.extend_from_slice(extra);
-    if args.scene.is_some() {
-        return load_scene(args.scene.as_deref(), &overrides, args.seed);
-    }
-    if let Some(s) = args.seed {
-        overrides.push(format!("seed={s}"));
-    }
-    let config = SceneConfig::parse(embedded.0, embedded.1, &overrides)?;
-    crate::runner::check_scene_size(&config, embedded.1)?;
-    Ok((config, embedded.1.to_string()))
-}
-
-/// A progress bar (hidden when quiet).
-pub(super) fn progress_bar(quiet: bool, len: u64, unit: &str) -> ProgressBar {
-    let bar = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(len)
-    };
-    let template =
-        format!("{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}");
-    bar.set_style(
-        ProgressStyle::with_template(&template)
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar
-}
-
-/// Builds a scene with cached packings, saying what the packing reached.
-pub(super) fn build_calibration_scene(config: &SceneConfig, quiet: bool) -> anyhow::Result<Scene> {
-    let mut cache = PackingCache::default_location();
-    let spinner = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new_spinner()
-    };
-    let scene = build_scene(config, &mut cache, &mut |p| {
-        spinner.set_message(format!(
-            "generating packing: stage {} step {} mean stress {:+.2e} E",
-            p.stage, p.steps, p.mean_stress
-        ));
-        spinner.tick();
-    })?;
-    spinner.finish_and_clear();
-    for r in &scene.packings {
-        if !quiet {
-            eprintln!(
-                "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",
-                r.steps,
-                if cache.hits > 0 { " (cached)" } else { "" },
-                r.fraction,
-                r.coordination,
-                r.mean_stress
-            );
-        }
-        if !r.converged {
-            eprintln!(
-                "warning: the packing did not reach the stress tolerance {:.1e} E (mean stress {:+.2e} E)",
-                config.packing.stress_tolerance, r.mean_stress
-            );
-        }
-    }
-    Ok(scene)
-}
-
 /// Runs a tension or shear test and writes its report.
-fn material_test(
-    args: &MaterialTestArgs,
+pub fn material_test(
+    args: &MaterialTestOptions,
     test: StrainTest,
     command_line: &str,
 ) -> anyhow::Result<()> {

@@ -1,0 +1,83 @@
+//! The scene of a calibration test: the scene file given, or the test's embedded one,
+//! with the command line's overrides; built with its packing report; and the tests'
+//! progress bar.
+
+use super::options::SceneOptions;
+use crate::config::SceneConfig;
+use crate::runner::{load_scene, PackingCache};
+use crate::scene::{build_scene, Scene};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Loads the scene file, or the embedded `(text, name)` when none is given, with the
+/// command line's overrides and then `extra` ones.
+pub fn load_calibration_scene(
+    args: &SceneOptions,
+    embedded: (&str, &str),
+    extra: &[String],
+) -> anyhow::Result<(SceneConfig, String)> {
+    let mut overrides = args.set.clone();
+    overrides.extend_from_slice(extra);
+    if args.scene.is_some() {
+        return load_scene(args.scene.as_deref(), &overrides, args.seed);
+    }
+    if let Some(s) = args.seed {
+        overrides.push(format!("seed={s}"));
+    }
+    let config = SceneConfig::parse(embedded.0, embedded.1, &overrides)?;
+    crate::runner::check_scene_size(&config, embedded.1)?;
+    Ok((config, embedded.1.to_string()))
+}
+
+/// A progress bar (hidden when quiet).
+pub fn progress_bar(quiet: bool, len: u64, unit: &str) -> ProgressBar {
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(len)
+    };
+    let template =
+        format!("{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}");
+    bar.set_style(
+        ProgressStyle::with_template(&template)
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+/// Builds a scene with cached packings, saying what the packing reached.
+pub fn build_calibration_scene(config: &SceneConfig, quiet: bool) -> anyhow::Result<Scene> {
+    let mut cache = PackingCache::default_location();
+    let spinner = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new_spinner()
+    };
+    let scene = build_scene(config, &mut cache, &mut |p| {
+        spinner.set_message(format!(
+            "generating packing: stage {} step {} mean stress {:+.2e} E",
+            p.stage, p.steps, p.mean_stress
+        ));
+        spinner.tick();
+    })?;
+    spinner.finish_and_clear();
+    for r in &scene.packings {
+        if !quiet {
+            eprintln!(
+                "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",
+                r.steps,
+                if cache.hits > 0 { " (cached)" } else { "" },
+                r.fraction,
+                r.coordination,
+                r.mean_stress
+            );
+        }
+        if !r.converged {
+            eprintln!(
+                "warning: the packing did not reach the stress tolerance {:.1e} E (mean stress {:+.2e} E)",
+                config.packing.stress_tolerance, r.mean_stress
+            );
+        }
+    }
+    Ok(scene)
+}

@@ -1,0 +1,34 @@
+//! Studies built on runs: the material and junction tests that calibrate the model,
+//! the speed-for-accuracy trade, sweeps, their reports and the re-analysis of a run.
+//! Each is a function of typed options ([`options`]); the command line only fills
+//! them.
+
+mod analyze;
+mod calibrate;
+mod calibrate_junction;
+mod calibrate_report;
+mod calibration_scene;
+mod junction_test;
+pub mod options;
+mod report;
+mod run_tables;
+mod sweep;
+mod tradeoff;
+mod tradeoff_plot;
+mod tradeoff_table;
+mod tradeoff_trial;
+mod tradeoff_variants;
+
+pub use analyze::analyze;
+pub use calibrate::material_test;
+pub use calibrate_junction::junction_sweep;
+pub use junction_test::run_junction;
+pub use options::{
+    AnalyzeOptions, JunctionSweepOptions, MaterialTestOptions, ReportOptions, SceneOptions,
+    SweepOptions, TradeoffOptions,
+};
+pub use report::report;
+pub use run_tables::{RunTables, SeriesPoint};
+pub use sweep::sweep;
+pub use tradeoff::tradeoff;
+pub use tradeoff_trial::{run_trial, Trial};
