@@ -55,6 +55,21 @@ pub(crate) struct Bounds {
 }
 
 impl Bounds {
+    /// (0, ∞).
+    pub(crate) const POSITIVE: Bounds = Bounds {
+        lo: 0.0,
+        hi: f64::INFINITY,
+        closed_lo: false,
+        closed_hi: false,
+    };
+    /// [0, ∞).
+    pub(crate) const NON_NEGATIVE: Bounds = Bounds {
+        lo: 0.0,
+        hi: f64::INFINITY,
+        closed_lo: true,
+        closed_hi: false,
+    };
+
     /// (lo, hi).
     pub(crate) fn open(lo: f64, hi: f64) -> Self {
         Bounds {
@@ -142,6 +157,10 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// One row of a table of range checks: the key, its value, the accepted interval and
+/// the unit the message shows after it.
+pub(crate) type Row<'a> = (&'a str, f64, Bounds, &'a str);
+
 /// Collects range checks for one file.
 pub(crate) struct Checker<'a> {
     pub(crate) file: &'a str,
@@ -167,6 +186,26 @@ impl Checker<'_> {
         })
     }
 
+    /// `range` on each row of a table in order: the first value outside its interval
+    /// fails.
+    pub(crate) fn ranges(&self, rows: &[Row]) -> Result<(), ConfigError> {
+        for &(key, value, bounds, unit) in rows {
+            self.range(key, value, bounds, unit)?;
+        }
+        Ok(())
+    }
+
+    /// `range` on a value that may be left out (then nothing is checked).
+    pub(crate) fn range_opt(
+        &self,
+        key: &str,
+        value: Option<f64>,
+        bounds: Bounds,
+        unit: &str,
+    ) -> Result<(), ConfigError> {
+        value.map_or(Ok(()), |v| self.range(key, v, bounds, unit))
+    }
+
     /// Fails unless `value ≥ lo`, for integers.
     pub(crate) fn at_least(&self, key: &str, value: u64, lo: u64) -> Result<(), ConfigError> {
         if value >= lo {
@@ -179,6 +218,16 @@ impl Checker<'_> {
                 accepted: format!("integers ≥ {lo}"),
             })
         }
+    }
+
+    /// `at_least` on a count that may be left out (then nothing is checked).
+    pub(crate) fn at_least_opt(
+        &self,
+        key: &str,
+        value: Option<u64>,
+        lo: u64,
+    ) -> Result<(), ConfigError> {
+        value.map_or(Ok(()), |v| self.at_least(key, v, lo))
     }
 
     /// A conflict error.

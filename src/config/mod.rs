@@ -12,9 +12,17 @@ mod scene;
 mod sections;
 mod sweep;
 mod validate;
+mod validate_box;
+mod validate_bulk;
 mod validate_calibration;
 mod validate_gap;
+mod validate_material;
 mod validate_measurements;
+mod validate_numerics;
+mod validate_particles;
+mod validate_reach;
+mod validate_run;
+mod validate_sliding;
 mod video;
 
 pub use calibration::*;

@@ -1,77 +1,81 @@
 //! Range checks of the calibration parts, `[junction]` and `[strain]`.
 
 use super::error::{Bounds, Checker};
+use super::validate_reach::Reach;
 use super::{ConfigError, JunctionConfig, SceneConfig, StrainConfig};
 
-const INF: f64 = f64::INFINITY;
-
 impl SceneConfig {
-    /// Checks `[junction]`; `periodic_ok` checks a periodic length against the
-    /// interaction range.
+    /// Checks `[junction]`: its lengths, first positive then holding the interaction
+    /// `reach`, then the junction and its travel.
     pub(super) fn validate_junction(
         &self,
         c: &Checker,
         j: &JunctionConfig,
-        periodic_ok: &dyn Fn(&str, f64) -> Result<(), ConfigError>,
+        reach: &Reach,
     ) -> Result<(), ConfigError> {
-        let d0 = self.particles.diameter;
-        c.range("junction.length", j.length, Bounds::open(0.0, INF), "L")?;
-        c.range("junction.height", j.height, Bounds::open(0.0, INF), "L")?;
-        c.range(
-            "junction.thickness",
-            j.thickness,
-            Bounds::open(0.0, INF),
-            "L",
-        )?;
-        periodic_ok("junction.length", j.length)?;
-        periodic_ok("junction.thickness", j.thickness)?;
+        c.ranges(&[
+            ("junction.length", j.length, Bounds::POSITIVE, "L"),
+            ("junction.height", j.height, Bounds::POSITIVE, "L"),
+            ("junction.thickness", j.thickness, Bounds::POSITIVE, "L"),
+        ])?;
+        reach.periodic_ok(c, "junction.length", j.length)?;
+        reach.periodic_ok(c, "junction.thickness", j.thickness)?;
         // The packing is generated periodic in y too.
-        periodic_ok("junction.height", j.height)?;
+        reach.periodic_ok(c, "junction.height", j.height)?;
         c.range(
             "junction.rigid_layer",
             j.rigid_layer,
-            Bounds::open(0.0, INF),
+            Bounds::POSITIVE,
             "× d0",
         )?;
         // Each body (H − d)/2 keeps at least two free layers above its rigid layer.
+        let d0 = self.particles.diameter;
         let largest = (j.height - 2.0 * (j.rigid_layer + 2.0) * d0).min(0.5 * j.length);
-        c.range(
+        c.ranges(&[(
             "junction.size",
             j.size,
             Bounds::open_closed(0.0, largest.max(0.0)),
             "L (up to L_x/2 and to H − 2 (rigid_layer + 2) d0)",
-        )?;
-        c.range(
-            "junction.position",
-            j.position,
-            Bounds::closed_open(0.0, 1.0),
-            "× L_x",
-        )?;
-        c.range(
-            "junction.velocity",
-            j.velocity,
-            Bounds::open_closed(0.0, 1.0),
-            "√(E/ρ)",
-        )?;
-        c.range("junction.travel", j.travel, Bounds::open(0.0, INF), "× d")?;
-        c.range(
-            "junction.after_separation",
-            j.after_separation,
-            Bounds::closed_open(0.0, INF),
-            "× d",
-        )?;
-        c.range(
-            "junction.check_every",
-            j.check_every,
-            Bounds::open_closed(0.0, j.travel),
-            "× d (up to junction.travel)",
-        )?;
-        c.range(
-            "junction.wear_fraction",
-            j.wear_fraction,
-            Bounds::open_closed(0.0, 1.0),
-            "× d",
-        )
+        )])?;
+        Self::validate_junction_motion(c, j)
+    }
+
+    /// Checks how the `[junction]` moves: where it starts, how fast and how far, how
+    /// often separation is checked, and the wear it counts.
+    fn validate_junction_motion(c: &Checker, j: &JunctionConfig) -> Result<(), ConfigError> {
+        c.ranges(&[
+            (
+                "junction.position",
+                j.position,
+                Bounds::closed_open(0.0, 1.0),
+                "× L_x",
+            ),
+            (
+                "junction.velocity",
+                j.velocity,
+                Bounds::open_closed(0.0, 1.0),
+                "√(E/ρ)",
+            ),
+            ("junction.travel", j.travel, Bounds::POSITIVE, "× d"),
+            (
+                "junction.after_separation",
+                j.after_separation,
+                Bounds::NON_NEGATIVE,
+                "× d",
+            ),
+            (
+                "junction.check_every",
+                j.check_every,
+                Bounds::open_closed(0.0, j.travel),
+                "× d (up to junction.travel)",
+            ),
+            (
+                "junction.wear_fraction",
+                j.wear_fraction,
+                Bounds::open_closed(0.0, 1.0),
+                "× d",
+            ),
+        ])
     }
 
     /// Checks `[strain]`.
@@ -89,12 +93,7 @@ impl SceneConfig {
             "",
         )?;
         if let Some(t) = s.relaxation_time {
-            c.range(
-                "strain.relaxation_time",
-                t,
-                Bounds::open(0.0, INF),
-                "L/√(E/ρ)",
-            )?;
+            c.range("strain.relaxation_time", t, Bounds::POSITIVE, "L/√(E/ρ)")?;
         }
         if let Some(f) = s.fit_strain {
             c.range(

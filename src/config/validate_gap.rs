@@ -16,7 +16,7 @@ pub(super) fn validate_gap(c: &Checker, s: &SlidingConfig) -> Result<(), ConfigE
     c.range(
         "sliding.gap_ramp",
         s.gap_ramp,
-        Bounds::closed_open(0.0, f64::INFINITY),
+        Bounds::NON_NEGATIVE,
         "L of sliding",
     )?;
     match s.normal {
