@@ -147,105 +147,13 @@ impl SweepFile {
             message,
         };
         // Per axis: (label, assignments) of each value.
-        let mut axes: Vec<Vec<(String, Vec<String>)>> = Vec::new();
-        for (a, axis) in self.axis.iter().enumerate() {
-            let keys: Vec<String> = match (&axis.key, &axis.keys) {
-                (Some(k), None) => vec![k.clone()],
-                (None, Some(ks)) if !ks.is_empty() => ks.clone(),
-                _ => {
-                    return Err(conflict(format!(
-                        "axis {a} (`{}`): give exactly one of `key` or `keys`",
-                        axis.name
-                    )))
-                }
-            };
-            if axis.values.is_empty() {
-                return Err(conflict(format!("axis `{}` has no values", axis.name)));
-            }
-            if let Some(l) = &axis.labels {
-                if l.len() != axis.values.len() {
-                    return Err(conflict(format!(
-                        "axis `{}`: {} labels for {} values",
-                        axis.name,
-                        l.len(),
-                        axis.values.len()
-                    )));
-                }
-            }
-            let mut entries = Vec::new();
-            for (k, v) in axis.values.iter().enumerate() {
-                let parts: Vec<&toml::Value> = if axis.key.is_some() {
-                    vec![v]
-                } else {
-                    match v.as_array() {
-                        Some(arr) if arr.len() == keys.len() => arr.iter().collect(),
-                        _ => {
-                            return Err(conflict(format!(
-                                "axis `{}`: value {k} must be an array of {} entries, one per key",
-                                axis.name,
-                                keys.len()
-                            )))
-                        }
-                    }
-                };
-                let set = keys
-                    .iter()
-                    .zip(&parts)
-                    .map(|(key, p)| format!("{key}={p}"))
-                    .collect();
-                let label = match &axis.labels {
-                    Some(l) => l[k].clone(),
-                    None => format!(
-                        "{}{}",
-                        axis.name,
-                        parts
-                            .iter()
-                            .map(|p| value_text(p))
-                            .collect::<Vec<_>>()
-                            .join("_")
-                    ),
-                };
-                entries.push((label, set));
-            }
-            axes.push(entries);
-        }
-        let mut members = Vec::new();
-        if !axes.is_empty() {
-            // Checked before the members are listed: 70 axes of two values overflow.
-            let total = axes
-                .iter()
-                .try_fold(1usize, |n, a| n.checked_mul(a.len()))
-                .filter(|&n| n + self.member.len() <= MAX_MEMBERS)
-                .ok_or_else(|| {
-                    conflict(format!(
-                        "the grid of {} axes ({} values) has more than {MAX_MEMBERS} members",
-                        axes.len(),
-                        axes.iter()
-                            .map(|a| a.len().to_string())
-                            .collect::<Vec<_>>()
-                            .join(" × ")
-                    ))
-                })?;
-            for n in 0..total {
-                let mut rest = n;
-                let mut pick = vec![0; axes.len()];
-                for a in (0..axes.len()).rev() {
-                    pick[a] = rest % axes[a].len();
-                    rest /= axes[a].len();
-                }
-                let mut set = self.set.clone();
-                let mut labels = Vec::new();
-                for (a, &k) in pick.iter().enumerate() {
-                    labels.push(axes[a][k].0.clone());
-                    set.extend(axes[a][k].1.iter().cloned());
-                }
-                members.push(Member {
-                    index: members.len(),
-                    label: labels.join("-"),
-                    set,
-                });
-            }
-        }
+        let axes = self
+            .axis
+            .iter()
+            .enumerate()
+            .map(|(a, axis)| axis.entries(a).map_err(conflict))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut members = self.grid(&axes).map_err(conflict)?;
         for m in &self.member {
             let mut set = self.set.clone();
             set.extend(m.set.iter().cloned());
@@ -255,24 +163,150 @@ impl SweepFile {
                 set,
             });
         }
-        let mut seen = std::collections::BTreeSet::new();
-        for m in &members {
-            let safe = !m.label.is_empty()
-                && m.label
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || "-_.+".contains(c));
-            if !safe {
-                return Err(conflict(format!(
-                    "member label `{}` is not a plain folder name (letters, digits, - _ . +)",
-                    m.label
-                )));
+        check_labels(&members).map_err(conflict)?;
+        Ok(members)
+    }
+
+    /// The members of the grid of `axes` (each a list of (label, assignments)), the
+    /// first axis slowest; a message when there are too many.
+    fn grid(&self, axes: &[AxisEntries]) -> Result<Vec<Member>, String> {
+        if axes.is_empty() {
+            return Ok(Vec::new());
+        }
+        // Checked before the members are listed: 70 axes of two values overflow.
+        let total = axes
+            .iter()
+            .try_fold(1usize, |n, a| n.checked_mul(a.len()))
+            .filter(|&n| n + self.member.len() <= MAX_MEMBERS)
+            .ok_or_else(|| {
+                format!(
+                    "the grid of {} axes ({} values) has more than {MAX_MEMBERS} members",
+                    axes.len(),
+                    axes.iter()
+                        .map(|a| a.len().to_string())
+                        .collect::<Vec<_>>()
+                        .join(" × ")
+                )
+            })?;
+        let mut members = Vec::new();
+        for n in 0..total {
+            let mut rest = n;
+            let mut pick = vec![0; axes.len()];
+            for a in (0..axes.len()).rev() {
+                pick[a] = rest % axes[a].len();
+                rest /= axes[a].len();
             }
-            if !seen.insert(m.label.clone()) {
-                return Err(conflict(format!("two members are labelled `{}`", m.label)));
+            let mut set = self.set.clone();
+            let mut labels = Vec::new();
+            for (a, &k) in pick.iter().enumerate() {
+                labels.push(axes[a][k].0.clone());
+                set.extend(axes[a][k].1.iter().cloned());
             }
+            members.push(Member {
+                index: members.len(),
+                label: labels.join("-"),
+                set,
+            });
         }
         Ok(members)
     }
+}
+
+/// An axis's values, each as its label and its assignments.
+type AxisEntries = Vec<(String, Vec<String>)>;
+
+impl Axis {
+    /// The label and assignments of each value of this axis, the `a`-th of the sweep; a
+    /// message when the axis is malformed.
+    fn entries(&self, a: usize) -> Result<AxisEntries, String> {
+        let keys: Vec<String> = match (&self.key, &self.keys) {
+            (Some(k), None) => vec![k.clone()],
+            (None, Some(ks)) if !ks.is_empty() => ks.clone(),
+            _ => {
+                return Err(format!(
+                    "axis {a} (`{}`): give exactly one of `key` or `keys`",
+                    self.name
+                ))
+            }
+        };
+        if self.values.is_empty() {
+            return Err(format!("axis `{}` has no values", self.name));
+        }
+        if let Some(l) = &self.labels {
+            if l.len() != self.values.len() {
+                return Err(format!(
+                    "axis `{}`: {} labels for {} values",
+                    self.name,
+                    l.len(),
+                    self.values.len()
+                ));
+            }
+        }
+        let mut entries = Vec::new();
+        for (k, v) in self.values.iter().enumerate() {
+            let parts = self.parts(k, v, keys.len())?;
+            let set = keys
+                .iter()
+                .zip(&parts)
+                .map(|(key, p)| format!("{key}={p}"))
+                .collect();
+            let label = match &self.labels {
+                Some(l) => l[k].clone(),
+                None => format!(
+                    "{}{}",
+                    self.name,
+                    parts
+                        .iter()
+                        .map(|p| value_text(p))
+                        .collect::<Vec<_>>()
+                        .join("_")
+                ),
+            };
+            entries.push((label, set));
+        }
+        Ok(entries)
+    }
+
+    /// The `k`-th value `v` split into one value per key (of `n`): itself under `key`,
+    /// its entries under `keys`.
+    fn parts<'v>(
+        &self,
+        k: usize,
+        v: &'v toml::Value,
+        n: usize,
+    ) -> Result<Vec<&'v toml::Value>, String> {
+        if self.key.is_some() {
+            return Ok(vec![v]);
+        }
+        match v.as_array() {
+            Some(arr) if arr.len() == n => Ok(arr.iter().collect()),
+            _ => Err(format!(
+                "axis `{}`: value {k} must be an array of {n} entries, one per key",
+                self.name
+            )),
+        }
+    }
+}
+
+/// Checks that every label is a plain folder name and names one member.
+fn check_labels(members: &[Member]) -> Result<(), String> {
+    let mut seen = std::collections::BTreeSet::new();
+    for m in members {
+        let safe = !m.label.is_empty()
+            && m.label
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.+".contains(c));
+        if !safe {
+            return Err(format!(
+                "member label `{}` is not a plain folder name (letters, digits, - _ . +)",
+                m.label
+            ));
+        }
+        if !seen.insert(m.label.clone()) {
+            return Err(format!("two members are labelled `{}`", m.label));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
