@@ -37,7 +37,7 @@ use crate::model::{Material, PairLaw};
 use crate::sim::{
     virial_stress, BlowUp, Domain, Particles, Precision, Simulation, SimulationSettings,
 };
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -207,11 +207,28 @@ pub fn generate_packing(
 ) -> Result<Packing, BlowUp> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(spec.stream);
+    let (radii, solid) = draw_radii(spec, &mut rng);
+    let lengths = insertion_lengths(spec, solid);
+    let particles = insert(spec, &radii, lengths, &mut rng);
+    let (r_min, r_max) = spec.sizes.radius_bounds();
+    let law_full = PairLaw::new(&spec.material).with_restitution(0.0);
+    let dt = time_step(spec.dt_factor, &law_full, spec.density, r_min, r_max);
+    let l_max = largest_movable_length(spec);
+    let mut sim = relaxation_simulation(spec, particles, lengths, &law_full, dt, l_max);
+    let control = BoxControl::new(spec, dt, l_max);
+    let solid_volume = sim.particles.solid_volume();
+    let converged = relax(&mut sim, spec, law_full, &control, solid_volume, progress)?;
+    Ok(relaxed_packing(&mut sim, converged, solid_volume))
+}
+
+/// Step 1: diameters drawn until the solid volume reaches `fraction`·V (the last one
+/// kept when it brings the volume closer); the radii and their solid volume.
+fn draw_radii(spec: &PackingSpec, rng: &mut ChaCha8Rng) -> (Vec<f64>, f64) {
     let target_volume = spec.fraction * spec.lengths.x * spec.lengths.y * spec.lengths.z;
     let mut radii = Vec::new();
     let mut solid = 0.0;
     loop {
-        let r = 0.5 * spec.sizes.sample(&mut rng);
+        let r = 0.5 * spec.sizes.sample(rng);
         let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
         if solid + 0.5 * v > target_volume && !radii.is_empty() {
             break;
@@ -219,6 +236,12 @@ pub fn generate_packing(
         radii.push(r);
         solid += v;
     }
+    (radii, solid)
+}
+
+/// Step 2: the box of the insertion, the target box with its movable axes grown
+/// together to the solid fraction `insertion_fraction` of the `solid` volume.
+fn insertion_lengths(spec: &PackingSpec, solid: f64) -> DVec3 {
     let movable = spec.movable.iter().filter(|&&m| m).count().max(1) as f64;
     let box_volume = spec.lengths.x * spec.lengths.y * spec.lengths.z;
     let grow = (solid / spec.insertion_fraction / box_volume).powf(1.0 / movable);
@@ -228,8 +251,13 @@ pub fn generate_packing(
             lengths[a] *= grow;
         }
     }
+    lengths
+}
+
+/// Step 2: the particles at rest at uniformly random positions in the box `lengths`.
+fn insert(spec: &PackingSpec, radii: &[f64], lengths: DVec3, rng: &mut ChaCha8Rng) -> Particles {
     let mut particles = Particles::default();
-    for &r in &radii {
+    for &r in radii {
         let p = DVec3::new(
             rng.random::<f64>() * lengths.x,
             rng.random::<f64>() * lengths.y,
@@ -237,14 +265,28 @@ pub fn generate_packing(
         );
         particles.push(p, DVec3::ZERO, r, spec.density);
     }
-    let (r_min, r_max) = spec.sizes.radius_bounds();
-    let law_full = PairLaw::new(&spec.material).with_restitution(0.0);
-    let dt = time_step(spec.dt_factor, &law_full, spec.density, r_min, r_max);
-    let l_max = (0..3)
+    particles
+}
+
+/// The longest movable target length, at least one diameter [L].
+fn largest_movable_length(spec: &PackingSpec) -> f64 {
+    (0..3)
         .filter(|&a| spec.movable[a])
         .map(|a| spec.lengths[a])
         .fold(0.0, f64::max)
-        .max(spec.sizes.mode);
+        .max(spec.sizes.mode)
+}
+
+/// The simulation of the relaxation, periodic in every axis, starting under the law
+/// without cohesion (stage A), with the global drag of rate 2π/`l_max`.
+fn relaxation_simulation(
+    spec: &PackingSpec,
+    particles: Particles,
+    lengths: DVec3,
+    law_full: &PairLaw,
+    dt: f64,
+    l_max: f64,
+) -> Simulation {
     let settings = SimulationSettings {
         dt,
         skin: spec.skin,
@@ -255,112 +297,86 @@ pub fn generate_packing(
         global_damping: 2.0 * std::f64::consts::PI / l_max,
     };
     let domain = Domain::new(lengths, [true; 3]);
-    let mut sim = Simulation::new(
+    Simulation::new(
         particles,
         domain,
         law_full.without_cohesion(),
         Vec::new(),
         settings,
-    );
-    let tol = spec.stress_tolerance;
-    let p_jam = (10.0 * tol).max(1e-3);
-    // Box control: strain rate = (P − P*)/(K τ), K ≈ E, τ = 2 L/c, at most 0.1 c/L.
-    let tau = 2.0 * l_max;
-    let rate_max = 0.1 / l_max;
-    let control_every = 10u64;
-    let mut stage = 'A';
-    let mut stage_steps = 0u64;
-    let mut mean_stress;
-    let mut converged = false;
-    let solid_volume = sim.particles.solid_volume();
-    loop {
-        sim.run(control_every)?;
-        stage_steps += control_every;
-        let volume = sim.domain.volume();
-        let sigma = virial_stress(
-            &sim.particles,
-            &sim.neighbours,
-            &sim.law,
-            &sim.domain,
-            volume,
-        );
-        mean_stress = (sigma.x_axis.x + sigma.y_axis.y + sigma.z_axis.z) / 3.0;
-        let pressure = -mean_stress;
-        let target = if stage == 'A' { p_jam } else { 0.0 };
-        let ke = sim.kinetic_energy();
-        if sim.step.is_multiple_of(500) {
-            progress(PackingProgress {
-                steps: sim.step,
-                stage,
-                mean_stress,
-                fraction: solid_volume / volume,
-                kinetic_energy: ke,
-                stress_diagonal: [sigma.x_axis.x, sigma.y_axis.y, sigma.z_axis.z],
-            });
-        }
-        // Quasi-static: kinetic energy below the elastic energy of the target stress.
-        let quiet = |p: f64| ke < 0.5 * p * p * volume;
-        let diagonal = [sigma.x_axis.x, sigma.y_axis.y, sigma.z_axis.z];
-        if stage == 'A' && pressure >= 0.8 * p_jam && quiet(p_jam) {
-            if !spec.relax_with_cohesion {
-                // Report the stress the run will start from, under the full law.
-                sim.set_law(law_full);
-                converged = true;
-                break;
-            }
-            stage = 'B';
-            stage_steps = 0;
-            sim.set_law(law_full);
-            continue;
-        }
-        let worst = (0..3)
-            .filter(|&a| spec.movable[a])
-            .map(|a| diagonal[a].abs())
-            .fold(mean_stress.abs(), f64::max);
-        if stage == 'B' && stage_steps >= 20 * control_every && worst < tol && quiet(tol) {
-            converged = true;
-            break;
-        }
-        if sim.step >= spec.max_steps {
-            break;
-        }
-        // Stage A: every movable axis at the same rate, relative pressure error, so the
-        // box compresses at the full rate until the pressure approaches P_A. Stage B:
-        // each movable axis on its own normal stress (σ_aa → 0), rate −σ_aa/(K τ) with
-        // K ≈ E (the packing's uniaxial stiffness is of order E).
-        let mut s = DVec3::ONE;
-        for a in 0..3 {
-            if spec.movable[a] {
-                let rate = if stage == 'A' {
-                    // Compress while below P_A, never expand: a packing that has
-                    // jammed stays jammed while the damping quiets it.
-                    -rate_max * (1.0 - pressure / target).clamp(0.0, 1.0)
-                } else {
-                    (-diagonal[a] / tau).clamp(-rate_max, rate_max)
-                };
-                s[a] = (rate * dt * control_every as f64).exp();
-            }
-        }
-        // The neighbour list lists every periodic image of a pair within reach, as long
-        // as its cutoff (2 r_max + δ_cut + skin) does not exceed a periodic length; it
-        // shrinks the skin where a box is thinner. A movable axis that would shrink
-        // below the pair reach plus half the skin is held there (its stress then stays
-        // above the tolerance, and the report says the packing did not converge).
-        let limit = sim.pair_reach() + 0.5 * spec.skin;
-        for a in 0..3 {
-            let l = sim.domain.lengths[a];
-            if spec.movable[a] && l * s[a] < limit {
-                s[a] = (limit / l).max(1.0);
-            }
-        }
-        let scaled = sim.domain.lengths * s;
-        sim.domain.set_lengths(scaled);
-        for x in sim.particles.position.iter_mut() {
-            *x *= s;
+    )
+}
+
+/// The box control of the relaxation.
+struct BoxControl {
+    /// Accepted stress [E].
+    tol: f64,
+    /// Stage A's target pressure P_A [E].
+    p_jam: f64,
+    /// Relaxation time τ = 2 L/c of the strain rate (P − P*)/(K τ), K ≈ E.
+    tau: f64,
+    /// Largest strain rate, 0.1 c/L.
+    rate_max: f64,
+    /// Time step [L/√(E/ρ)].
+    dt: f64,
+    /// Steps between two box updates.
+    every: u64,
+}
+
+impl BoxControl {
+    fn new(spec: &PackingSpec, dt: f64, l_max: f64) -> Self {
+        let tol = spec.stress_tolerance;
+        BoxControl {
+            tol,
+            p_jam: (10.0 * tol).max(1e-3),
+            // Box control: strain rate = (P − P*)/(K τ), K ≈ E, τ = 2 L/c, at most 0.1 c/L.
+            tau: 2.0 * l_max,
+            rate_max: 0.1 / l_max,
+            dt,
+            every: 10,
         }
     }
-    sim.rebuild();
-    sim.evaluate_forces();
+}
+
+/// The state of the relaxation after a control period.
+struct Sample {
+    /// Contact stress tensor, tension positive [E].
+    sigma: DMat3,
+    /// tr(σ)/3 [E].
+    mean_stress: f64,
+    /// Box volume [L³].
+    volume: f64,
+    /// Kinetic energy [E·L³].
+    ke: f64,
+}
+
+impl Sample {
+    fn of(sim: &Simulation) -> Self {
+        let (volume, sigma) = contact_stress(sim);
+        Sample {
+            sigma,
+            mean_stress: (sigma.x_axis.x + sigma.y_axis.y + sigma.z_axis.z) / 3.0,
+            volume,
+            ke: sim.kinetic_energy(),
+        }
+    }
+
+    /// σ_xx, σ_yy, σ_zz [E].
+    fn diagonal(&self) -> [f64; 3] {
+        [
+            self.sigma.x_axis.x,
+            self.sigma.y_axis.y,
+            self.sigma.z_axis.z,
+        ]
+    }
+
+    /// Quasi-static: kinetic energy below the elastic energy of the stress `p`.
+    fn quiet(&self, p: f64) -> bool {
+        self.ke < 0.5 * p * p * self.volume
+    }
+}
+
+/// The box volume and the contact stress tensor of `sim`.
+fn contact_stress(sim: &Simulation) -> (f64, DMat3) {
     let volume = sim.domain.volume();
     let sigma = virial_stress(
         &sim.particles,
@@ -369,13 +385,128 @@ pub fn generate_packing(
         &sim.domain,
         volume,
     );
+    (volume, sigma)
+}
+
+/// Steps 3 and 4: stage A, then (when asked for) stage B, until converged (true) or
+/// out of steps (false). The law is the full one when this returns converged.
+fn relax(
+    sim: &mut Simulation,
+    spec: &PackingSpec,
+    law_full: PairLaw,
+    control: &BoxControl,
+    solid_volume: f64,
+    progress: &mut dyn FnMut(PackingProgress),
+) -> Result<bool, BlowUp> {
+    let mut stage = 'A';
+    let mut stage_steps = 0u64;
+    loop {
+        sim.run(control.every)?;
+        stage_steps += control.every;
+        let now = Sample::of(sim);
+        if sim.step.is_multiple_of(500) {
+            progress(PackingProgress {
+                steps: sim.step,
+                stage,
+                mean_stress: now.mean_stress,
+                fraction: solid_volume / now.volume,
+                kinetic_energy: now.ke,
+                stress_diagonal: now.diagonal(),
+            });
+        }
+        let pressure = -now.mean_stress;
+        if stage == 'A' && pressure >= 0.8 * control.p_jam && now.quiet(control.p_jam) {
+            // Without stage B: report the stress the run will start from, under the
+            // full law.
+            sim.set_law(law_full);
+            if !spec.relax_with_cohesion {
+                return Ok(true);
+            }
+            stage = 'B';
+            stage_steps = 0;
+            continue;
+        }
+        let worst = (0..3)
+            .filter(|&a| spec.movable[a])
+            .map(|a| now.diagonal()[a].abs())
+            .fold(now.mean_stress.abs(), f64::max);
+        let settled = stage_steps >= 20 * control.every && worst < control.tol;
+        if stage == 'B' && settled && now.quiet(control.tol) {
+            return Ok(true);
+        }
+        if sim.step >= spec.max_steps {
+            return Ok(false);
+        }
+        let s = hold_at_reach(sim, spec, box_scaling(spec, control, stage, &now));
+        rescale(sim, s);
+    }
+}
+
+/// The factor of each box length over the next control period. Stage A: every movable
+/// axis at the same rate, relative pressure error, so the box compresses at the full
+/// rate until the pressure approaches P_A. Stage B: each movable axis on its own normal
+/// stress (σ_aa → 0), rate −σ_aa/(K τ) with K ≈ E (the packing's uniaxial stiffness is
+/// of order E).
+fn box_scaling(spec: &PackingSpec, control: &BoxControl, stage: char, now: &Sample) -> DVec3 {
+    let pressure = -now.mean_stress;
+    let target = if stage == 'A' { control.p_jam } else { 0.0 };
+    let diagonal = now.diagonal();
+    let rate_max = control.rate_max;
+    let mut s = DVec3::ONE;
+    for a in 0..3 {
+        if spec.movable[a] {
+            let rate = if stage == 'A' {
+                // Compress while below P_A, never expand: a packing that has
+                // jammed stays jammed while the damping quiets it.
+                -rate_max * (1.0 - pressure / target).clamp(0.0, 1.0)
+            } else {
+                (-diagonal[a] / control.tau).clamp(-rate_max, rate_max)
+            };
+            s[a] = (rate * control.dt * control.every as f64).exp();
+        }
+    }
+    s
+}
+
+/// The scaling `s` with each movable axis held at the pair reach plus half the skin.
+///
+/// The neighbour list lists every periodic image of a pair within reach, as long as its
+/// cutoff (2 r_max + δ_cut + skin) does not exceed a periodic length; it shrinks the
+/// skin where a box is thinner. A movable axis that would shrink below the pair reach
+/// plus half the skin is held there (its stress then stays above the tolerance, and the
+/// report says the packing did not converge).
+fn hold_at_reach(sim: &Simulation, spec: &PackingSpec, mut s: DVec3) -> DVec3 {
+    let limit = sim.pair_reach() + 0.5 * spec.skin;
+    for a in 0..3 {
+        let l = sim.domain.lengths[a];
+        if spec.movable[a] && l * s[a] < limit {
+            s[a] = (limit / l).max(1.0);
+        }
+    }
+    s
+}
+
+/// Scales the box and the positions by `s`.
+fn rescale(sim: &mut Simulation, s: DVec3) {
+    let scaled = sim.domain.lengths * s;
+    sim.domain.set_lengths(scaled);
+    for x in sim.particles.position.iter_mut() {
+        *x *= s;
+    }
+}
+
+/// The packing `sim` holds, with its report, its forces evaluated afresh.
+fn relaxed_packing(sim: &mut Simulation, converged: bool, solid_volume: f64) -> Packing {
+    sim.rebuild();
+    sim.evaluate_forces();
+    let (volume, sigma) = contact_stress(sim);
     let stress = [
         [sigma.x_axis.x, sigma.y_axis.x, sigma.z_axis.x],
         [sigma.x_axis.y, sigma.y_axis.y, sigma.z_axis.y],
         [sigma.x_axis.z, sigma.y_axis.z, sigma.z_axis.z],
     ];
-    let (coordination, contact_coordination) = coordination(&sim);
-    Ok(Packing {
+    let (coordination, contact_coordination) = coordination(sim);
+    Packing {
         lengths: sim.domain.lengths,
         positions: sim.particles.position.clone(),
         radii: sim.particles.radius.clone(),
@@ -388,7 +519,7 @@ pub fn generate_packing(
             steps: sim.step,
             converged,
         },
-    })
+    }
 }
 
 /// Mean interacting and overlapping neighbours per particle.
