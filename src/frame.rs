@@ -18,13 +18,13 @@ pub struct FrameContent {
 /// Per-particle data of a frame, in stable id order.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct FrameParticles {
-    /// Centres [L] (wrapped into the periodic box).
+    /// Centres \[L\] (wrapped into the periodic box).
     pub position: Vec<DVec3>,
     /// Velocities [√(E/ρ)].
     pub velocity: Vec<DVec3>,
-    /// Radii [L].
+    /// Radii \[L\].
     pub radius: Vec<f64>,
-    /// Initial heights [L].
+    /// Initial heights \[L\].
     pub initial_height: Vec<f64>,
     /// Body index (0 bottom, 1 top for sliding scenes) or [`crate::sim::FREE`].
     pub body: Vec<u8>,
@@ -48,31 +48,31 @@ impl FrameParticles {
 /// Quantities of the sliding system, averaged over the frame interval where stated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlidingState {
-    /// Sliding distance: x-displacement of the top body [L].
+    /// Sliding distance: x-displacement of the top body \[L\].
     pub distance: f64,
-    /// Current height H: bottom of the bottom layer to top of the top layer [L].
+    /// Current height H: bottom of the bottom layer to top of the top layer \[L\].
     pub height: f64,
     /// Imposed velocity v0 [√(E/ρ)].
     pub velocity: f64,
-    /// Imposed pressure [E]; `None` under gap control, where p_N is only measured.
+    /// Imposed pressure \[E\]; `None` under gap control, where p_N is only measured.
     pub imposed_pressure: Option<f64>,
     /// Top body x-velocity [√(E/ρ)].
     pub top_velocity_x: f64,
-    /// Tangential stress on the top body −F_x/A, mean over the interval [E].
+    /// Tangential stress on the top body −F_x/A, mean over the interval \[E\].
     pub p_t_top: f64,
-    /// Tangential stress on the bottom body F_x/A, mean over the interval [E].
+    /// Tangential stress on the bottom body F_x/A, mean over the interval \[E\].
     pub p_t_bottom: f64,
-    /// Normal stress on the top body F_y/A (particles pushing it up), mean [E].
+    /// Normal stress on the top body F_y/A (particles pushing it up), mean \[E\].
     pub p_n: f64,
-    /// Normal stress on the bottom body −F_y/A, mean [E].
+    /// Normal stress on the bottom body −F_y/A, mean \[E\].
     pub p_n_bottom: f64,
     /// Initial bulk solid fraction ρ0 [-].
     pub initial_density: f64,
-    /// Height of the bottom of the system [L].
+    /// Height of the bottom of the system \[L\].
     pub bottom: f64,
-    /// Thickness of each rigid layer [L].
+    /// Thickness of each rigid layer \[L\].
     pub rigid_layer: f64,
-    /// Reference diameter d0 [L].
+    /// Reference diameter d0 \[L\].
     pub diameter: f64,
 }
 
@@ -87,7 +87,7 @@ pub struct Frame {
     pub dt: f64,
     /// The pair law in force (the material's σ_m, γ, η as the particles carry them).
     pub law: PairLaw,
-    /// Box lengths [L] (y: current height for sliding scenes).
+    /// Box lengths \[L\] (y: current height for sliding scenes).
     pub lengths: DVec3,
     /// Kinetic energy of the free particles [E·L³].
     pub kinetic_energy: f64,
@@ -198,9 +198,9 @@ pub struct ParticleDump {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Cell lengths [L] (y: current height H for sliding scenes).
+    /// Cell lengths \[L\] (y: current height H for sliding scenes).
     pub lengths: DVec3,
-    /// Lower corner of the cell [L] (y: bottom of the system for sliding scenes).
+    /// Lower corner of the cell \[L\] (y: bottom of the system for sliding scenes).
     pub origin: DVec3,
     /// Periodicity per axis.
     pub periodic: [bool; 3],
@@ -210,8 +210,8 @@ pub struct ParticleDump {
     pub pairs: Vec<(u32, u32)>,
 }
 
-/// The cell the particles fill, read without touching the simulation: its lengths [L]
-/// (y: the current height H for sliding scenes) and its lower corner [L] (y: the bottom
+/// The cell the particles fill, read without touching the simulation: its lengths \[L\]
+/// (y: the current height H for sliding scenes) and its lower corner \[L\] (y: the bottom
 /// of the system for sliding scenes).
 pub fn cell(sim: &Simulation, kind: &SceneKind) -> (DVec3, DVec3) {
     let mut lengths = sim.domain.lengths;

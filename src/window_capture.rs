@@ -34,18 +34,18 @@ pub struct WindowDisplacements {
     pub start_step: u64,
     /// Duration Δt of the window [L/√(E/ρ)].
     pub duration: f64,
-    /// Each particle's displacement, the minimum image in the periodic axes [L].
+    /// Each particle's displacement, the minimum image in the periodic axes \[L\].
     pub displacement: Vec<DVec3>,
-    /// Each rigid body's displacement over the window [L] (sliding scenes: bottom, top).
+    /// Each rigid body's displacement over the window \[L\] (sliding scenes: bottom, top).
     pub body_displacement: Vec<DVec3>,
-    /// Box lengths [L] and periodicity per axis (for minimum images of separations).
+    /// Box lengths \[L\] and periodicity per axis (for minimum images of separations).
     pub lengths: DVec3,
     /// Periodic axes.
     pub periodic: [bool; 3],
 }
 
 impl WindowDisplacements {
-    /// The top body's displacement over the window [L] (zero without one).
+    /// The top body's displacement over the window \[L\] (zero without one).
     pub fn top(&self) -> DVec3 {
         self.body_displacement
             .get(TOP)

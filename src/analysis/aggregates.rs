@@ -27,11 +27,11 @@ use std::collections::{BTreeMap, VecDeque};
 /// How two regions must agree to be one aggregate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AggregateTolerance {
-    /// Largest relative rotation over the window [rad].
+    /// Largest relative rotation over the window \[rad\].
     pub rotation: f64,
-    /// Largest relative rotation times the larger radius of gyration [L].
+    /// Largest relative rotation times the larger radius of gyration \[L\].
     pub turn: f64,
-    /// Largest misfit of the seed's rotation across a pair where two regions touch [L].
+    /// Largest misfit of the seed's rotation across a pair where two regions touch \[L\].
     pub slip: f64,
 }
 

@@ -22,15 +22,15 @@ pub struct GroupMotion {
 pub struct PlacedGroupMotion {
     /// The fit.
     pub motion: GroupMotion,
-    /// Each member's offset from the group's first member now, unwrapped (by id) [L].
+    /// Each member's offset from the group's first member now, unwrapped (by id) \[L\].
     pub offsets: HashMap<u32, DVec3>,
-    /// The first member's displacement over the window [L].
+    /// The first member's displacement over the window \[L\].
     pub root_displacement: DVec3,
 }
 
 impl PlacedGroupMotion {
     /// How far the group's rigid motion misses the displacement of particle `k`, a
-    /// neighbour of its member `i` [L].
+    /// neighbour of its member `i` \[L\].
     pub fn misfit(&self, i: usize, k: usize, w: &WindowMotion) -> Option<f64> {
         let now = *self.offsets.get(&(i as u32))? + w.minimum_image(w.position[k] - w.position[i]);
         let u = w.displacement[k];

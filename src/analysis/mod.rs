@@ -22,7 +22,7 @@
 //!   clusters and body connectivity.
 //! * [`rigid_motion`]: exact least-squares rigid motion (translation and finite
 //!   rotation, Horn's quaternion method) of a set of points over a window.
-//! * [`rigid_clusters`]: regions moving as one body over the window (patch fits,
+//! * [`rigid_clusters`](mod@rigid_clusters): regions moving as one body over the window (patch fits,
 //!   links, cores), and [`rim`], their surface particles.
 //! * [`wear_particles`]: wear particles by the connectivity or the motion rule, with
 //!   their sizes and angular velocities.

@@ -51,26 +51,26 @@ pub const NO_CLUSTER: u32 = u32::MAX;
 /// The motion of every particle over the window, by id.
 #[derive(Clone, Copy, Debug)]
 pub struct WindowMotion<'a> {
-    /// Centres at the end of the window [L] (wrapped in the periodic box).
+    /// Centres at the end of the window \[L\] (wrapped in the periodic box).
     pub position: &'a [DVec3],
-    /// Displacements over the window, minimum images [L].
+    /// Displacements over the window, minimum images \[L\].
     pub displacement: &'a [DVec3],
     /// Rigid body of each particle (missing entries: free).
     pub body: &'a [BodyTag],
-    /// Periodic length per axis, 0 for a non-periodic axis [L].
+    /// Periodic length per axis, 0 for a non-periodic axis \[L\].
     pub period: DVec3,
-    /// Displacement of the bottom body over the window [L] (zero when it is fixed).
+    /// Displacement of the bottom body over the window \[L\] (zero when it is fixed).
     pub bottom: DVec3,
-    /// Displacement of the top body over the window [L].
+    /// Displacement of the top body over the window \[L\].
     pub top: DVec3,
-    /// The scale of the thresholds: the sliding displacement v0·Δt of the window [L].
+    /// The scale of the thresholds: the sliding displacement v0·Δt of the window \[L\].
     pub scale: f64,
     /// Duration Δt of the window [L/√(E/ρ)].
     pub duration: f64,
 }
 
 impl WindowMotion<'_> {
-    /// Minimum image of a separation `d` [L].
+    /// Minimum image of a separation `d` \[L\].
     pub fn minimum_image(&self, mut d: DVec3) -> DVec3 {
         for a in 0..3 {
             let p = self.period[a];
@@ -81,7 +81,7 @@ impl WindowMotion<'_> {
         d
     }
 
-    /// Offset of particle `k` from particle `i` at the start of the window [L].
+    /// Offset of particle `k` from particle `i` at the start of the window \[L\].
     pub fn start_offset(&self, i: usize, k: usize) -> DVec3 {
         let now = self.minimum_image(self.position[k] - self.position[i]);
         now - (self.displacement[k] - self.displacement[i])
@@ -103,11 +103,11 @@ pub struct RigidThresholds {
     pub agreement: f64,
     /// Fewest linked particles of a rigid cluster's core (its rim comes on top) [-].
     pub min_particles: u32,
-    /// Largest angle between two linked particles' fitted rotations [rad].
+    /// Largest angle between two linked particles' fitted rotations \[rad\].
     pub rotation: f64,
 }
 
-/// The angle of the rotation that takes `a`'s fitted rotation to `b`'s [rad].
+/// The angle of the rotation that takes `a`'s fitted rotation to `b`'s \[rad\].
 pub fn relative_angle(a: &RigidMotion, b: &RigidMotion) -> f64 {
     let q = a.rotation.inverse() * b.rotation;
     2.0 * DVec3::new(q.x, q.y, q.z).length().atan2(q.w.abs())

@@ -4,7 +4,7 @@
 //! ~0.4 rad over the wear window; a linear fit would misread that as strain.
 //!
 //! Points are given by their offsets from a reference point at the start of the window
-//! [L] and their displacements over the window [L]; the motion maps the offset r to
+//! \[L\] and their displacements over the window \[L\]; the motion maps the offset r to
 //! r + t + (R − I) r.
 
 use super::symmetric_eigen::largest_eigenpair4;
@@ -16,7 +16,7 @@ use glam::{DQuat, DVec3};
 pub struct RigidMotion {
     /// The rotation R, a unit quaternion with w ≥ 0 [-].
     pub rotation: DQuat,
-    /// Displacement of the reference point [L].
+    /// Displacement of the reference point \[L\].
     pub translation: DVec3,
 }
 
@@ -27,7 +27,7 @@ impl RigidMotion {
         translation: DVec3::ZERO,
     };
 
-    /// A pure translation by `t` [L].
+    /// A pure translation by `t` \[L\].
     pub fn translation(t: DVec3) -> Self {
         RigidMotion {
             rotation: DQuat::IDENTITY,
@@ -35,19 +35,19 @@ impl RigidMotion {
         }
     }
 
-    /// The displacement [L] of the point that was at offset `r` [L] from the reference
+    /// The displacement \[L\] of the point that was at offset `r` \[L\] from the reference
     /// point at the start of the window.
     pub fn displacement_at(&self, r: DVec3) -> DVec3 {
         self.translation + self.rotation * r - r
     }
 
-    /// Rotation angle in [0, π] [rad].
+    /// Rotation angle in [0, π] \[rad\].
     pub fn angle(&self) -> f64 {
         let q = self.rotation;
         2.0 * DVec3::new(q.x, q.y, q.z).length().atan2(q.w.abs())
     }
 
-    /// Rotation vector: unit axis × angle (right-handed) [rad].
+    /// Rotation vector: unit axis × angle (right-handed) \[rad\].
     pub fn rotation_vector(&self) -> DVec3 {
         let q = if self.rotation.w < 0.0 {
             -self.rotation
@@ -69,10 +69,10 @@ impl RigidMotion {
 pub struct RigidFit {
     /// The least-squares rigid motion.
     pub motion: RigidMotion,
-    /// Root-mean-square distance between the moved points and where they went [L].
+    /// Root-mean-square distance between the moved points and where they went \[L\].
     pub rms: f64,
     /// Root-mean-square distance of the points from their centroid at the start (the
-    /// radius of gyration of the point set) [L].
+    /// radius of gyration of the point set) \[L\].
     pub gyration_radius: f64,
 }
 

@@ -1,4 +1,4 @@
-//! The rim of the rigid clusters ([`super::rigid_clusters`]): the particles at a
+//! The rim of the rigid clusters ([`super::rigid_clusters`](mod@super::rigid_clusters)): the particles at a
 //! cluster's surface touch something that moves otherwise (a body, the flowing band),
 //! so their own patch fits badly and they are no core particles. Up to [`RIM_RINGS`]
 //! rings of them are added: a free particle next to a cluster's particle joins that

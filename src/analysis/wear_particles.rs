@@ -37,12 +37,12 @@ use glam::DVec3;
 pub struct WearParticle {
     /// Particles in it [-].
     pub particles: u32,
-    /// Summed sphere volume Σ 4/3·π·r³ [L³].
+    /// Summed sphere volume Σ 4/3·π·r³ \[L³\].
     pub volume: f64,
-    /// Equivalent diameter (6V/π)^(1/3) [L].
+    /// Equivalent diameter (6V/π)^(1/3) \[L\].
     pub equivalent_diameter: f64,
     /// Its size in the plane: 2√2 R_g, the diameter of the uniform disc with its
-    /// particle centres' radius of gyration R_g (unwrapped along its pairs) [L]. In the
+    /// particle centres' radius of gyration R_g (unwrapped along its pairs) \[L\]. In the
     /// quasi-2D system a particle is a flat disc, whose equivalent (sphere) diameter
     /// understates its size; the regime's large-particle test compares this with H.
     /// The equivalent diameter when the frame has no window.
@@ -88,7 +88,7 @@ pub struct WearInput<'a> {
     pub pairs: &'a [(u32, u32)],
     /// Rigid body of each particle.
     pub body: &'a [BodyTag],
-    /// Radii [L], one per particle (their count is the particle count).
+    /// Radii \[L\], one per particle (their count is the particle count).
     pub radius: &'a [f64],
     /// The window displacements, when the frame has them.
     pub window: Option<WindowMotion<'a>>,
@@ -100,7 +100,7 @@ pub struct WearInput<'a> {
 /// What judging the layer around a rigid cluster needs (see [`in_loose_layer`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LayerDensity {
-    /// Cross-section L_x L_z of the box [L²].
+    /// Cross-section L_x L_z of the box \[L²\].
     pub area: f64,
     /// The bulk solid fraction ρ0 the density is compared with [-].
     pub initial_density: f64,
@@ -385,7 +385,7 @@ pub fn in_loose_layer(
 }
 
 /// How many agreement tolerances a cluster's motion must miss a neighbour by for the
-/// two to slip (see [`separated`]) [-].
+/// two to slip (see `separated`) [-].
 pub const SLIP_FACTOR: f64 = 3.0;
 
 /// The members of each of `count` components, ascending ids.

@@ -1,4 +1,8 @@
 //! Command-line definitions (clap).
+//!
+//! The doc comments below are the `--help` text, read verbatim: their units and
+//! sections in brackets (`[L]`, `[bulk]`) are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;

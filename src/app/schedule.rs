@@ -12,7 +12,7 @@ pub enum Every {
     Steps(u64),
     /// Every so much simulated time [L/√(E/ρ)].
     Time(f64),
-    /// Every so much sliding distance [L] (sliding scenes).
+    /// Every so much sliding distance \[L\] (sliding scenes).
     Distance(f64),
     /// Every so much wall-clock time.
     Wall(Duration),

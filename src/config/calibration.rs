@@ -13,18 +13,18 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct JunctionConfig {
-    /// Junction side d [L]. Default 0.1.
+    /// Junction side d \[L\]. Default 0.1.
     pub size: f64,
     /// x of the junction's centre, as a fraction of L_x [-], in [0, 1). Default 0.5 (the
     /// box centre). The packing is periodic in x, so another position cuts the junction
     /// from another part of the same packing: an independent realisation of the test at
     /// no packing cost (`calibrate junction --realisations N` uses N positions).
     pub position: f64,
-    /// Box length L_x (periodic, sliding direction) [L]. Default 0.6.
+    /// Box length L_x (periodic, sliding direction) \[L\]. Default 0.6.
     pub length: f64,
-    /// Box height H: bottom body, junction and top body [L]. Default 0.4.
+    /// Box height H: bottom body, junction and top body \[L\]. Default 0.4.
     pub height: f64,
-    /// Thickness B along z (periodic) [L]. Default 0.03 (3 d0).
+    /// Thickness B along z (periodic) \[L\]. Default 0.03 (3 d0).
     pub thickness: f64,
     /// Thickness of each rigid layer, relative to d0 [-]. Default 1.5.
     pub rigid_layer: f64,

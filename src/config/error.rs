@@ -8,7 +8,7 @@ pub enum ConfigError {
     /// The text is not valid TOML or does not match the schema (unknown key, wrong type).
     #[error("{file}: {message}")]
     Parse {
-        /// File name (or "<embedded default>").
+        /// File name (or `"<embedded default>"`).
         file: String,
         /// What the parser said, with the key.
         message: String,

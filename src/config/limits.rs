@@ -18,7 +18,7 @@ pub struct LimitsConfig {
     /// Largest particle count of a scene [-], in [1, 2^27]. Default 2^27 = 134 217 728,
     /// the neighbour list's index width.
     pub max_particles: u64,
-    /// Largest estimated memory of a scene [bytes], e.g. `8e9`. Default: none, the
+    /// Largest estimated memory of a scene \[bytes\], e.g. `8e9`. Default: none, the
     /// machine's available memory (`MemAvailable` of /proc/meminfo, read by the
     /// command line; no memory check where it is unknown).
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -51,7 +51,7 @@ pub struct MeasurementsConfig {
     pub min_wear_particles: u32,
     /// How wear particles are found: `"motion"` (default) or `"connectivity"`.
     pub wear_rule: WearRule,
-    /// Window of the motion rule, in sliding distance of the top body [L]: each frame
+    /// Window of the motion rule, in sliding distance of the top body \[L\]: each frame
     /// compares the particles' positions with those this much sliding earlier. Default
     /// 0.02 (2 d0; 0.2 time units at v0 = 0.1): the sliding displacement s over it is
     /// many times the bodies' thermal vibration (~1e-4 L measured) and a rolling
@@ -74,7 +74,7 @@ pub struct MeasurementsConfig {
     /// sliding are not one body.
     pub wear_agreement: f64,
     /// Largest angle between the fitted rotations of two neighbours for the two to move
-    /// as one [rad]. Default 0.05: inside a body or an aggregate the patch rotations
+    /// as one \[rad\]. Default 0.05: inside a body or an aggregate the patch rotations
     /// scatter by ±0.015 rad over the default window, while an aggregate of the full
     /// 2022 law rolling between the bodies turns by 0.1–0.4 rad (measured in the 0.3 L
     /// mixed and large-particles scenes with ν = 0.2). Without it a few rolling

@@ -86,11 +86,11 @@ fn default_seed() -> u64 {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SlidingConfig {
-    /// Box length L_x (periodic, sliding direction) [L]. Default 1.
+    /// Box length L_x (periodic, sliding direction) \[L\]. Default 1.
     pub length: f64,
-    /// Initial height H of the two halves together [L]. Default 1.
+    /// Initial height H of the two halves together \[L\]. Default 1.
     pub height: f64,
-    /// Thickness B along z (periodic) [L]. Default 0.03 (3 d0).
+    /// Thickness B along z (periodic) \[L\]. Default 0.03 (3 d0).
     pub thickness: f64,
     /// Thickness of each rigid layer, relative to d0 [-]. Default 1.5.
     pub rigid_layer: f64,
@@ -103,18 +103,18 @@ pub struct SlidingConfig {
     /// Wavelength λ of the corrugation, relative to d0 [-], rounded so that the box
     /// length holds a whole number of them (at least one). Default 10.
     pub layer_wavelength: f64,
-    /// Normal pressure p_N on the top body [E], with `normal = "pressure"`. Default 0.01.
+    /// Normal pressure p_N on the top body \[E\], with `normal = "pressure"`. Default 0.01.
     /// Under gap control the normal stress is measured instead (`p_n` in series.csv).
     pub pressure: f64,
     /// How the top body is held along y: "pressure" (default: free under the imposed
     /// p_N, as in the paper) or "gap" (its height imposed: held at its initial value,
     /// or closed by `gap_change` over `gap_ramp` of sliding; p_N is then measured).
     pub normal: NormalControl,
-    /// Under gap control, the total compression of the gap, positive closing it [L].
+    /// Under gap control, the total compression of the gap, positive closing it \[L\].
     /// Default 0 (the initial height held).
     pub gap_change: f64,
     /// Under gap control, the sliding distance over which `gap_change` is applied
-    /// linearly [L]. Default 0; must be > 0 when `gap_change` ≠ 0.
+    /// linearly \[L\]. Default 0; must be > 0 when `gap_change` ≠ 0.
     pub gap_ramp: f64,
     /// Sliding velocity v of the top body [√(E/ρ)]. Default 0.1.
     pub velocity: f64,
@@ -169,7 +169,7 @@ impl Default for SlidingConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct BulkConfig {
-    /// Box lengths [L_x, L_y, L_z] [L]. Default [0.1, 0.1, 0.1].
+    /// Box lengths [L_x, L_y, L_z] \[L\]. Default [0.1, 0.1, 0.1].
     pub size: [f64; 3],
     /// Standard deviation of random initial velocities per component [√(E/ρ)]; the net
     /// momentum is removed. Default 0.
@@ -189,7 +189,7 @@ impl Default for BulkConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoxConfig {
-    /// Box lengths [L].
+    /// Box lengths \[L\].
     pub size: [f64; 3],
     /// Periodicity per axis. Default all false.
     #[serde(default)]
@@ -200,9 +200,9 @@ pub struct BoxConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ParticleConfig {
-    /// Centre [L].
+    /// Centre \[L\].
     pub position: [f64; 3],
-    /// Radius [L].
+    /// Radius \[L\].
     pub radius: f64,
     /// Initial velocity [√(E/ρ)]. Default zero.
     #[serde(default)]

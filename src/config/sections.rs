@@ -10,12 +10,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MaterialConfig {
-    /// Tensile strength σ_m [E]. Default 0.1.
+    /// Tensile strength σ_m \[E\]. Default 0.1.
     pub strength: f64,
     /// Surface energy γ [E·L]. Give this or `critical_length`, not both.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub surface_energy: Option<f64>,
-    /// Critical length d* = 32γE/σ_m² [L]; γ is derived from it. Default 0.1 when neither
+    /// Critical length d* = 32γE/σ_m² \[L\]; γ is derived from it. Default 0.1 when neither
     /// it nor `surface_energy` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical_length: Option<f64>,
@@ -27,7 +27,7 @@ pub struct MaterialConfig {
     /// 2023 paper's normal-only law; below it pairs also carry a tangential spring with
     /// history, capped at A_t σ_t,max, and the particles rotate (SPEC §2).
     pub poisson_ratio: f64,
-    /// Largest tangential stress of a pair σ_t,max [E] (ν < 0.25). Default: σ_m
+    /// Largest tangential stress of a pair σ_t,max \[E\] (ν < 0.25). Default: σ_m
     /// (`strength`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shear_strength: Option<f64>,
@@ -51,7 +51,7 @@ impl Default for MaterialConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ParticlesConfig {
-    /// Mode d0 of the log-normal diameter distribution [L]. Default 0.01.
+    /// Mode d0 of the log-normal diameter distribution \[L\]. Default 0.01.
     pub diameter: f64,
     /// Standard deviation of the diameters, relative to d0 [-]; 0 = monodisperse.
     /// Default 0.1.
@@ -60,7 +60,7 @@ pub struct ParticlesConfig {
     pub size_min: f64,
     /// Upper truncation of the diameters, relative to d0 [-]. Default 1.25.
     pub size_max: f64,
-    /// Particle material density [ρ]. Default 1.
+    /// Particle material density \[ρ\]. Default 1.
     pub density: f64,
 }
 
@@ -120,7 +120,7 @@ pub struct PackingConfig {
     /// before the packing jams and delivers looser, softer packings (φ ≈ 0.59 against
     /// 0.66 in a 10 d0 cube, E ≈ 0.28 against 0.46 E; docs/calibration.md).
     pub insertion_fraction: f64,
-    /// Accepted |mean stress| of the delivered packing [E]. Default 1e-5.
+    /// Accepted |mean stress| of the delivered packing \[E\]. Default 1e-5.
     pub stress_tolerance: f64,
     /// Largest number of relaxation steps before giving up [-]. Default 200000.
     pub max_steps: u64,
@@ -153,7 +153,7 @@ impl Default for PackingConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct RunConfig {
-    /// Sliding distance [L] (sliding scenes).
+    /// Sliding distance \[L\] (sliding scenes).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub distance: Option<f64>,
     /// Number of steps.

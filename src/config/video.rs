@@ -20,24 +20,24 @@ pub enum Background {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct VideoConfig {
-    /// Frame width [px]; even (H.264 yuv420p), 64 to 7680. Default 1280.
+    /// Frame width \[px\]; even (H.264 yuv420p), 64 to 7680. Default 1280.
     pub width: u32,
-    /// Frame height [px]; even, 64 to 4320. Default 720.
+    /// Frame height \[px\]; even, 64 to 4320. Default 720.
     pub height: u32,
     /// Frames per second of the video [1/s], 1 to 240. Default 30.
     pub fps: u32,
     /// One video frame for every `frame_stride`-th frame of the run [-]. Default 1
     /// (every frame: at the paper's `frame_time` = 1, 0.1 L of sliding per video frame).
     pub frame_stride: u64,
-    /// Region shown along x, `[x0, x1]` [L] (periodic images fill it past the box).
+    /// Region shown along x, `[x0, x1]` \[L\] (periodic images fill it past the box).
     /// Default: the whole box length.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crop_x: Option<[f64; 2]>,
-    /// Region shown along y, `[y0, y1]` [L], e.g. the band around the interface.
+    /// Region shown along y, `[y0, y1]` \[L\], e.g. the band around the interface.
     /// Default: the whole initial height with a margin of 2% of it on each side.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crop_y: Option<[f64; 2]>,
-    /// Slab drawn along z, `[z0, z1]` [L]: only the particles whose centres lie in it
+    /// Slab drawn along z, `[z0, z1]` \[L\]: only the particles whose centres lie in it
     /// (the box's thickness wrapped periodically), e.g. a slice of a 3D block seen along
     /// z. Default: the whole thickness (the nearest particles hide the rest).
     #[serde(skip_serializing_if = "Option::is_none")]

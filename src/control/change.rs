@@ -7,16 +7,16 @@ use crate::config::SceneConfig;
 /// L = 1); it is checked by the scene file's own rules ([`SceneConfig::validate`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Change {
-    /// Normal pressure p_N on the top body [E] (`sliding.pressure`).
+    /// Normal pressure p_N on the top body \[E\] (`sliding.pressure`).
     Pressure(f64),
     /// Sliding velocity v of the top body [√(E/ρ)] (`sliding.velocity`).
     Velocity(f64),
-    /// Tensile strength σ_m [E] (`material.strength`). Whichever of γ and d* the scene
+    /// Tensile strength σ_m \[E\] (`material.strength`). Whichever of γ and d* the scene
     /// gives is kept; the other follows from d* = 32 γE/σ_m².
     Strength(f64),
     /// Surface energy γ [E·L] (`material.surface_energy`); d* follows.
     SurfaceEnergy(f64),
-    /// Critical length d* [L] (`material.critical_length`); γ = d* σ_m²/(32 E) follows.
+    /// Critical length d* \[L\] (`material.critical_length`); γ = d* σ_m²/(32 E) follows.
     CriticalLength(f64),
     /// Restitution coefficient η [-] (`material.restitution`).
     Restitution(f64),

@@ -58,7 +58,7 @@ pub enum Event {
         change: Change,
         /// Step boundary at which it took effect.
         step: u64,
-        /// Sliding distance then [L] (sliding scenes).
+        /// Sliding distance then \[L\] (sliding scenes).
         distance: Option<f64>,
         /// What it changed in the simulation (pair constants, dt, frame interval).
         retuned: Retuned,

@@ -27,7 +27,7 @@ pub struct ChangeRecord {
     pub step: u64,
     /// Simulated time then [L/√(E/ρ)].
     pub time: f64,
-    /// Sliding distance then [L] (sliding scenes).
+    /// Sliding distance then \[L\] (sliding scenes).
     pub distance: Option<f64>,
     /// The scene-file key.
     pub key: &'static str,

@@ -15,16 +15,16 @@ pub enum CohesionKey {
 /// reduced units (E = ρ = L = 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LiveParameters {
-    /// Normal pressure p_N [E] (sliding scenes under pressure control; `None` under gap
+    /// Normal pressure p_N \[E\] (sliding scenes under pressure control; `None` under gap
     /// control, where p_N is measured, not set).
     pub pressure: Option<f64>,
     /// Sliding velocity v [√(E/ρ)] (sliding scenes).
     pub velocity: Option<f64>,
-    /// Tensile strength σ_m [E].
+    /// Tensile strength σ_m \[E\].
     pub strength: f64,
     /// Surface energy γ [E·L] (given or derived).
     pub surface_energy: f64,
-    /// Critical length d* [L] (given or derived).
+    /// Critical length d* \[L\] (given or derived).
     pub critical_length: f64,
     /// Which of the two the scene gives.
     pub cohesion_key: CohesionKey,

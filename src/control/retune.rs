@@ -16,7 +16,7 @@ pub struct Retuned {
     pub dt: (f64, f64),
     /// Steps between frames before and after.
     pub frame_steps: (u64, u64),
-    /// Largest interaction distance beyond contact δ_cut before and after [L].
+    /// Largest interaction distance beyond contact δ_cut before and after \[L\].
     pub max_cutoff: (f64, f64),
     /// Fraction of size pairs beyond the validity limit d_m after the change [-].
     pub large_pair_fraction: f64,

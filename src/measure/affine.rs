@@ -18,15 +18,15 @@ use crate::sim::Simulation;
 /// Affine estimate of a periodic packing's elastic constants.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AffineModuli {
-    /// E_aff = μ(3λ + 2μ)/(λ + μ) for an isotropic fabric [E].
+    /// E_aff = μ(3λ + 2μ)/(λ + μ) for an isotropic fabric \[E\].
     pub youngs_modulus: f64,
     /// ν_aff = λ/(2(λ + μ)) for an isotropic fabric [-].
     pub poisson_ratio: f64,
-    /// μ_aff for an isotropic fabric [E].
+    /// μ_aff for an isotropic fabric \[E\].
     pub shear_modulus: f64,
-    /// Affine uniaxial C_xxxx from the actual fabric [E].
+    /// Affine uniaxial C_xxxx from the actual fabric \[E\].
     pub c_xxxx: f64,
-    /// Affine C_xxyy from the actual fabric [E].
+    /// Affine C_xxyy from the actual fabric \[E\].
     pub c_xxyy: f64,
     /// Interacting pairs per particle (gap ≤ δ_cut) [-].
     pub coordination: f64,

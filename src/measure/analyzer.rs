@@ -55,7 +55,7 @@ pub struct Observation {
     pub density_fit: Vec<Option<f64>>,
     /// TBL bounds (y/H) and thickness (h_TBL/H).
     pub tbl: TblBounds,
-    /// h_TBL [L].
+    /// h_TBL \[L\].
     pub h_tbl: f64,
     /// Moving average of h_TBL/H.
     pub h_tbl_avg: f64,

@@ -45,7 +45,7 @@ impl JunctionOutcome {
 pub struct JunctionCheck {
     /// Step.
     pub step: u64,
-    /// Displacement of the top body [L].
+    /// Displacement of the top body \[L\].
     pub travel: f64,
     /// Tangential force on the top body −F_x, mean since the previous check [E·L²].
     pub shear_force: f64,
@@ -53,7 +53,7 @@ pub struct JunctionCheck {
     pub bodies_connected: bool,
     /// Particles of the largest detached cluster (0 without one).
     pub debris_particles: u32,
-    /// Equivalent square side √(V_solid/(φ0 B)) of the largest detached cluster [L]:
+    /// Equivalent square side √(V_solid/(φ0 B)) of the largest detached cluster \[L\]:
     /// d for a block of the junction's size.
     pub debris_side: f64,
 }
@@ -61,23 +61,23 @@ pub struct JunctionCheck {
 /// The result of one junction test.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct JunctionResult {
-    /// Junction side d [L].
+    /// Junction side d \[L\].
     pub size: f64,
-    /// Thickness B [L].
+    /// Thickness B \[L\].
     pub thickness: f64,
     /// The outcome.
     pub outcome: JunctionOutcome,
-    /// Largest detached cluster's equivalent side over the test [L].
+    /// Largest detached cluster's equivalent side over the test \[L\].
     pub largest_debris_side: f64,
     /// Its particle count.
     pub largest_debris_particles: u32,
-    /// Top-body displacement at which the wear particle was first seen [L].
+    /// Top-body displacement at which the wear particle was first seen \[L\].
     pub detached_at: Option<f64>,
-    /// Top-body displacement from which the bodies stayed apart to the end [L].
+    /// Top-body displacement from which the bodies stayed apart to the end \[L\].
     pub separated_at: Option<f64>,
     /// Largest mean shear force on the top body [E·L²].
     pub peak_shear_force: f64,
-    /// Peak shear force over the junction's area d·B: the junction's shear strength [E].
+    /// Peak shear force over the junction's area d·B: the junction's shear strength \[E\].
     pub peak_junction_stress: f64,
     /// Bodies connected at the last check.
     pub bodies_connected_at_end: bool,
@@ -186,11 +186,11 @@ pub fn run_junction(
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DStarBracket {
     /// Largest size without a wear particle (plastic flow or separated) below the
-    /// smallest wear-particle size [L].
+    /// smallest wear-particle size \[L\].
     pub lower: Option<f64>,
-    /// Smallest size that made a wear particle [L].
+    /// Smallest size that made a wear particle \[L\].
     pub upper: Option<f64>,
-    /// Geometric mean of the bounds, when both exist [L].
+    /// Geometric mean of the bounds, when both exist \[L\].
     pub estimate: Option<f64>,
     /// Every size below `upper` made no wear particle and every size from it on did.
     pub monotonic: bool,

@@ -8,7 +8,7 @@ use serde::Serialize;
 /// The outcomes of every realisation of one junction size.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SizeTally {
-    /// Junction side d [L].
+    /// Junction side d \[L\].
     pub size: f64,
     /// Realisations run [-].
     pub runs: usize,

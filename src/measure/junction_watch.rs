@@ -35,7 +35,7 @@ pub struct JunctionWatch {
 }
 
 impl JunctionWatch {
-    /// A watch for a junction of side `size` [L], its top body moving `step_travel` [L]
+    /// A watch for a junction of side `size` \[L\], its top body moving `step_travel` \[L\]
     /// per step.
     pub fn new(config: &JunctionConfig, size: f64, step_travel: f64) -> Self {
         JunctionWatch {
@@ -69,7 +69,7 @@ impl JunctionWatch {
         self.checks.push(check);
     }
 
-    /// The travel at which the test ends as things stand [L]: the planned travel, or
+    /// The travel at which the test ends as things stand \[L\]: the planned travel, or
     /// `after_separation` past a lasting separation first seen within the planned
     /// travel (so the test runs at most `travel + after_separation` d).
     pub fn end_travel(&self) -> f64 {
@@ -90,13 +90,13 @@ impl JunctionWatch {
         self.detached_at.is_some() || steps >= self.end_step()
     }
 
-    /// Travel at the confirmed wear particle's first sighting [L].
+    /// Travel at the confirmed wear particle's first sighting \[L\].
     pub fn detached_at(&self) -> Option<f64> {
         self.detached_at
     }
 
     /// Travel at which the bodies disconnected for good (disconnected from that check
-    /// to the last) [L].
+    /// to the last) \[L\].
     pub fn separated_at(&self) -> Option<f64> {
         self.separated_at
     }

@@ -13,17 +13,17 @@ pub struct RawMeasurement {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Sliding distance [L].
+    /// Sliding distance \[L\].
     pub distance: f64,
-    /// Current height H [L].
+    /// Current height H \[L\].
     pub height: f64,
     /// Imposed velocity v0 [√(E/ρ)].
     pub velocity: f64,
-    /// Tangential stress on the top body, mean over the frame interval [E].
+    /// Tangential stress on the top body, mean over the frame interval \[E\].
     pub p_t_top: f64,
-    /// Tangential stress on the bottom body [E].
+    /// Tangential stress on the bottom body \[E\].
     pub p_t_bottom: f64,
-    /// Normal stress on the top body [E].
+    /// Normal stress on the top body \[E\].
     pub p_n: f64,
     /// Kinetic energy of the free particles [E·L³].
     pub kinetic_energy: f64,
@@ -40,14 +40,14 @@ pub struct RawMeasurement {
     pub wear_particles: usize,
     /// Particles in the largest wear particle (0 without one).
     pub largest_wear_particles: u32,
-    /// Equivalent diameter of the largest wear particle [L].
+    /// Equivalent diameter of the largest wear particle \[L\].
     pub largest_wear_diameter: Option<f64>,
-    /// The largest in-plane size 2√2 R_g of a wear particle [L] (the regime's
+    /// The largest in-plane size 2√2 R_g of a wear particle \[L\] (the regime's
     /// large-particle test).
     pub largest_wear_span: Option<f64>,
     /// A path of interacting particles joins the two bodies.
     pub bodies_connected: bool,
-    /// Every wear particle, largest first: particle count, equivalent diameter [L],
+    /// Every wear particle, largest first: particle count, equivalent diameter \[L\],
     /// angular velocity [√(E/ρ)/L].
     pub wear_particle_list: Vec<WearParticle>,
     /// Ids of the particles that make up the wear particles, ascending (what a view

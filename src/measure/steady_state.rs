@@ -17,11 +17,11 @@ pub const STEADY_STATE_BLOCKS: usize = 5;
 /// variant does).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteadyState {
-    /// First sliding distance averaged [L].
+    /// First sliding distance averaged \[L\].
     pub from: f64,
     /// Frames averaged.
     pub frames: usize,
-    /// Tangential stress on the top body p_T [E].
+    /// Tangential stress on the top body p_T \[E\].
     pub p_t: Option<BlockMean>,
     /// ρ_TBL/ρ0 over the frames whose Gaussian fit succeeded [-].
     pub rho_tbl: Option<BlockMean>,

@@ -64,11 +64,11 @@ pub fn fit_line(x: &[f64], y: &[f64]) -> Option<LinearFit> {
 /// σ_xx and the lateral strains alone are given too.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TensionProperties {
-    /// Young's modulus of the isotropic fit [E].
+    /// Young's modulus of the isotropic fit \[E\].
     pub youngs_modulus: f64,
     /// Poisson's ratio of the isotropic fit [-].
     pub poisson_ratio: f64,
-    /// Apparent modulus: initial slope of σ_xx against ε_xx [E].
+    /// Apparent modulus: initial slope of σ_xx against ε_xx \[E\].
     pub apparent_modulus: f64,
     /// Apparent Poisson ratio −dε_lat/dε_xx, mean of the y and z axes [-].
     pub apparent_poisson_ratio: f64,
@@ -76,7 +76,7 @@ pub struct TensionProperties {
     pub apparent_poisson_ratio_y: f64,
     /// Apparent Poisson ratio from the z axis alone [-].
     pub apparent_poisson_ratio_z: f64,
-    /// Largest σ_xx: the tensile strength of the DEM solid [E].
+    /// Largest σ_xx: the tensile strength of the DEM solid \[E\].
     pub peak_stress: f64,
     /// ε_xx at the peak [-].
     pub strain_at_peak: f64,
@@ -84,7 +84,7 @@ pub struct TensionProperties {
     pub fit_strain: f64,
     /// Samples in the fit.
     pub fit_points: usize,
-    /// Largest |σ_yy|, |σ_zz| up to the peak: how well the sides were held stress-free [E].
+    /// Largest |σ_yy|, |σ_zz| up to the peak: how well the sides were held stress-free \[E\].
     pub lateral_stress: f64,
     /// The stress fell below [`LOCALISED_FRACTION`] of the peak by the end: a crack
     /// crossed the box.
@@ -134,15 +134,15 @@ pub fn isotropic_fit(samples: &[StrainSample]) -> Option<(f64, f64)> {
 /// shear strain γ = ε_xx − ε_yy of the 45° axes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ShearProperties {
-    /// Shear modulus: initial slope of τ against γ [E].
+    /// Shear modulus: initial slope of τ against γ \[E\].
     pub shear_modulus: f64,
-    /// Largest τ: the shear strength τ_m [E].
+    /// Largest τ: the shear strength τ_m \[E\].
     pub peak_shear_stress: f64,
     /// γ at the peak [-].
     pub strain_at_peak: f64,
-    /// Mean τ over the last fifth of the test (after the peak: the flow stress) [E].
+    /// Mean τ over the last fifth of the test (after the peak: the flow stress) \[E\].
     pub residual_shear_stress: f64,
-    /// Mean stress tr σ/3 at the peak (dilatancy under isochoric in-plane strain) [E].
+    /// Mean stress tr σ/3 at the peak (dilatancy under isochoric in-plane strain) \[E\].
     pub mean_stress_at_peak: f64,
     /// End of the fitted initial range of ε_xx [-] (γ ≤ 2 × this).
     pub fit_strain: f64,

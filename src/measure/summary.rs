@@ -14,7 +14,7 @@ pub const SUMMARY_RULE: &str = "frames with sliding distance >= transient_fracti
 /// frame, not the whole observation with its profiles.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SummaryPoint {
-    /// Sliding distance [L].
+    /// Sliding distance \[L\].
     pub distance: f64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
@@ -22,9 +22,9 @@ pub struct SummaryPoint {
     pub h_tbl_over_h: f64,
     /// ρ_TBL/ρ0, None when the fit failed.
     pub rho_tbl: Option<f64>,
-    /// p_T on the top body [E].
+    /// p_T on the top body \[E\].
     pub p_t: f64,
-    /// p_N on the top body [E].
+    /// p_N on the top body \[E\].
     pub p_n: f64,
     /// Regime label.
     pub regime: Regime,
@@ -53,7 +53,7 @@ pub struct Summary {
     pub frames_used: usize,
     /// Frames in the run.
     pub frames_total: usize,
-    /// Sliding distance range averaged [L].
+    /// Sliding distance range averaged \[L\].
     pub distance_range: [f64; 2],
     /// Mean h_TBL/H.
     pub h_tbl_over_h: Option<f64>,
@@ -61,9 +61,9 @@ pub struct Summary {
     pub rho_tbl_over_rho0: Option<f64>,
     /// Frames with a successful fit.
     pub fits: usize,
-    /// Mean p_T on the top body [E].
+    /// Mean p_T on the top body \[E\].
     pub p_t: Option<f64>,
-    /// Mean p_N on the top body [E].
+    /// Mean p_N on the top body \[E\].
     pub p_n: Option<f64>,
     /// p_T/(0.22 σ_m): 1 in full contact.
     pub p_t_over_tau_m: Option<f64>,
@@ -71,12 +71,12 @@ pub struct Summary {
     pub p_t_over_tau_m_rho: Option<f64>,
     /// Simulated time in each regime over the whole run [L/√(E/ρ)].
     pub time_in_regime: std::collections::BTreeMap<String, f64>,
-    /// First sliding distance labelled large-particles, if any [L].
+    /// First sliding distance labelled large-particles, if any \[L\].
     pub large_particles_from: Option<f64>,
 }
 
 impl Summary {
-    /// Summarises the frames of a run; `strength` is σ_m [E].
+    /// Summarises the frames of a run; `strength` is σ_m \[E\].
     pub fn of(observations: &[SummaryPoint], strength: f64, transient_fraction: f64) -> Summary {
         let total = observations.len();
         let last = observations.last().map_or(0.0, |o| o.distance);

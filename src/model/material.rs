@@ -7,9 +7,9 @@ use thiserror::Error;
 /// discrete particles must carry (SPEC §2). All values in reduced units (E = ρ = L = 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
-    /// Young's modulus E [E]; 1 in reduced units.
+    /// Young's modulus E \[E\]; 1 in reduced units.
     pub youngs_modulus: f64,
-    /// Tensile strength σ_m [E].
+    /// Tensile strength σ_m \[E\].
     pub strength: f64,
     /// Surface energy γ [E·L].
     pub surface_energy: f64,
@@ -21,7 +21,7 @@ pub struct Material {
     /// area A_n = 2√3 r_eff²/(√6 (1 − 2ν)) and the tangential one A_t = A_n (1 − 4ν)/(1 + ν).
     /// At 1/4 (the 2023 paper's model) A_t = 0: no tangential force, no rotation.
     pub poisson_ratio: f64,
-    /// Largest tangential stress of a pair σ_t,max [E]: the tangential force is capped at
+    /// Largest tangential stress of a pair σ_t,max \[E\]: the tangential force is capped at
     /// A_t σ_t,max (less beyond contact, see [`super::PairLaw`]). Unused at ν = 1/4.
     pub shear_strength: f64,
 }
@@ -66,7 +66,7 @@ impl Material {
     }
 
     /// The same material under the full 2022 law: Poisson ratio ν and pair shear
-    /// strength σ_t,max [E], checking both.
+    /// strength σ_t,max \[E\], checking both.
     pub fn with_tangential(
         mut self,
         poisson_ratio: f64,
@@ -160,27 +160,27 @@ impl Material {
         Ok(())
     }
 
-    /// Critical length scale d* = 32 γE/σ_m² [L]: the smallest adhesive wear particle.
+    /// Critical length scale d* = 32 γE/σ_m² \[L\]: the smallest adhesive wear particle.
     pub fn critical_length(&self) -> f64 {
         32.0 * self.surface_energy * self.youngs_modulus / (self.strength * self.strength)
     }
 
-    /// Validity limit d_m = 4 γE/σ_m² [L] on r_i + r_j.
+    /// Validity limit d_m = 4 γE/σ_m² \[L\] on r_i + r_j.
     pub fn max_pair_diameter(&self) -> f64 {
         4.0 * self.surface_energy * self.youngs_modulus / (self.strength * self.strength)
     }
 
-    /// Fracture distance δ_f = 4γ/σ_m [L] (independent of the radii).
+    /// Fracture distance δ_f = 4γ/σ_m \[L\] (independent of the radii).
     pub fn fracture_distance(&self) -> f64 {
         4.0 * self.surface_energy / self.strength
     }
 
-    /// Elastic limit δ_e = (r_i + r_j) σ_m / E [L] for a pair of summed radii `sum_radii`.
+    /// Elastic limit δ_e = (r_i + r_j) σ_m / E \[L\] for a pair of summed radii `sum_radii`.
     pub fn elastic_distance(&self, sum_radii: f64) -> f64 {
         sum_radii * self.strength / self.youngs_modulus
     }
 
-    /// Shear strength of the solid τ_m ≈ 0.22 σ_m [E] reported by the 2023 paper for its
+    /// Shear strength of the solid τ_m ≈ 0.22 σ_m \[E\] reported by the 2023 paper for its
     /// model (not the pair's σ_t,max, [`Material::shear_strength`]).
     pub fn paper_shear_strength(&self) -> f64 {
         0.22 * self.strength

@@ -9,13 +9,13 @@ use super::{LargePairRule, Material, TangentialConstants};
 /// "damping masses", see [`PairLaw::damping`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PairLaw {
-    /// Young's modulus E [E].
+    /// Young's modulus E \[E\].
     pub youngs_modulus: f64,
     /// σ_m / E [-]: δ_e = (r_i + r_j) σ_m / E.
     pub strain_at_strength: f64,
-    /// Fracture distance δ_f = 4γ/σ_m [L].
+    /// Fracture distance δ_f = 4γ/σ_m \[L\].
     pub fracture_distance: f64,
-    /// Validity limit d_m = 4γE/σ_m² [L].
+    /// Validity limit d_m = 4γE/σ_m² \[L\].
     pub max_pair_diameter: f64,
     /// Large-pair rule.
     pub large_pair_rule: LargePairRule,
@@ -31,7 +31,7 @@ pub struct PairLaw {
     /// Tangential over normal contact area A_t/A_n = (1 − 4ν)/(1 + ν) [-]; 0 at
     /// ν = 1/4, where the law has no tangential part.
     pub tangential_ratio: f64,
-    /// Largest tangential stress of a pair σ_t,max [E].
+    /// Largest tangential stress of a pair σ_t,max \[E\].
     pub shear_strength: f64,
     /// √(A_t/A_n) [-]: c_t = √(A_t/A_n) c_n (both dashpots 2(1 − η)/π √(k m_eff)).
     pub tangential_damping_ratio: f64,
@@ -62,13 +62,13 @@ const TANGENTIAL_MODE_FACTOR: f64 = 3.5;
 pub struct PairConstants {
     /// Stiffness k = A_eff E/(r_i + r_j), A_eff = 2√2 min(r_i, r_j)² [E·L].
     pub stiffness: f64,
-    /// Elastic limit δ_e [L].
+    /// Elastic limit δ_e \[L\].
     pub elastic_limit: f64,
-    /// End of the interaction δ_cut [L]: δ_f for regular pairs, δ_e ρ^(−s) for large ones.
+    /// End of the interaction δ_cut \[L\]: δ_f for regular pairs, δ_e ρ^(−s) for large ones.
     pub cutoff: f64,
     /// Slope magnitude of the softening branch k δ_e/(δ_f − δ_e) [E·L]; 0 for large pairs.
     pub softening_slope: f64,
-    /// Fracture distance δ_f [L] (end of the softening branch).
+    /// Fracture distance δ_f \[L\] (end of the softening branch).
     pub fracture_distance: f64,
 }
 
@@ -113,7 +113,7 @@ impl PairLaw {
     }
 
     /// The tangential constants of a pair of radii whose sum is `sum`, whose smaller is
-    /// `r_eff` [L] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
+    /// `r_eff` \[L\] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
     /// those of [`PairLaw::tangential_of`] with the pair's normal constants.
     #[inline(always)]
     pub fn tangential_constants(
@@ -129,7 +129,7 @@ impl PairLaw {
 
     /// The tangential constants of a pair of normal stiffness `normal_stiffness` k_n
     /// [E·L], normal damping `normal_damping` c_n [√(Eρ)·L²] and radii summing to `sum`
-    /// [L]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
+    /// \[L\]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
     /// 2(1 − η)/π √(k_t m_eff), cap A_t σ_t,max = k_t (r_i + r_j) σ_t,max/E. (The
     /// kernel derives them from the normal constants it already has.)
     #[inline(always)]
@@ -162,14 +162,14 @@ impl PairLaw {
         self
     }
 
-    /// Constants of the pair (r_i, r_j) [L].
+    /// Constants of the pair (r_i, r_j) \[L\].
     #[inline(always)]
     pub fn constants(&self, ri: f64, rj: f64) -> PairConstants {
         self.constants_of(ri + rj, ri.min(rj))
     }
 
     /// Constants of a pair of radii whose sum is `sum` = r_i + r_j and whose smaller is
-    /// `r_eff` = min(r_i, r_j) [L] (what [`PairLaw::constants`] computes from the radii).
+    /// `r_eff` = min(r_i, r_j) \[L\] (what [`PairLaw::constants`] computes from the radii).
     #[inline(always)]
     pub fn constants_of(&self, sum: f64, r_eff: f64) -> PairConstants {
         match self.variant() {
@@ -247,7 +247,7 @@ impl PairLaw {
     }
 
     /// Largest interaction distance beyond contact, max over pairs of radii in
-    /// [r_min, r_max] of δ_cut [L].
+    /// [r_min, r_max] of δ_cut \[L\].
     pub fn max_cutoff(&self, r_min: f64, r_max: f64) -> f64 {
         // δ_cut is δ_f for regular pairs and at most δ_e(r_i + r_j) for large ones;
         // it is monotone in r_i + r_j within each branch, so the extremes bracket it.
@@ -280,7 +280,7 @@ impl PairLaw {
 }
 
 impl PairConstants {
-    /// The elastic/cohesive normal force F_N(δ) at gap δ [L] (negative δ = overlap) [E·L²].
+    /// The elastic/cohesive normal force F_N(δ) at gap δ \[L\] (negative δ = overlap) [E·L²].
     /// Positive values attract (force on i along +n, towards j).
     #[inline(always)]
     pub fn force(&self, gap: f64) -> f64 {

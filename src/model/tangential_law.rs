@@ -28,7 +28,7 @@ pub struct TangentialConstants {
 pub struct TangentialPair {
     /// Tangential force on i (its opposite on j) [E·L²].
     pub force: DVec3,
-    /// The pair's history after this evaluation ξ [L]: the elastic tangential
+    /// The pair's history after this evaluation ξ \[L\]: the elastic tangential
     /// displacement of j relative to i, in the tangent plane; zero beyond the
     /// interaction range (the history is dropped).
     pub history: DVec3,
@@ -42,7 +42,7 @@ pub struct TangentialPair {
 
 impl TangentialConstants {
     /// The pair's tangential force and its new history, from the unit normal `n` (from i
-    /// to j), the gap δ [L] (negative = overlap), the end of the interaction δ_cut [L],
+    /// to j), the gap δ \[L\] (negative = overlap), the end of the interaction δ_cut \[L\],
     /// the relative velocity `velocity` = v_j − v_i [√(E/ρ)], the spin sum
     /// `spin_sum` = u_i + u_j = r_i ω_i + r_j ω_j [√(E/ρ)], the history before the
     /// evaluation and the time step `dt` over which it advances [L/√(E/ρ)] (0: the

@@ -39,16 +39,16 @@ pub fn darken(c: Rgb, factor: f64) -> Rgb {
 /// band drawn in the colour of its centre).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeightColors {
-    /// Height drawn in the bottom colour [L].
+    /// Height drawn in the bottom colour \[L\].
     pub lo: f64,
-    /// Height drawn in the top colour [L].
+    /// Height drawn in the top colour \[L\].
     pub hi: f64,
     /// Number of discrete bands; 0 = continuous.
     pub bands: u32,
 }
 
 impl HeightColors {
-    /// The colour of height `y` [L].
+    /// The colour of height `y` \[L\].
     pub fn color(&self, y: f64) -> Rgb {
         let span = self.hi - self.lo;
         let t = if span > 0.0 {

@@ -60,7 +60,7 @@ pub struct SinkReport {
     pub frames_dropped: u64,
     /// Frames it handled.
     pub frames_written: u64,
-    /// Wall time its thread spent handling frames and finishing [s].
+    /// Wall time its thread spent handling frames and finishing \[s\].
     pub busy_seconds: f64,
     /// Why it stopped early, if it did.
     pub error: Option<String>,

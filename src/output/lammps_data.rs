@@ -30,7 +30,7 @@ use crate::sim::FREE;
 use std::io::Write;
 
 /// Writes `state` as a LAMMPS data file; `density` is the particles' material density
-/// [ρ], `title` goes into the first line.
+/// \[ρ\], `title` goes into the first line.
 pub fn write_lammps_data(
     out: &mut impl Write,
     state: &ParticleDump,

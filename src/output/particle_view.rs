@@ -75,7 +75,7 @@ pub struct ParticleGroup {
     pub kind: GroupKind,
     /// Particle ids, ascending.
     pub ids: Vec<u32>,
-    /// Radii [L].
+    /// Radii \[L\].
     pub radii: Vec<f32>,
     /// Colours (by initial height).
     pub colors: Vec<Rgb>,
@@ -92,7 +92,7 @@ pub struct ParticleView {
     pub total: usize,
     /// Particles drawn per frame.
     pub shown: usize,
-    /// Height of the initial interface between the bodies [L].
+    /// Height of the initial interface between the bodies \[L\].
     pub interface_height: f64,
 }
 
@@ -169,7 +169,7 @@ impl ParticleView {
         (id as usize).is_multiple_of(self.stride) && (id as usize) < self.total
     }
 
-    /// Positions of a group's particles [L], as f32 for the viewer.
+    /// Positions of a group's particles \[L\], as f32 for the viewer.
     pub fn positions(group: &ParticleGroup, p: &FrameParticles) -> Vec<[f32; 3]> {
         group
             .ids
@@ -178,8 +178,8 @@ impl ParticleView {
             .collect()
     }
 
-    /// The drawn particles among `members` (e.g. the wear particles): positions [L] and
-    /// highlight radii [L].
+    /// The drawn particles among `members` (e.g. the wear particles): positions \[L\] and
+    /// highlight radii \[L\].
     pub fn highlight(&self, members: &[u32], p: &FrameParticles) -> (Vec<[f32; 3]>, Vec<f32>) {
         members
             .iter()

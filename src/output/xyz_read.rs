@@ -24,9 +24,9 @@ pub struct XyzFrame {
     pub step: u64,
     /// Simulated time (`Time=`) [L/√(E/ρ)].
     pub time: f64,
-    /// Cell lengths (`Lattice=` diagonal) [L]; y is the current height H.
+    /// Cell lengths (`Lattice=` diagonal) \[L\]; y is the current height H.
     pub lengths: DVec3,
-    /// Lower corner (`Origin=`) [L]; y is the bottom of the system.
+    /// Lower corner (`Origin=`) \[L\]; y is the bottom of the system.
     pub origin: DVec3,
     /// Particles in id order (velocities zero when the dump has no `velo`).
     pub particles: FrameParticles,

@@ -45,29 +45,29 @@ impl PackingSource for GeneratePackings {
 pub enum SceneKind {
     /// The sliding system: bodies 0 (bottom, fixed) and 1 (top, driven).
     Sliding {
-        /// Imposed normal pressure p_N [E].
+        /// Imposed normal pressure p_N \[E\].
         pressure: f64,
         /// Sliding velocity v [√(E/ρ)].
         velocity: f64,
-        /// Initial height H0 [L].
+        /// Initial height H0 \[L\].
         initial_height: f64,
         /// Initial bulk solid fraction ρ0/ρ of the packings [-].
         initial_density: f64,
-        /// Height of the bottom of the system (bottom of the fixed layer) [L].
+        /// Height of the bottom of the system (bottom of the fixed layer) \[L\].
         bottom: f64,
-        /// Thickness of each rigid layer [L].
+        /// Thickness of each rigid layer \[L\].
         rigid_layer: f64,
-        /// Reference diameter d0 [L].
+        /// Reference diameter d0 \[L\].
         diameter: f64,
     },
     /// The junction test: bodies 0 (bottom, fixed) and 1 (top, dragged without normal
     /// load) joined by one square junction.
     Junction {
-        /// Junction side d [L].
+        /// Junction side d \[L\].
         size: f64,
         /// x-velocity of the top body [√(E/ρ)].
         velocity: f64,
-        /// Thickness B [L].
+        /// Thickness B \[L\].
         thickness: f64,
         /// Solid fraction φ0 of the packing the system was cut from [-].
         solid_fraction: f64,
@@ -181,7 +181,7 @@ pub fn scene_time_step(config: &SceneConfig) -> Result<f64, SceneError> {
     ))
 }
 
-/// Smallest and largest radius that can occur in the scene [L].
+/// Smallest and largest radius that can occur in the scene \[L\].
 pub fn radius_bounds(config: &SceneConfig) -> (f64, f64) {
     if config.particle.is_empty() {
         size_distribution(config).radius_bounds()

@@ -18,15 +18,15 @@ pub const TANGENTIAL_COST: f64 = 2.0;
 /// Derived quantities of a scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Derived {
-    /// Critical length d* = 32γE/σ_m² [L].
+    /// Critical length d* = 32γE/σ_m² \[L\].
     pub critical_length: f64,
     /// Surface energy γ [E·L].
     pub surface_energy: f64,
-    /// Validity limit d_m = 4γE/σ_m² [L].
+    /// Validity limit d_m = 4γE/σ_m² \[L\].
     pub max_pair_diameter: f64,
-    /// δ_e of two particles of diameter d0 [L].
+    /// δ_e of two particles of diameter d0 \[L\].
     pub elastic_limit_d0: f64,
-    /// δ_f = 4γ/σ_m [L].
+    /// δ_f = 4γ/σ_m \[L\].
     pub fracture_distance: f64,
     /// Fraction of size pairs with r_i + r_j > d_m (large-pair rule applies) [-].
     pub large_pair_fraction: f64,
@@ -34,14 +34,14 @@ pub struct Derived {
     pub dt: f64,
     /// Particle count (estimated from the target solid fraction for packings).
     pub particles: u64,
-    /// Estimated memory of the particles and their neighbour list [bytes]
+    /// Estimated memory of the particles and their neighbour list \[bytes\]
     /// ([`Footprint::bytes`]).
     pub memory: f64,
     /// Steps of the run.
     pub steps: u64,
     /// Steps between frames.
     pub frame_steps: u64,
-    /// Estimated wall time of the run at the nominal throughput [s].
+    /// Estimated wall time of the run at the nominal throughput \[s\].
     pub estimated_seconds: f64,
 }
 

@@ -14,7 +14,7 @@ use crate::config::{number, SceneConfig};
 use crate::model::PairLaw;
 use rand::SeedableRng;
 
-/// Memory of one particle besides its neighbour-list entries [bytes]: its state (109 B
+/// Memory of one particle besides its neighbour-list entries \[bytes\]: its state (109 B
 /// in `Particles`), the list's offsets and built positions (28 B), the cell sort, the
 /// frame copies on their way to the recorder and the measurements' per-particle
 /// arrays, and a packing of the same size while the scene is built. Measured
@@ -25,7 +25,7 @@ use rand::SeedableRng;
 /// estimate 2.37 kB.
 pub const BYTES_PER_PARTICLE: f64 = 2048.0;
 
-/// Memory of one neighbour-list entry [bytes]: the packed partner and image (u32); the
+/// Memory of one neighbour-list entry \[bytes\]: the packed partner and image (u32); the
 /// full 2022 law adds its tangential history (24 B more).
 pub const BYTES_PER_LIST_ENTRY: f64 = 4.0;
 
@@ -38,7 +38,7 @@ const VOLUME_SAMPLES: usize = 4000;
 /// A memory limit and where it comes from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MemoryLimit {
-    /// The limit [bytes].
+    /// The limit \[bytes\].
     pub bytes: f64,
     /// What it is, for messages ("the 12.3 GB of available memory (MemAvailable …)").
     pub source: String,
@@ -51,7 +51,7 @@ pub struct Footprint {
     pub particles: u64,
     /// Neighbour-list entries per particle (a half list) [-].
     pub list_entries: f64,
-    /// Estimated memory [bytes].
+    /// Estimated memory \[bytes\].
     pub bytes: f64,
     /// Steps of the run [-].
     pub run_steps: u64,

@@ -8,15 +8,15 @@ use crate::sim::{Particles, RigidBody, FREE};
 /// Geometry and load of a junction test.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JunctionSetup {
-    /// Junction side d, along x and y [L].
+    /// Junction side d, along x and y \[L\].
     pub size: f64,
-    /// x of the junction's centre [L] (periodic in x: any value).
+    /// x of the junction's centre \[L\] (periodic in x: any value).
     pub centre: f64,
-    /// Thickness of each rigid layer [L].
+    /// Thickness of each rigid layer \[L\].
     pub rigid_layer: f64,
     /// x-velocity of the top body [√(E/ρ)].
     pub velocity: f64,
-    /// Particle density [ρ].
+    /// Particle density \[ρ\].
     pub density: f64,
 }
 

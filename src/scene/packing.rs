@@ -54,13 +54,13 @@ pub const PACKING_ALGORITHM_VERSION: u32 = 10;
 /// Everything that determines a packing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PackingSpec {
-    /// Target box lengths [L].
+    /// Target box lengths \[L\].
     pub lengths: DVec3,
     /// Box axes allowed to move during relaxation.
     pub movable: [bool; 3],
     /// Diameter distribution.
     pub sizes: SizeDistribution,
-    /// Particle density [ρ].
+    /// Particle density \[ρ\].
     pub density: f64,
     /// The material whose cohesive law the packing must be stress-free under.
     pub material: Material,
@@ -68,13 +68,13 @@ pub struct PackingSpec {
     pub fraction: f64,
     /// Solid fraction at insertion [-].
     pub insertion_fraction: f64,
-    /// Accepted |mean stress| [E].
+    /// Accepted |mean stress| \[E\].
     pub stress_tolerance: f64,
     /// Step budget.
     pub max_steps: u64,
     /// Time step factor C_dt [-].
     pub dt_factor: f64,
-    /// Verlet skin [L].
+    /// Verlet skin \[L\].
     pub skin: f64,
     /// Random seed.
     pub seed: u64,
@@ -88,9 +88,9 @@ pub struct PackingSpec {
 /// What the relaxation reached.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PackingReport {
-    /// Final contact stress tensor, tension positive [E] (rows).
+    /// Final contact stress tensor, tension positive \[E\] (rows).
     pub stress: [[f64; 3]; 3],
-    /// Mean stress tr(σ)/3 [E].
+    /// Mean stress tr(σ)/3 \[E\].
     pub mean_stress: f64,
     /// Solid volume fraction [-].
     pub fraction: f64,
@@ -107,11 +107,11 @@ pub struct PackingReport {
 /// A relaxed packing in a periodic box.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Packing {
-    /// Box lengths [L].
+    /// Box lengths \[L\].
     pub lengths: DVec3,
-    /// Centres, wrapped into the box [L].
+    /// Centres, wrapped into the box \[L\].
     pub positions: Vec<DVec3>,
-    /// Radii [L].
+    /// Radii \[L\].
     pub radii: Vec<f64>,
     /// Relaxation report.
     pub report: PackingReport,
@@ -124,13 +124,13 @@ pub struct PackingProgress {
     pub steps: u64,
     /// Stage: 'A' (jamming, no cohesion) or 'B' (cohesive, zero stress).
     pub stage: char,
-    /// Current mean stress [E].
+    /// Current mean stress \[E\].
     pub mean_stress: f64,
     /// Current solid fraction [-].
     pub fraction: f64,
     /// Kinetic energy [E·L³].
     pub kinetic_energy: f64,
-    /// Diagonal of the stress tensor [E].
+    /// Diagonal of the stress tensor \[E\].
     pub stress_diagonal: [f64; 3],
 }
 

@@ -7,7 +7,7 @@ use rand_distr::{Distribution, LogNormal};
 /// A truncated log-normal diameter distribution.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SizeDistribution {
-    /// Mode d0 [L].
+    /// Mode d0 \[L\].
     pub mode: f64,
     /// Standard deviation relative to d0 [-] (0 = monodisperse).
     pub relative_std: f64,
@@ -45,7 +45,7 @@ impl SizeDistribution {
         self.mode.ln() + s * s
     }
 
-    /// Draws one diameter [L] (rejection outside the truncation).
+    /// Draws one diameter \[L\] (rejection outside the truncation).
     pub fn sample<R: Rng>(&self, rng: &mut R) -> f64 {
         let sigma = self.sigma_ln();
         if sigma == 0.0 {
@@ -64,7 +64,7 @@ impl SizeDistribution {
         }
     }
 
-    /// Smallest and largest possible radius [L].
+    /// Smallest and largest possible radius \[L\].
     pub fn radius_bounds(&self) -> (f64, f64) {
         if self.relative_std <= 0.0 {
             (0.5 * self.mode, 0.5 * self.mode)

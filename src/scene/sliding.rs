@@ -9,18 +9,18 @@ use glam::DVec3;
 /// Geometry and loads of a sliding system.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlidingSetup {
-    /// Thickness of each rigid layer [L] (1.5 d0 in the paper).
+    /// Thickness of each rigid layer \[L\] (1.5 d0 in the paper).
     pub rigid_layer: f64,
-    /// Amplitude a of the layers' corrugation [L] (0: flat, as in the paper).
+    /// Amplitude a of the layers' corrugation \[L\] (0: flat, as in the paper).
     pub roughness: f64,
-    /// Requested wavelength λ of the corrugation [L] (rounded to a whole number per box
+    /// Requested wavelength λ of the corrugation \[L\] (rounded to a whole number per box
     /// length).
     pub wavelength: f64,
-    /// Normal pressure on the top body [E].
+    /// Normal pressure on the top body \[E\].
     pub pressure: f64,
     /// x-velocity of the top body [√(E/ρ)].
     pub velocity: f64,
-    /// Particle density [ρ].
+    /// Particle density \[ρ\].
     pub density: f64,
 }
 
@@ -39,7 +39,7 @@ pub const TOP: usize = 1;
 /// the packing form the fixed body; those less than `rigid_layer` below its top form
 /// the driven body (plus the corrugation's profile, [`LayerProfile`]). Returns the
 /// particles (body tags set), the bodies, and the initial height H (bottom of the bottom
-/// layer to top of the top layer) [L].
+/// layer to top of the top layer) \[L\].
 pub fn assemble_sliding(
     packing: &Packing,
     x_offset: f64,
@@ -178,7 +178,7 @@ fn stack(
 }
 
 /// The corrugation of the rigid layers: a(1 + sin 2πx/λ) added to the layers' thickness
-/// [L], λ the requested wavelength rounded so that the box length `lx` holds a whole
+/// \[L\], λ the requested wavelength rounded so that the box length `lx` holds a whole
 /// number of them; the top layer's profile is shifted by λ/4. With a = 0 both are 0.
 #[derive(Debug, Clone, Copy)]
 pub struct LayerProfile {
@@ -187,8 +187,8 @@ pub struct LayerProfile {
 }
 
 impl LayerProfile {
-    /// The profile of amplitude `amplitude` [L] and requested wavelength `wavelength`
-    /// [L] in a box of length `lx` [L].
+    /// The profile of amplitude `amplitude` \[L\] and requested wavelength `wavelength`
+    /// \[L\] in a box of length `lx` \[L\].
     pub fn new(amplitude: f64, wavelength: f64, lx: f64) -> Self {
         let periods = (lx / wavelength).round().max(1.0);
         LayerProfile {
@@ -197,17 +197,17 @@ impl LayerProfile {
         }
     }
 
-    /// The wavelength in use [L].
+    /// The wavelength in use \[L\].
     pub fn wavelength(&self) -> f64 {
         self.wavelength
     }
 
-    /// Height of the teeth above the flat layer's thickness, 2a [L].
+    /// Height of the teeth above the flat layer's thickness, 2a \[L\].
     pub fn crest(&self) -> f64 {
         2.0 * self.amplitude
     }
 
-    /// Extra thickness of the bottom layer at x [L].
+    /// Extra thickness of the bottom layer at x \[L\].
     pub fn bottom(&self, x: f64) -> f64 {
         if self.amplitude == 0.0 {
             return 0.0;
@@ -216,14 +216,14 @@ impl LayerProfile {
         self.amplitude * (1.0 + phase.sin())
     }
 
-    /// Extra thickness of the top layer at x [L].
+    /// Extra thickness of the top layer at x \[L\].
     pub fn top(&self, x: f64) -> f64 {
         self.bottom(x + 0.25 * self.wavelength)
     }
 }
 
 /// The two rigid bodies of a sheared system: [`BOTTOM`] fixed, [`TOP`] dragged along x
-/// at `velocity` [√(E/ρ)] under the normal `pressure` [E] (y free).
+/// at `velocity` [√(E/ρ)] under the normal `pressure` \[E\] (y free).
 pub fn fixed_and_driven_bodies(velocity: f64, pressure: f64) -> Vec<RigidBody> {
     vec![
         RigidBody::fixed("bottom"),

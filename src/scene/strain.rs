@@ -41,11 +41,11 @@ pub struct StrainSample {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Box lengths [L].
+    /// Box lengths \[L\].
     pub lengths: [f64; 3],
     /// Engineering strains L_a/L_a0 − 1 [-].
     pub strain: [f64; 3],
-    /// Contact (virial) stress tensor, tension positive, rows [E].
+    /// Contact (virial) stress tensor, tension positive, rows \[E\].
     pub stress: [[f64; 3]; 3],
     /// Kinetic energy of the particles [E·L³].
     pub kinetic_energy: f64,

@@ -12,7 +12,7 @@ pub enum BodyKind {
     Driven {
         /// Imposed x-velocity v [√(E/ρ)].
         velocity_x: f64,
-        /// Imposed normal pressure p_N, pushing the body towards −y [E].
+        /// Imposed normal pressure p_N, pushing the body towards −y \[E\].
         pressure: f64,
     },
     /// Translates only, its motion imposed (gap control): x-velocity v, z fixed, and y
@@ -22,16 +22,16 @@ pub enum BodyKind {
     GapControlled {
         /// Imposed x-velocity v [√(E/ρ)].
         velocity_x: f64,
-        /// Total compression of the gap, positive closing it [L].
+        /// Total compression of the gap, positive closing it \[L\].
         gap_change: f64,
-        /// Sliding distance over which the compression is applied linearly [L] (> 0
+        /// Sliding distance over which the compression is applied linearly \[L\] (> 0
         /// when gap_change ≠ 0).
         gap_ramp: f64,
     },
 }
 
 impl BodyKind {
-    /// The imposed y-displacement of a gap-controlled body after sliding `distance` [L]
+    /// The imposed y-displacement of a gap-controlled body after sliding `distance` \[L\]
     /// (0 for the other kinds).
     pub fn imposed_y(&self, distance: f64) -> f64 {
         match *self {
@@ -52,11 +52,11 @@ pub struct RigidBody {
     pub name: String,
     /// How it moves.
     pub kind: BodyKind,
-    /// Total mass M [ρL³].
+    /// Total mass M \[ρL³\].
     pub mass: f64,
     /// Current velocity [√(E/ρ)].
     pub velocity: DVec3,
-    /// Displacement since the start of the run [L].
+    /// Displacement since the start of the run \[L\].
     pub displacement: DVec3,
     /// Total force of the other particles on the body at the last evaluation [E·L²].
     pub force: DVec3,

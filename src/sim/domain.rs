@@ -6,7 +6,7 @@ use glam::DVec3;
 /// length is only used for reporting). Lengths in L.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Domain {
-    /// Box lengths along x, y, z [L].
+    /// Box lengths along x, y, z \[L\].
     pub lengths: DVec3,
     /// Periodicity along x, y, z.
     pub periodic: [bool; 3],
@@ -26,7 +26,7 @@ impl Domain {
         d
     }
 
-    /// Changes the box lengths [L].
+    /// Changes the box lengths \[L\].
     pub fn set_lengths(&mut self, lengths: DVec3) {
         self.lengths = lengths;
         for a in 0..3 {
@@ -76,7 +76,7 @@ impl Domain {
         (d + shift, (9 * k[0] + 3 * k[1] + k[2]) as u32)
     }
 
-    /// Shift vectors of the 27 image codes of [`Domain::minimum_image_code`] [L].
+    /// Shift vectors of the 27 image codes of [`Domain::minimum_image_code`] \[L\].
     pub fn image_shifts(&self) -> [DVec3; 27] {
         let mut out = [DVec3::ZERO; 27];
         for (c, s) in out.iter_mut().enumerate() {
@@ -110,17 +110,17 @@ impl Domain {
         p
     }
 
-    /// Area of the x–z cross-section L_x·L_z [L²] (the area the sliding loads act on).
+    /// Area of the x–z cross-section L_x·L_z \[L²\] (the area the sliding loads act on).
     pub fn area_xz(&self) -> f64 {
         self.lengths.x * self.lengths.z
     }
 
-    /// Volume L_x L_y L_z [L³].
+    /// Volume L_x L_y L_z \[L³\].
     pub fn volume(&self) -> f64 {
         self.lengths.x * self.lengths.y * self.lengths.z
     }
 
-    /// Smallest periodic length [L], or infinity when no axis is periodic.
+    /// Smallest periodic length \[L\], or infinity when no axis is periodic.
     pub fn min_periodic_length(&self) -> f64 {
         (0..3)
             .filter(|&a| self.periodic[a])

@@ -302,7 +302,7 @@ pub fn interacting_fraction(
     count as f64 / neighbours.stats().pairs.max(1) as f64
 }
 
-/// Contact (virial) stress of the elastic pair forces over `volume`, tension positive [E]:
+/// Contact (virial) stress of the elastic pair forces over `volume`, tension positive \[E\]:
 /// σ = −(1/V) Σ_pairs f_j ⊗ r_ij, with r_ij = x_j − x_i and f_j the force on j from i.
 /// Damping and kinetic terms are left out: this is the quasi-static stress of a packing
 /// at rest.

@@ -33,7 +33,7 @@ pub struct LostParticle {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Centre when detected (unwrapped) [L].
+    /// Centre when detected (unwrapped) \[L\].
     pub position: DVec3,
     /// Velocity it was moving away with [√(E/ρ)].
     pub velocity: DVec3,

@@ -59,7 +59,7 @@ pub struct NeighbourList {
     /// particle count of the build and every image code below 27: the force kernel
     /// reads positions through them without bounds checks.
     pub(super) list: Vec<u32>,
-    /// Positions at the last build, to measure displacements against [L].
+    /// Positions at the last build, to measure displacements against \[L\].
     pub built_positions: Vec<DVec3>,
     /// Number of builds so far.
     pub builds: u64,
@@ -266,7 +266,7 @@ impl NeighbourList {
     }
 
     /// Partners of particle i with the displacement x_j − x_i of each entry, through the
-    /// entry's periodic image [L] (`shifts`: [`Domain::image_shifts`] of the current box).
+    /// entry's periodic image \[L\] (`shifts`: [`Domain::image_shifts`] of the current box).
     /// A pair may appear once per image within reach.
     #[inline]
     pub fn partner_displacements<'a>(

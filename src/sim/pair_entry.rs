@@ -14,30 +14,30 @@ use crate::model::{PairConstants, PairLaw};
 /// The constants of one pair, in the order the force kernel reads them.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PairEntry<T = f64> {
-    /// Contact distance r_i + r_j [L].
+    /// Contact distance r_i + r_j \[L\].
     pub contact: T,
     /// Stiffness k [E·L].
     pub stiffness: T,
-    /// Elastic limit δ_e [L].
+    /// Elastic limit δ_e \[L\].
     pub elastic_limit: T,
     /// Softening slope k δ_e/(δ_f − δ_e) [E·L]; 0 when the law has no softening branch
     /// for this pair (large pairs, cohesion off).
     pub softening_slope: T,
-    /// End of the interaction δ_cut [L] (0 without cohesion).
+    /// End of the interaction δ_cut \[L\] (0 without cohesion).
     pub cutoff: T,
     /// Damping coefficient c [√(Eρ)·L²].
     pub damping: T,
 }
 
 impl PairEntry<f64> {
-    /// The constants of the pair of radii (`ri`, `rj`) [L] with inverse damping masses
+    /// The constants of the pair of radii (`ri`, `rj`) \[L\] with inverse damping masses
     /// `qi`, `qj` [1/(ρL³)] under `law`.
     pub fn new(law: &PairLaw, ri: f64, rj: f64, qi: f64, qj: f64) -> Self {
         Self::from_sums(law, ri + rj, ri.min(rj), qi + qj)
     }
 
     /// The constants of a pair whose radii add up to `contact` and whose smaller radius
-    /// is `r_eff` [L], and whose inverse damping masses add up to `inv_mass_sum`
+    /// is `r_eff` \[L\], and whose inverse damping masses add up to `inv_mass_sum`
     /// [1/(ρL³)] (positive: pairs of two immovable particles are never listed), under
     /// `law`: the operations of [`PairLaw::constants`] and [`PairLaw::damping`], so the
     /// same bits as [`PairEntry::new`] for any order of the two particles (IEEE

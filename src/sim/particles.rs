@@ -9,20 +9,20 @@ pub const FREE: u8 = u8::MAX;
 /// the simulation sorts particles spatially; `id` keeps each particle's original index.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Particles {
-    /// Centre positions [L].
+    /// Centre positions \[L\].
     pub position: Vec<DVec3>,
     /// Velocities [√(E/ρ)].
     pub velocity: Vec<DVec3>,
     /// Total pair force of the last force evaluation [E·L²].
     pub force: Vec<DVec3>,
-    /// Radii [L].
+    /// Radii \[L\].
     pub radius: Vec<f64>,
     /// Masses ρ·(4/3)πr³ [ρ·L³].
     pub mass: Vec<f64>,
     /// Inverse of the mass used in the pair damping: 1/m for a free particle, 1/M for a
     /// particle of a moving rigid body of total mass M, 0 for a fixed body [1/(ρL³)].
     pub damping_inv_mass: Vec<f64>,
-    /// Height y of the particle at the start of the run [L] (colouring, mixing).
+    /// Height y of the particle at the start of the run \[L\] (colouring, mixing).
     pub initial_height: Vec<f64>,
     /// Rigid body index, or [`FREE`].
     pub body: Vec<u8>,
@@ -49,7 +49,7 @@ impl Particles {
         self.position.is_empty()
     }
 
-    /// Appends a free particle of density `density` [ρ].
+    /// Appends a free particle of density `density` \[ρ\].
     pub fn push(&mut self, position: DVec3, velocity: DVec3, radius: f64, density: f64) {
         let mass = density * 4.0 / 3.0 * std::f64::consts::PI * radius * radius * radius;
         self.id.push(self.position.len() as u32);
@@ -111,7 +111,7 @@ impl Particles {
         }
     }
 
-    /// Smallest and largest radius [L]; (0, 0) when empty.
+    /// Smallest and largest radius \[L\]; (0, 0) when empty.
     pub fn radius_range(&self) -> (f64, f64) {
         if self.radius.is_empty() {
             return (0.0, 0.0);
@@ -121,7 +121,7 @@ impl Particles {
         (lo, hi)
     }
 
-    /// Total solid volume Σ 4/3 π r³ [L³].
+    /// Total solid volume Σ 4/3 π r³ \[L³\].
     pub fn solid_volume(&self) -> f64 {
         self.radius
             .iter()

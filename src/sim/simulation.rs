@@ -17,12 +17,12 @@ use std::time::{Duration, Instant};
 pub struct SimulationSettings {
     /// Time step [L/√(E/ρ)].
     pub dt: f64,
-    /// Verlet skin [L]: the list is rebuilt when a particle has moved more than skin/2.
+    /// Verlet skin \[L\]: the list is rebuilt when a particle has moved more than skin/2.
     pub skin: f64,
-    /// Reference diameter d0 [L] (blow-up threshold unit).
+    /// Reference diameter d0 \[L\] (blow-up threshold unit).
     pub reference_diameter: f64,
     /// Largest displacement allowed in one step, as a fraction of d0 [-]; beyond it the
-    /// run stops with [`BlowUp::TooFast`].
+    /// run stops with [`BlowUp::TooFast`](super::BlowUp::TooFast).
     pub max_step_displacement: f64,
     /// Precision of the pair kernel.
     pub precision: Precision,
@@ -223,17 +223,17 @@ impl Simulation {
         self.particles.is_empty()
     }
 
-    /// The Verlet skin in use [L] (see [`Simulation::rebuild`]).
+    /// The Verlet skin in use \[L\] (see [`Simulation::rebuild`]).
     pub fn effective_skin(&self) -> f64 {
         self.effective_skin
     }
 
-    /// Largest interaction distance beyond contact δ_cut of any pair [L].
+    /// Largest interaction distance beyond contact δ_cut of any pair \[L\].
     pub fn max_cutoff(&self) -> f64 {
         self.max_cutoff
     }
 
-    /// Largest centre distance at which a pair interacts, 2 r_max + δ_cut [L].
+    /// Largest centre distance at which a pair interacts, 2 r_max + δ_cut \[L\].
     pub fn pair_reach(&self) -> f64 {
         2.0 * self.max_radius + self.max_cutoff
     }
@@ -444,7 +444,7 @@ impl Simulation {
         }
     }
 
-    /// The tangential history ξ of the pair of particles with ids `a` and `b` [L]: the
+    /// The tangential history ξ of the pair of particles with ids `a` and `b` \[L\]: the
     /// elastic tangential displacement of b relative to a (summed over the images of
     /// the pair that are listed); None when the pair is not listed or the law has no
     /// tangential part.

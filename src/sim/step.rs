@@ -353,7 +353,7 @@ impl Simulation {
     /// Runs `n` steps, stopping at the first blow-up: the same bits as `n` calls of
     /// [`Simulation::step`]. Between two of its steps nothing reads the velocities, so
     /// each step's second half kick of the free particles is done in the next step's
-    /// first pass (see [`SecondKick`]); the last step does its own. With the energy
+    /// first pass (see `SecondKick`); the last step does its own. With the energy
     /// ledger open, which reads the velocities at the end of every step, the steps are
     /// run one by one.
     pub fn run(&mut self, n: u64) -> Result<(), BlowUp> {

@@ -23,12 +23,12 @@ impl Canvas {
         }
     }
 
-    /// Width [px].
+    /// Width \[px\].
     pub fn width(&self) -> u32 {
         self.width
     }
 
-    /// Height [px].
+    /// Height \[px\].
     pub fn height(&self) -> u32 {
         self.height
     }
@@ -71,7 +71,7 @@ impl Canvas {
         }
     }
 
-    /// Fills the rectangle (x, y, w, h) [px] with `color` at `alpha`; pixels the
+    /// Fills the rectangle (x, y, w, h) \[px\] with `color` at `alpha`; pixels the
     /// rectangle covers in part are blended by the part covered.
     pub fn fill_rect(&mut self, x: f32, y: f32, w: f32, h: f32, color: Rgb, alpha: f32) {
         if !(w > 0.0 && h > 0.0) {
@@ -90,7 +90,7 @@ impl Canvas {
         }
     }
 
-    /// Strokes the segment from `a` to `b` [px], `width` wide, with round ends: each
+    /// Strokes the segment from `a` to `b` \[px\], `width` wide, with round ends: each
     /// pixel is covered by `clamp(width/2 + 1/2 − d, 0, 1)`, d its centre's distance to
     /// the segment.
     pub fn stroke(&mut self, a: (f32, f32), b: (f32, f32), width: f32, color: Rgb, alpha: f32) {

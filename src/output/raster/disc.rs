@@ -9,7 +9,7 @@
 use super::canvas::Canvas;
 use crate::output::colormap::Rgb;
 
-/// Fills the disc of centre (cx, cy) and radius `r` [px] with `color`, blended by
+/// Fills the disc of centre (cx, cy) and radius `r` \[px\] with `color`, blended by
 /// coverage over the opaque pixmap. Discs smaller than a pixel are one pixel whose
 /// coverage is their area.
 pub fn fill_disc(canvas: &mut Canvas, cx: f32, cy: f32, r: f32, color: Rgb) {

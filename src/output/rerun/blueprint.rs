@@ -24,9 +24,9 @@ use rerun::{RecordingStream, RecordingStreamBuilder, StoreKind};
 /// front, right and above, so that its front, side and top faces show.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Eye {
-    /// Box lengths L_x, H, B [L].
+    /// Box lengths L_x, H, B \[L\].
     pub lengths: [f32; 3],
-    /// Height of the bottom of the system [L].
+    /// Height of the bottom of the system \[L\].
     pub bottom: f32,
 }
 

@@ -71,7 +71,7 @@ pub struct RecordingOptions {
 }
 
 /// Opens the stream of `destination` and starts its sink thread. `cell` (lengths and
-/// lower corner [L], from [`crate::frame::cell`]) sizes the blueprint's eye.
+/// lower corner \[L\], from [`crate::frame::cell`]) sizes the blueprint's eye.
 pub fn start(
     destination: &Destination,
     options: &RecordingOptions,

@@ -36,9 +36,9 @@ pub const DENSITY_PROFILE: &str = "profiles/density";
 pub const H_TBL: &str = "series/h_tbl";
 /// ρ_TBL/ρ0 (frames with a successful fit).
 pub const RHO_TBL: &str = "series/rho_tbl";
-/// Tangential stress p_T [E] on the top (`/top`) and bottom (`/bottom`) bodies.
+/// Tangential stress p_T \[E\] on the top (`/top`) and bottom (`/bottom`) bodies.
 pub const P_T: &str = "series/p_t";
-/// Normal stress p_N [E] measured on the top body (`/measured`) and imposed
+/// Normal stress p_N \[E\] measured on the top body (`/measured`) and imposed
 /// (`/imposed`).
 pub const P_N: &str = "series/p_n";
 /// Kinetic energy of the free particles [E·L³].

@@ -5,44 +5,44 @@
 /// A rectangle in pixels: x to the right, y down.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PixelRect {
-    /// Left edge [px].
+    /// Left edge \[px\].
     pub x: f32,
-    /// Top edge [px].
+    /// Top edge \[px\].
     pub y: f32,
-    /// Width [px].
+    /// Width \[px\].
     pub w: f32,
-    /// Height [px].
+    /// Height \[px\].
     pub h: f32,
 }
 
 impl PixelRect {
-    /// Right edge [px].
+    /// Right edge \[px\].
     pub fn right(&self) -> f32 {
         self.x + self.w
     }
 
-    /// Bottom edge [px].
+    /// Bottom edge \[px\].
     pub fn bottom(&self) -> f32 {
         self.y + self.h
     }
 }
 
-/// The region of the x–y plane shown [L].
+/// The region of the x–y plane shown \[L\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Region {
-    /// [x0, x1] [L].
+    /// [x0, x1] \[L\].
     pub x: [f64; 2],
-    /// [y0, y1] [L].
+    /// [y0, y1] \[L\].
     pub y: [f64; 2],
 }
 
 impl Region {
-    /// Width [L].
+    /// Width \[L\].
     pub fn width(&self) -> f64 {
         self.x[1] - self.x[0]
     }
 
-    /// Height [L].
+    /// Height \[L\].
     pub fn height(&self) -> f64 {
         self.y[1] - self.y[0]
     }
@@ -51,9 +51,9 @@ impl Region {
 /// The parts of a frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
-    /// Frame width [px].
+    /// Frame width \[px\].
     pub width: u32,
-    /// Frame height [px].
+    /// Frame height \[px\].
     pub height: u32,
     /// The region shown.
     pub region: Region,
@@ -65,7 +65,7 @@ pub struct Layout {
     pub color_bar: Option<PixelRect>,
     /// The profile panel's plot area, if drawn (same rows as `view`).
     pub panel: Option<PixelRect>,
-    /// Size of the text [px].
+    /// Size of the text \[px\].
     pub text_size: f32,
 }
 
@@ -136,7 +136,7 @@ impl Layout {
         }
     }
 
-    /// Pixel position of the point (x, y) [L] (y up in the world, down in the frame).
+    /// Pixel position of the point (x, y) \[L\] (y up in the world, down in the frame).
     pub fn to_pixel(&self, x: f64, y: f64) -> (f32, f32) {
         (
             self.view.x + ((x - self.region.x[0]) * self.scale) as f32,
@@ -144,7 +144,7 @@ impl Layout {
         )
     }
 
-    /// The world height [L] of pixel row `py` [px].
+    /// The world height \[L\] of pixel row `py` \[px\].
     pub fn world_y(&self, py: f32) -> f64 {
         self.region.y[1] - (py - self.view.y) as f64 / self.scale
     }

@@ -11,15 +11,15 @@ pub struct Picture<'a> {
     pub particles: &'a FrameParticles,
     /// Ids of the particles in wear particles (highlighted when the style asks).
     pub wear_particles: &'a [u32],
-    /// Box length along x, the periodic sliding direction [L].
+    /// Box length along x, the periodic sliding direction \[L\].
     pub box_length: f64,
-    /// Box thickness along z, periodic [L] (wraps `video.slab`).
+    /// Box thickness along z, periodic \[L\] (wraps `video.slab`).
     pub box_thickness: f64,
-    /// Bottom of the system [L].
+    /// Bottom of the system \[L\].
     pub bottom: f64,
-    /// Current height H of the system [L].
+    /// Current height H of the system \[L\].
     pub height: f64,
-    /// Sliding distance [L], when known.
+    /// Sliding distance \[L\], when known.
     pub distance: Option<f64>,
     /// Regime (`shear-band`, `mixed`, `large-particles`), when measured.
     pub regime: Option<&'a str>,

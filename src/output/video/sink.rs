@@ -15,12 +15,12 @@ use std::time::Instant;
 pub struct VideoStats {
     /// Video frames rendered and written.
     pub frames: u64,
-    /// Wall time drawing frames [s].
+    /// Wall time drawing frames \[s\].
     pub render_seconds: f64,
-    /// CPU time of the drawing thread spent drawing frames [s] (0 where the platform
+    /// CPU time of the drawing thread spent drawing frames \[s\] (0 where the platform
     /// does not tell): the cost without the waits for a core.
     pub render_cpu_seconds: f64,
-    /// Wall time handing frames to the encoder (or writing PNGs) and finishing [s].
+    /// Wall time handing frames to the encoder (or writing PNGs) and finishing \[s\].
     pub encode_seconds: f64,
     /// The finished file, once finished.
     pub summary: Option<VideoSummary>,
