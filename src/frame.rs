@@ -106,7 +106,7 @@ pub struct Frame {
     pub pairs: Option<Vec<(u32, u32)>>,
     /// Each particle's displacement over the wear window before the frame, when the run
     /// loop captured its start ([`crate::window_capture::WindowCapture`]).
-    pub window: Option<crate::window_capture::WindowDisplacements>,
+    pub window: Option<WindowDisplacements>,
 }
 
 impl Frame {
@@ -286,4 +286,31 @@ fn interacting_pairs(sim: &Simulation) -> Vec<(u32, u32)> {
     // One entry per listed image: a pair is counted once.
     pairs.dedup();
     pairs
+}
+
+/// A frame's motion over its window, by particle id.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindowDisplacements {
+    /// Step at the start of the window.
+    pub start_step: u64,
+    /// Duration Δt of the window [L/√(E/ρ)].
+    pub duration: f64,
+    /// Each particle's displacement, the minimum image in the periodic axes \[L\].
+    pub displacement: Vec<DVec3>,
+    /// Each rigid body's displacement over the window \[L\] (sliding scenes: bottom, top).
+    pub body_displacement: Vec<DVec3>,
+    /// Box lengths \[L\] and periodicity per axis (for minimum images of separations).
+    pub lengths: DVec3,
+    /// Periodic axes.
+    pub periodic: [bool; 3],
+}
+
+impl WindowDisplacements {
+    /// The top body's displacement over the window \[L\] (zero without one).
+    pub fn top(&self) -> DVec3 {
+        self.body_displacement
+            .get(crate::scene::TOP)
+            .copied()
+            .unwrap_or(DVec3::ZERO)
+    }
 }

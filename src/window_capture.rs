@@ -23,36 +23,10 @@
 use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;
-use crate::scene::{SceneKind, TOP};
+pub use crate::frame::WindowDisplacements;
+use crate::scene::SceneKind;
 use crate::sim::Simulation;
 use glam::DVec3;
-
-/// A frame's motion over its window, by particle id.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WindowDisplacements {
-    /// Step at the start of the window.
-    pub start_step: u64,
-    /// Duration Δt of the window [L/√(E/ρ)].
-    pub duration: f64,
-    /// Each particle's displacement, the minimum image in the periodic axes \[L\].
-    pub displacement: Vec<DVec3>,
-    /// Each rigid body's displacement over the window \[L\] (sliding scenes: bottom, top).
-    pub body_displacement: Vec<DVec3>,
-    /// Box lengths \[L\] and periodicity per axis (for minimum images of separations).
-    pub lengths: DVec3,
-    /// Periodic axes.
-    pub periodic: [bool; 3],
-}
-
-impl WindowDisplacements {
-    /// The top body's displacement over the window \[L\] (zero without one).
-    pub fn top(&self) -> DVec3 {
-        self.body_displacement
-            .get(TOP)
-            .copied()
-            .unwrap_or(DVec3::ZERO)
-    }
-}
 
 /// What a capture holds.
 #[derive(Debug, Clone, PartialEq)]

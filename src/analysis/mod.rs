@@ -76,6 +76,7 @@ mod union_find;
 pub mod velocity_fluctuation;
 pub mod velocity_profile;
 pub mod wear_particles;
+mod window_motion;
 
 pub use adjacency::Adjacency;
 pub use binning::Bins;

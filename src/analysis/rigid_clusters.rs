@@ -38,59 +38,13 @@ use super::adjacency::Adjacency;
 use super::clusters::BodyTag;
 use super::rigid_motion::{fit_rigid_motion, RigidMotion};
 use super::rim::grow_rim;
+pub use super::window_motion::{PatchFit, WindowMotion, NO_CLUSTER};
 use glam::DVec3;
 
 /// Fewest points (the particle and its neighbours) a patch fit needs. Three points
 /// determine a rigid motion (6 unknowns, 9 data); a fourth gives a residual that
 /// measures misfit rather than noise.
 pub const MIN_PATCH: usize = 4;
-
-/// Marks a particle that is in no rigid cluster.
-pub const NO_CLUSTER: u32 = u32::MAX;
-
-/// The motion of every particle over the window, by id.
-#[derive(Clone, Copy, Debug)]
-pub struct WindowMotion<'a> {
-    /// Centres at the end of the window \[L\] (wrapped in the periodic box).
-    pub position: &'a [DVec3],
-    /// Displacements over the window, minimum images \[L\].
-    pub displacement: &'a [DVec3],
-    /// Rigid body of each particle (missing entries: free).
-    pub body: &'a [BodyTag],
-    /// Periodic length per axis, 0 for a non-periodic axis \[L\].
-    pub period: DVec3,
-    /// Displacement of the bottom body over the window \[L\] (zero when it is fixed).
-    pub bottom: DVec3,
-    /// Displacement of the top body over the window \[L\].
-    pub top: DVec3,
-    /// The scale of the thresholds: the sliding displacement v0·Δt of the window \[L\].
-    pub scale: f64,
-    /// Duration Δt of the window [L/√(E/ρ)].
-    pub duration: f64,
-}
-
-impl WindowMotion<'_> {
-    /// Minimum image of a separation `d` \[L\].
-    pub fn minimum_image(&self, mut d: DVec3) -> DVec3 {
-        for a in 0..3 {
-            let p = self.period[a];
-            if p > 0.0 {
-                d[a] -= p * (d[a] / p).round();
-            }
-        }
-        d
-    }
-
-    /// Offset of particle `k` from particle `i` at the start of the window \[L\].
-    pub fn start_offset(&self, i: usize, k: usize) -> DVec3 {
-        let now = self.minimum_image(self.position[k] - self.position[i]);
-        now - (self.displacement[k] - self.displacement[i])
-    }
-
-    fn tag(&self, i: usize) -> BodyTag {
-        self.body.get(i).copied().unwrap_or_default()
-    }
-}
 
 /// Thresholds of the rigid-cluster rule, relative to the window's sliding displacement
 /// s = v0·Δt (dimensionless), and the smallest cluster.
@@ -111,15 +65,6 @@ pub struct RigidThresholds {
 pub fn relative_angle(a: &RigidMotion, b: &RigidMotion) -> f64 {
     let q = a.rotation.inverse() * b.rotation;
     2.0 * DVec3::new(q.x, q.y, q.z).length().atan2(q.w.abs())
-}
-
-/// One particle's patch fit.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PatchFit {
-    /// The motion about the particle's position at the start of the window.
-    pub motion: RigidMotion,
-    /// Residual: rms misfit over s [-].
-    pub residual: f64,
 }
 
 /// A rigid cluster.

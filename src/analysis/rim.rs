@@ -9,7 +9,7 @@
 
 use super::adjacency::Adjacency;
 use super::clusters::BodyTag;
-use super::rigid_clusters::{PatchFit, WindowMotion, NO_CLUSTER};
+use super::window_motion::{PatchFit, WindowMotion, NO_CLUSTER};
 use glam::DVec3;
 
 /// Rings of rim. Two reach the corners of a cluster's surface, whose particles have no

@@ -253,19 +253,9 @@ pub struct VideoArgs {
 /// `gui` arguments.
 #[derive(Debug, Args, Clone, Default)]
 pub struct GuiArgs {
-    /// Scene and overrides.
+    /// The scene, its length, its folder and its Rerun views, as for `run`.
     #[command(flatten)]
-    pub scene: SceneArgs,
-    /// Output folder of the first scene (default `runs/<scene>-<time>`; each reset
-    /// starts a new one).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Sliding distance to run [L] (overrides `run.*`); the panel pauses there.
-    #[arg(long, conflicts_with = "steps")]
-    pub distance: Option<f64>,
-    /// Number of steps to run (overrides `run.*`); the panel pauses there.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(..=i64::MAX as u64))]
-    pub steps: Option<u64>,
+    pub target: RunTargetArgs,
     /// Open paused.
     #[arg(long)]
     pub paused: bool,
@@ -275,11 +265,6 @@ pub struct GuiArgs {
     /// Redraw continuously instead of on new data (to measure the redraw rate).
     #[arg(long)]
     pub continuous_redraw: bool,
-    /// Also stream to Rerun (`--spawn`, `--connect`, `--save FILE.rrd`, `--stdout`);
-    /// without one of these flags the panel is the only view.
-    #[cfg(feature = "rerun")]
-    #[command(flatten)]
-    pub viewer: super::viewer::ViewerArgs,
 }
 
 /// `analyze` arguments; each option overrides the run's `[measurements]` value.
@@ -337,21 +322,35 @@ impl SceneArgs {
     }
 }
 
-/// `run` arguments.
+/// What `run` and `gui` run and where: the scene, its length, its folder, its views.
 #[derive(Debug, Args, Clone, Default)]
-pub struct RunArgs {
+pub struct RunTargetArgs {
     /// Scene and overrides.
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Output folder (default `runs/<scene>-<time>`).
+    /// Output folder (default `runs/<scene>-<time>`; in the panel, each reset starts a
+    /// new one).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Sliding distance to run [L] (overrides `run.*`).
+    /// Sliding distance to run [L] (overrides `run.*`; the panel pauses there).
     #[arg(long, conflicts_with = "steps")]
     pub distance: Option<f64>,
-    /// Number of steps to run (overrides `run.*`).
+    /// Number of steps to run (overrides `run.*`; the panel pauses there).
     #[arg(long, value_parser = clap::value_parser!(u64).range(..=i64::MAX as u64))]
     pub steps: Option<u64>,
+    /// Live view and recording (Rerun). In the panel, only `--spawn`, `--connect`,
+    /// `--save FILE.rrd` or `--stdout` add one; the panel is the only view otherwise.
+    #[cfg(feature = "rerun")]
+    #[command(flatten)]
+    pub viewer: super::viewer::ViewerArgs,
+}
+
+/// `run` arguments.
+#[derive(Debug, Args, Clone, Default)]
+pub struct RunArgs {
+    /// The scene, its length, its folder and its views.
+    #[command(flatten)]
+    pub target: RunTargetArgs,
     /// Quiet: no progress bar, only warnings and errors.
     #[arg(short, long)]
     pub quiet: bool,
@@ -369,10 +368,6 @@ pub struct RunArgs {
     /// crop and panels from `[video]` (`--set video.KEY=VALUE`).
     #[arg(long, value_name = "FILE.mp4")]
     pub video: Option<PathBuf>,
-    /// Live view and recording (Rerun).
-    #[cfg(feature = "rerun")]
-    #[command(flatten)]
-    pub viewer: super::viewer::ViewerArgs,
 }
 
 /// `check` arguments.

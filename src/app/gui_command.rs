@@ -18,19 +18,20 @@ pub fn missing_feature_message() -> String {
 /// Loads the scene and opens the panel on it.
 #[cfg(feature = "gui")]
 pub fn gui(args: &GuiArgs, command_line: &str) -> anyhow::Result<()> {
-    let mut overrides = args.scene.set.clone();
-    if let Some(d) = args.distance {
+    let target = &args.target;
+    let mut overrides = target.scene.set.clone();
+    if let Some(d) = target.distance {
         overrides.push(format!("run = {{ distance = {d:?} }}"));
     }
-    if let Some(s) = args.steps {
+    if let Some(s) = target.steps {
         overrides.push(format!("run = {{ steps = {s} }}"));
     }
     let (config, source) =
-        crate::runner::load_scene(args.scene.scene.as_deref(), &overrides, args.scene.seed)?;
+        crate::runner::load_scene(target.scene.scene.as_deref(), &overrides, target.scene.seed)?;
     let options = crate::runner::SessionOptions {
         config,
         source,
-        out: args.out.clone(),
+        out: target.out.clone(),
         paused: args.paused,
         exit_at_end: args.exit_at_end,
         command_line: command_line.to_string(),
@@ -47,7 +48,7 @@ pub fn gui(args: &GuiArgs, command_line: &str) -> anyhow::Result<()> {
 fn other_views(args: &GuiArgs) -> crate::gui::OtherViews {
     #[cfg(feature = "rerun")]
     {
-        let v = args.viewer.clone();
+        let v = args.target.viewer.clone();
         Box::new(move |config, dir, cell| {
             let asked = v.spawn || v.connect.is_some() || v.save.is_some() || v.stdout;
             if !asked || v.headless {

@@ -58,8 +58,8 @@ pub fn main() -> ExitCode {
 fn threads_of(cli: &cli::Cli) -> Option<usize> {
     use cli::{CalibrateTest, Command};
     match &cli.command {
-        None => cli.run.scene.threads,
-        Some(Command::Run(a)) => a.scene.threads,
+        None => cli.run.target.scene.threads,
+        Some(Command::Run(a)) => a.target.scene.threads,
         Some(Command::Bench(a)) => a.scene.threads,
         Some(Command::Calibrate(a)) => match &a.test {
             CalibrateTest::Tension(t) | CalibrateTest::Shear(t) => t.scene.threads,
@@ -71,7 +71,7 @@ fn threads_of(cli: &cli::Cli) -> Option<usize> {
         Some(Command::Report(_) | Command::Check(_) | Command::Analyze(_) | Command::Video(_)) => {
             None
         }
-        Some(Command::Gui(a)) => a.scene.threads,
+        Some(Command::Gui(a)) => a.target.scene.threads,
     }
 }
 

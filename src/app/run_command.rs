@@ -16,10 +16,10 @@ pub fn scene_choice(args: &SceneArgs) -> SceneChoice {
 /// The options of `run` as the command line gives them.
 pub fn run_options(args: &RunArgs, command_line: &str) -> RunOptions {
     RunOptions {
-        scene: scene_choice(&args.scene),
-        out: args.out.clone(),
-        distance: args.distance,
-        steps: args.steps,
+        scene: scene_choice(&args.target.scene),
+        out: args.target.out.clone(),
+        distance: args.target.distance,
+        steps: args.target.steps,
         quiet: args.quiet,
         checkpoint_every: args.checkpoint_every,
         resume: args.resume.clone(),
@@ -30,11 +30,11 @@ pub fn run_options(args: &RunArgs, command_line: &str) -> RunOptions {
 
 /// Runs (or resumes) the run the command line asks for, with its viewers.
 pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
-    set_threads(args.scene.threads)?;
+    set_threads(args.target.scene.threads)?;
     let options = run_options(args, command_line);
     #[cfg(feature = "rerun")]
     {
-        let viewer = &args.viewer;
+        let viewer = &args.target.viewer;
         crate::runner::run(&options, &mut |config, dir, cell, say| {
             super::viewer::start_sinks(viewer, config, dir, cell, say)
         })

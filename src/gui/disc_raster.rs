@@ -13,7 +13,7 @@ use crate::output::raster::{fill_disc, Canvas};
 /// Where the world is in the image: pixel = (world − origin) × scale, y pointing down.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ViewTransform {
-    /// World point at the image's top-left corner [L].
+    /// World point at the image's top-left corner \[L\].
     pub origin: [f64; 2],
     /// Pixels per unit length [px/L].
     pub scale: f64,
@@ -38,7 +38,7 @@ impl ViewTransform {
 }
 
 /// Draws `discs` (in order: later ones cover earlier ones) of a box periodic along x
-/// with length `length_x` [L]: a disc that crosses x = 0 or x = L_x is drawn again on
+/// with length `length_x` \[L\]: a disc that crosses x = 0 or x = L_x is drawn again on
 /// the other side, and the canvas outside 0 ≤ x < L_x is painted `background`. `colors`
 /// overrides the discs' own colours when not empty (same order).
 pub fn draw_discs(

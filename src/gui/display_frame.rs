@@ -5,14 +5,14 @@ use crate::analysis::Regime;
 use crate::output::colormap::Rgb;
 use crate::output::{MeasuredFrame, ParticleView, WEAR_COLOR};
 
-/// One particle as drawn: centre and radius in the x–y plane [L], colour.
+/// One particle as drawn: centre and radius in the x–y plane \[L\], colour.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Disc {
-    /// Centre x [L] (in the periodic box [0, L_x)).
+    /// Centre x \[L\] (in the periodic box [0, L_x)).
     pub x: f32,
-    /// Centre y [L].
+    /// Centre y \[L\].
     pub y: f32,
-    /// Radius [L] (true to size).
+    /// Radius \[L\] (true to size).
     pub radius: f32,
     /// Fill colour.
     pub color: Rgb,
@@ -25,13 +25,13 @@ pub struct DisplayFrame {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Sliding distance [L].
+    /// Sliding distance \[L\].
     pub distance: f64,
-    /// Box length along x (periodic) [L].
+    /// Box length along x (periodic) \[L\].
     pub length_x: f64,
-    /// Bottom of the system [L].
+    /// Bottom of the system \[L\].
     pub bottom: f64,
-    /// Current height H [L].
+    /// Current height H \[L\].
     pub height: f64,
     /// Discs sorted by z, farthest from the viewer first (the view looks along −z).
     pub discs: Vec<Disc>,
@@ -40,10 +40,10 @@ pub struct DisplayFrame {
     pub highlighted: Vec<Rgb>,
     /// Particles in the frame and drawn (the view's decimation).
     pub particles: (usize, usize),
-    /// Range of initial heights the colours span [L], and the colour bands (0 =
+    /// Range of initial heights the colours span \[L\], and the colour bands (0 =
     /// continuous).
     pub color_range: (f64, f64, u32),
-    /// TBL bounds as heights [L] (lower, upper), each when found.
+    /// TBL bounds as heights \[L\] (lower, upper), each when found.
     pub tbl: (Option<f64>, Option<f64>),
     /// Velocity profile points (v/v0, y/H).
     pub velocity_profile: Vec<[f64; 2]>,

@@ -18,7 +18,7 @@ const PANEL_CHANNEL_FRAMES: usize = 1;
 pub struct SeriesPoint {
     /// Step.
     pub step: u64,
-    /// Sliding distance [L].
+    /// Sliding distance \[L\].
     pub distance: f64,
     /// h_TBL/H [-].
     pub h_tbl_over_h: f64,
@@ -26,11 +26,11 @@ pub struct SeriesPoint {
     pub h_tbl_avg: f64,
     /// ρ_TBL/ρ0 (None when the fit failed) [-].
     pub rho_tbl: Option<f64>,
-    /// p_T on the top body [E].
+    /// p_T on the top body \[E\].
     pub p_t_top: f64,
-    /// p_T on the bottom body [E].
+    /// p_T on the bottom body \[E\].
     pub p_t_bottom: f64,
-    /// p_N measured on the top body [E].
+    /// p_N measured on the top body \[E\].
     pub p_n: f64,
     /// Regime label.
     pub regime: Regime,

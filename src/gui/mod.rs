@@ -39,7 +39,7 @@ pub struct PanelOptions {
 
 /// Makes the view sinks besides the panel of each scene the session builds (Rerun's,
 /// when the command line asks for them) from the configuration, the run folder and the
-/// cell (lengths and origin [L]).
+/// cell (lengths and origin \[L\]).
 pub type OtherViews =
     Box<dyn FnMut(&SceneConfig, &RunDir, (DVec3, DVec3)) -> anyhow::Result<Vec<FrameSink>> + Send>;
 

@@ -6,15 +6,15 @@ use crate::control::{Change, CohesionKey, LiveParameters};
 /// One editable parameter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Field {
-    /// p_N [E].
+    /// p_N \[E\].
     Pressure,
     /// v [√(E/ρ)].
     Velocity,
-    /// σ_m [E].
+    /// σ_m \[E\].
     Strength,
     /// γ [E·L].
     SurfaceEnergy,
-    /// d* [L].
+    /// d* \[L\].
     CriticalLength,
     /// η [-].
     Restitution,

@@ -13,7 +13,7 @@ pub struct RedrawStats {
     /// Redraws (calls of the panel's drawing code).
     pub redraws: u64,
     /// Time spent in the panel's drawing code (layout, rasterising discs; not the
-    /// GPU/driver's share) [s].
+    /// GPU/driver's share) \[s\].
     pub ui_seconds: f64,
     /// Frames drawn (distinct frames put on screen).
     pub frames_drawn: u64,
@@ -69,7 +69,7 @@ impl RedrawStats {
         }
     }
 
-    /// Mean time in the drawing code per redraw [s].
+    /// Mean time in the drawing code per redraw \[s\].
     pub fn mean_ui_seconds(&self) -> f64 {
         self.ui_seconds / self.redraws.max(1) as f64
     }

@@ -2,7 +2,6 @@
 //! from the connected components of the interaction graph; and the bracket a sweep over
 //! the junction size d puts on d*.
 
-use super::JunctionWatch;
 use crate::analysis::find_clusters;
 use crate::frame::Frame;
 use serde::Serialize;
@@ -106,34 +105,6 @@ pub fn check_frame(
         })
         .unwrap_or((0, 0.0));
     Some((report.bodies_connected, count, side))
-}
-
-impl JunctionResult {
-    /// The result of a finished junction test of side `size` and thickness `thickness`
-    /// from its watch.
-    pub fn from_watch(size: f64, thickness: f64, watch: JunctionWatch) -> Self {
-        let outcome = watch.outcome();
-        let (detached_at, separated_at) = (watch.detached_at(), watch.separated_at());
-        let checks = watch.into_checks();
-        let largest = checks
-            .iter()
-            .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
-            .copied();
-        let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
-        JunctionResult {
-            size,
-            thickness,
-            outcome,
-            largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
-            largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
-            detached_at,
-            separated_at,
-            peak_shear_force: peak,
-            peak_junction_stress: peak / (size * thickness),
-            bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
-            checks,
-        }
-    }
 }
 
 /// The bracket a sweep puts on d*.

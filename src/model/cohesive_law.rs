@@ -8,22 +8,7 @@
 //! ([`RepulsiveLaw`], [`StrengthLaw`], [`EnergyLaw`], [`RangeLaw`]), which differ in
 //! their per-pair constants only.
 
-use super::{LawVariant, NormalLaw, PairLaw, Real};
-
-/// Constants of one pair of radii (r_i, r_j).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PairConstants {
-    /// Stiffness k = A_eff E/(r_i + r_j), A_eff = 2√2 min(r_i, r_j)² [E·L].
-    pub stiffness: f64,
-    /// Elastic limit δ_e [L].
-    pub elastic_limit: f64,
-    /// End of the interaction δ_cut [L]: δ_f for regular pairs, δ_e ρ^(−s) for large ones.
-    pub cutoff: f64,
-    /// Slope magnitude of the softening branch k δ_e/(δ_f − δ_e) [E·L]; 0 for large pairs.
-    pub softening_slope: f64,
-    /// Fracture distance δ_f [L] (end of the softening branch).
-    pub fracture_distance: f64,
-}
+use super::{LawVariant, NormalLaw, PairConstants, PairLaw, Real};
 
 /// Cohesion off: F_N = k δ for δ ≤ 0, nothing at positive gaps (the first stage of
 /// packing generation).
@@ -112,50 +97,6 @@ fn cohesive_constants(
     }
 }
 
-impl PairConstants {
-    /// The elastic/cohesive normal force F_N(δ) at gap δ [L] (negative δ = overlap) [E·L²].
-    /// Positive values attract (force on i along +n, towards j).
-    #[inline(always)]
-    pub fn force(&self, gap: f64) -> f64 {
-        if gap > self.cutoff {
-            0.0
-        } else if gap <= self.elastic_limit {
-            self.stiffness * gap
-        } else {
-            self.softening_slope * (self.fracture_distance - gap)
-        }
-    }
-
-    /// Pair potential U(δ) with F_N = dU/dδ and U = 0 beyond the cutoff [E·L³].
-    pub fn potential(&self, gap: f64) -> f64 {
-        let k = self.stiffness;
-        if gap > self.cutoff {
-            0.0
-        } else if self.cutoff > self.elastic_limit {
-            // Regular pair: softening branch up to δ_f.
-            let de = self.elastic_limit;
-            let df = self.fracture_distance;
-            if gap <= de {
-                0.5 * k * gap * gap - 0.5 * k * de * df
-            } else {
-                -0.5 * k * de * (df - gap) * (df - gap) / (df - de)
-            }
-        } else {
-            0.5 * k * (gap * gap - self.cutoff * self.cutoff)
-        }
-    }
-
-    /// Work needed to separate the pair from zero gap to beyond the cutoff [E·L³].
-    pub fn work_of_separation(&self) -> f64 {
-        -self.potential(0.0)
-    }
-
-    /// Peak attractive force [E·L²].
-    pub fn peak_force(&self) -> f64 {
-        self.stiffness * self.elastic_limit.min(self.cutoff)
-    }
-}
-
 /// The constants of one pair, as the force kernel uses them.
 ///
 /// They depend only on the pair's radii and damping masses, through r_i + r_j,
@@ -167,30 +108,30 @@ impl PairConstants {
 /// a pass at every build.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct PairEntry<T = f64> {
-    /// Contact distance r_i + r_j [L].
+    /// Contact distance r_i + r_j \[L\].
     pub contact: T,
     /// Stiffness k [E·L].
     pub stiffness: T,
-    /// Elastic limit δ_e [L].
+    /// Elastic limit δ_e \[L\].
     pub elastic_limit: T,
     /// Softening slope k δ_e/(δ_f − δ_e) [E·L]; 0 when the law has no softening branch
     /// for this pair (large pairs, cohesion off).
     pub softening_slope: T,
-    /// End of the interaction δ_cut [L] (0 without cohesion).
+    /// End of the interaction δ_cut \[L\] (0 without cohesion).
     pub cutoff: T,
     /// Damping coefficient c [√(Eρ)·L²].
     pub damping: T,
 }
 
 impl PairEntry<f64> {
-    /// The constants of the pair of radii (`ri`, `rj`) [L] with inverse damping masses
+    /// The constants of the pair of radii (`ri`, `rj`) \[L\] with inverse damping masses
     /// `qi`, `qj` [1/(ρL³)] under `law`.
     pub fn new(law: &PairLaw, ri: f64, rj: f64, qi: f64, qj: f64) -> Self {
         Self::from_sums(law, ri + rj, ri.min(rj), qi + qj)
     }
 
     /// The constants of a pair whose radii add up to `contact` and whose smaller radius
-    /// is `r_eff` [L], and whose inverse damping masses add up to `inv_mass_sum`
+    /// is `r_eff` \[L\], and whose inverse damping masses add up to `inv_mass_sum`
     /// [1/(ρL³)] (positive: pairs of two immovable particles are never listed), under
     /// `law`: the operations of [`PairLaw::constants`] and [`PairLaw::damping`], so the
     /// same bits as [`PairEntry::new`] for any order of the two particles (IEEE
@@ -243,7 +184,7 @@ impl PairEntry<f64> {
 impl<T: Real> PairEntry<T> {
     /// The kernel's evaluation of the law ([`PairConstants::force`] plus the dashpot).
     /// For a pair of squared distance `dist2` = |d|² (d = x_j − x_i) and `vdot` =
-    /// (v_j − v_i)·d, under a law of fracture distance `fracture_distance` = δ_f [L],
+    /// (v_j − v_i)·d, under a law of fracture distance `fracture_distance` = δ_f \[L\],
     /// returns the scale s such that the force on i is s·d (and −s·d on j): s = (F_N +
     /// c·v_N)/|d| with v_N = vdot/|d|, and 0 beyond the cutoff.
     ///
@@ -253,7 +194,7 @@ impl<T: Real> PairEntry<T> {
         self.force_terms(dist2, vdot, fracture_distance).0
     }
 
-    /// [`PairEntry::force_scale`]'s scale s, with the 1/|d| [1/L] and the gap δ [L] it
+    /// [`PairEntry::force_scale`]'s scale s, with the 1/|d| \[1/L\] and the gap δ \[L\] it
     /// computed on the way (the tangential kernel needs both).
     #[inline(always)]
     pub fn force_terms(&self, dist2: T, vdot: T, fracture_distance: T) -> (T, T, T) {

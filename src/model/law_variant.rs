@@ -1,10 +1,12 @@
-//! The registry of normal pair laws: which law a [`PairLaw`] evaluates
-//! ([`LawVariant`], a run-time choice), what each law provides ([`NormalLaw`]), and the
-//! dispatch from the choice to code compiled for that law ([`LawVisitor`]).
+//! What a normal pair law is: which law a [`PairLaw`] evaluates ([`LawVariant`], a
+//! run-time choice), what each law provides ([`NormalLaw`]), and code generic over the
+//! law ([`LawVisitor`]). The registry that maps the choice to the laws is
+//! `law_registry.rs`.
 //!
 //! A law is one type implementing [`NormalLaw`] (the laws of SPEC §2 are in
-//! `cohesive_law.rs`); adding one means that type, a variant here and its arm in
-//! [`LawVariant::dispatch`] (and in [`PairLaw::variant`] if a material selects it).
+//! `cohesive_law.rs`); adding one means that type, a variant here and its arms in
+//! `law_registry.rs` ([`LawVariant::dispatch`], and [`PairLaw::variant`] if a material
+//! selects it).
 
 use super::{PairConstants, PairLaw};
 
@@ -31,7 +33,7 @@ pub trait NormalLaw {
     const VARIANT: LawVariant;
 
     /// The constants of a pair of radii whose sum is `sum` = r_i + r_j and whose smaller
-    /// is `r_eff` = min(r_i, r_j) [L], without branches (the force kernel calls it for
+    /// is `r_eff` = min(r_i, r_j) \[L\], without branches (the force kernel calls it for
     /// every pair at every step, in loops that must run at full vector width).
     fn constants(law: &PairLaw, sum: f64, r_eff: f64) -> PairConstants;
 }
@@ -44,17 +46,4 @@ pub trait LawVisitor {
     type Output;
     /// Runs the code for law `L`.
     fn visit<L: NormalLaw>(self) -> Self::Output;
-}
-
-impl LawVariant {
-    /// Runs `visitor` for the law this variant names.
-    #[inline(always)]
-    pub fn dispatch<V: LawVisitor>(self, visitor: V) -> V::Output {
-        match self {
-            LawVariant::NoCohesion => visitor.visit::<super::RepulsiveLaw>(),
-            LawVariant::Strength => visitor.visit::<super::StrengthLaw>(),
-            LawVariant::Energy => visitor.visit::<super::EnergyLaw>(),
-            LawVariant::Range => visitor.visit::<super::RangeLaw>(),
-        }
-    }
 }

@@ -4,7 +4,7 @@
 //! `cohesive_law.rs`, registered in `law_variant.rs`; the tangential part of the full
 //! 2022 law is in `tangential_law.rs`.
 
-use super::{LargePairRule, LawVariant, LawVisitor, Material, NormalLaw, PairConstants};
+use super::{LargePairRule, Material};
 
 /// Material constants pre-combined for fast evaluation of the pair law.
 ///
@@ -12,13 +12,13 @@ use super::{LargePairRule, LawVariant, LawVisitor, Material, NormalLaw, PairCons
 /// "damping masses", see [`PairLaw::damping`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PairLaw {
-    /// Young's modulus E [E].
+    /// Young's modulus E \[E\].
     pub youngs_modulus: f64,
     /// σ_m / E [-]: δ_e = (r_i + r_j) σ_m / E.
     pub strain_at_strength: f64,
-    /// Fracture distance δ_f = 4γ/σ_m [L].
+    /// Fracture distance δ_f = 4γ/σ_m \[L\].
     pub fracture_distance: f64,
-    /// Validity limit d_m = 4γE/σ_m² [L].
+    /// Validity limit d_m = 4γE/σ_m² \[L\].
     pub max_pair_diameter: f64,
     /// Large-pair rule.
     pub large_pair_rule: LargePairRule,
@@ -34,7 +34,7 @@ pub struct PairLaw {
     /// Tangential over normal contact area A_t/A_n = (1 − 4ν)/(1 + ν) [-]; 0 at
     /// ν = 1/4, where the law has no tangential part.
     pub tangential_ratio: f64,
-    /// Largest tangential stress of a pair σ_t,max [E].
+    /// Largest tangential stress of a pair σ_t,max \[E\].
     pub shear_strength: f64,
     /// √(A_t/A_n) [-]: c_t = √(A_t/A_n) c_n (both dashpots 2(1 − η)/π √(k m_eff)).
     pub tangential_damping_ratio: f64,
@@ -100,40 +100,6 @@ impl PairLaw {
         self
     }
 
-    /// Constants of the pair (r_i, r_j) [L].
-    #[inline(always)]
-    pub fn constants(&self, ri: f64, rj: f64) -> PairConstants {
-        self.constants_of(ri + rj, ri.min(rj))
-    }
-
-    /// Constants of a pair of radii whose sum is `sum` = r_i + r_j and whose smaller is
-    /// `r_eff` = min(r_i, r_j) [L] (what [`PairLaw::constants`] computes from the radii).
-    #[inline(always)]
-    pub fn constants_of(&self, sum: f64, r_eff: f64) -> PairConstants {
-        /// [`NormalLaw::constants`] of the law the variant names.
-        struct Constants<'a>(&'a PairLaw, f64, f64);
-        impl LawVisitor for Constants<'_> {
-            type Output = PairConstants;
-            #[inline(always)]
-            fn visit<L: NormalLaw>(self) -> PairConstants {
-                L::constants(self.0, self.1, self.2)
-            }
-        }
-        self.variant().dispatch(Constants(self, sum, r_eff))
-    }
-
-    /// Which normal law applies ([`LawVariant`]): cohesion off, or the cohesive law
-    /// under the large-pair rule in use.
-    #[inline(always)]
-    pub fn variant(&self) -> LawVariant {
-        match (self.cohesive, self.large_pair_rule) {
-            (false, _) => LawVariant::NoCohesion,
-            (true, LargePairRule::Strength) => LawVariant::Strength,
-            (true, LargePairRule::Energy) => LawVariant::Energy,
-            (true, LargePairRule::Range) => LawVariant::Range,
-        }
-    }
-
     /// Damping coefficient c = 2(1 − η)/π √(k m_eff) [√(E ρ) L²] of a pair of stiffness
     /// `stiffness` whose damping masses have inverses `inv_mi`, `inv_mj` (0 for a particle
     /// of a fixed body: m_eff is then the other mass; a rigid-body particle counts with the
@@ -148,30 +114,6 @@ impl PairLaw {
     #[inline(always)]
     pub fn damping_of_sum(&self, stiffness: f64, inv_mass_sum: f64) -> f64 {
         self.damping_factor * (stiffness / inv_mass_sum).sqrt()
-    }
-
-    /// Largest interaction distance beyond contact, max over pairs of radii in
-    /// [r_min, r_max] of δ_cut [L].
-    pub fn max_cutoff(&self, r_min: f64, r_max: f64) -> f64 {
-        // δ_cut is δ_f for regular pairs and at most δ_e(r_i + r_j) for large ones;
-        // it is monotone in r_i + r_j within each branch, so the extremes bracket it.
-        if !self.cohesive {
-            return 0.0;
-        }
-        let mut best: f64 = 0.0;
-        let n = 64;
-        for a in 0..=n {
-            for b in 0..=n {
-                let ri = r_min + (r_max - r_min) * a as f64 / n as f64;
-                let rj = r_min + (r_max - r_min) * b as f64 / n as f64;
-                best = best.max(self.constants(ri, rj).cutoff);
-            }
-        }
-        // A regular pair at the limit reaches δ_f exactly.
-        if 2.0 * r_min <= self.max_pair_diameter {
-            best = best.max(self.fracture_distance);
-        }
-        best
     }
 
     /// Largest stiffness of any pair with radii in [r_min, r_max], as the time step sees

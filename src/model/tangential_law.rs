@@ -107,7 +107,7 @@ impl TangentialPair {
     /// The power the pair's tangential force takes from the particles' motion without
     /// storing it in the spring over a step of `dt` [L/√(E/ρ)] (0: an evaluation that
     /// does not advance the history) [E·L²·√(E/ρ)], from its stiffness k_t [E·L] and
-    /// the history `old` before this evaluation [L]: the dashpot's (F_t − k_t ξ)·v_t,
+    /// the history `old` before this evaluation \[L\]: the dashpot's (F_t − k_t ξ)·v_t,
     /// and the spring's work at its mean force ½ k_t (ξ_old + ξ)·v_t less the change of
     /// its energy ½ k_t (|ξ|² − |ξ_old|²)/dt = ½ k_t (ξ_old + ξ)·(ξ − ξ_old)/dt. The
     /// second term is zero while the history follows the slip, ξ = ξ_old + v_t dt; it is
@@ -127,7 +127,7 @@ impl TangentialPair {
 
 impl PairLaw {
     /// The tangential constants of a pair of radii whose sum is `sum`, whose smaller is
-    /// `r_eff` [L] and whose inverse damping masses add up to `inv_mass_sum` [1/(ρL³)]:
+    /// `r_eff` \[L\] and whose inverse damping masses add up to `inv_mass_sum` \[1/(ρL³)\]:
     /// those of [`PairLaw::tangential_of`] with the pair's normal constants.
     #[inline(always)]
     pub fn tangential_constants(
@@ -143,7 +143,7 @@ impl PairLaw {
 
     /// The tangential constants of a pair of normal stiffness `normal_stiffness` k_n
     /// [E·L], normal damping `normal_damping` c_n [√(Eρ)·L²] and radii summing to `sum`
-    /// [L]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
+    /// \[L\]: k_t = (A_t/A_n) k_n = A_t E/(r_i + r_j), c_t = √(A_t/A_n) c_n =
     /// 2(1 − η)/π √(k_t m_eff), cap A_t σ_t,max = k_t (r_i + r_j) σ_t,max/E. (The
     /// kernel derives them from the normal constants it already has.)
     #[inline(always)]

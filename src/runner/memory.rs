@@ -4,7 +4,7 @@
 use crate::config::SceneConfig;
 use crate::scene::{Footprint, MemoryLimit};
 
-/// `MemAvailable` of /proc/meminfo [bytes]; None where it cannot be read (not Linux).
+/// `MemAvailable` of /proc/meminfo \[bytes\]; None where it cannot be read (not Linux).
 pub fn available_memory() -> Option<f64> {
     let text = std::fs::read_to_string("/proc/meminfo").ok()?;
     mem_available(&text)

@@ -8,7 +8,6 @@
 //! line (the application fills [`RunOptions`]) or of the viewers (it takes their sinks
 //! from a [`ViewFactory`]).
 
-mod advance;
 mod checkpoint_file;
 mod checkpoints;
 mod dumps;
@@ -17,7 +16,6 @@ mod interval;
 mod link;
 mod live_run;
 mod memory;
-mod observer;
 mod options;
 mod packing_cache;
 mod pool;
@@ -28,8 +26,10 @@ mod progress;
 mod recorded_frames;
 mod recorder;
 mod recorder_state;
+mod recording;
 mod restore;
 mod run;
+mod run_loop;
 mod run_metadata;
 mod scene_loading;
 mod session;
@@ -38,18 +38,19 @@ mod session_types;
 mod status;
 mod video_sink;
 
-pub use advance::{AdvanceError, Reached, Runner};
 pub use checkpoint_file::{read_checkpoint, write_checkpoint, CHECKPOINT_FILE};
 pub use interrupt::interrupt_flag;
 pub use interval::Every;
 pub use live_run::{Advance, LiveRun};
 pub use memory::{available_memory, check_scene_size};
-pub use observer::{Flow, FrameDue, FrameObserver, Observer, Trigger};
 pub use options::{RunOptions, SceneChoice};
 pub use packing_cache::PackingCache;
 pub use pool::{in_pool, particle_steps_per_second, set_threads};
 pub use restore::{check_time_step, restore_checkpoint, RestoredCheckpoint};
 pub use run::{run, RunOutcome, ViewFactory};
+pub use run_loop::{
+    AdvanceError, Flow, FrameDue, FrameObserver, Observer, Reached, Runner, Trigger,
+};
 pub use run_metadata::run_metadata;
 pub use scene_loading::load_scene;
 pub use session::Session;

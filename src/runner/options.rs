@@ -30,7 +30,7 @@ pub struct RunOptions {
     pub scene: SceneChoice,
     /// Run folder (default `runs/<scene>-<time>`).
     pub out: Option<PathBuf>,
-    /// Sliding distance to run [L] (overrides `run.*`; with `resume`, a new total).
+    /// Sliding distance to run \[L\] (overrides `run.*`; with `resume`, a new total).
     pub distance: Option<f64>,
     /// Steps to run (overrides `run.*`; with `resume`, a new total from step 0).
     pub steps: Option<u64>,

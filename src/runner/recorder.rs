@@ -11,13 +11,12 @@
 
 use super::checkpoint_file::write_checkpoint;
 use super::recorder_state::State;
+pub use super::recording::Recording;
 use crate::checkpoint::Checkpoint;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, ParticleDump};
 use crate::measure::{Summary, SummaryPoint};
-use crate::output::{
-    dump_file_name, write_xyz, DumpWear, FrameSink, MeasuredFrame, RunDir, SinkReport,
-};
+use crate::output::{dump_file_name, write_xyz, DumpWear, FrameSink, MeasuredFrame, RunDir};
 use crate::scene::SceneKind;
 use anyhow::Context;
 use indicatif::ProgressBar;
@@ -66,27 +65,6 @@ pub struct CheckpointContext {
     pub run_steps: u64,
     /// Steps between frames.
     pub frame_steps: u64,
-}
-
-/// What the recorder hands back at the end.
-pub struct Recording {
-    /// The summary's scalars of every frame since the run's start (sliding scenes).
-    pub observations: Vec<SummaryPoint>,
-    /// Frames written since the run's start.
-    pub frames: u64,
-    /// Wall time spent measuring (raw measurement and analysis) [s].
-    pub measure_seconds: f64,
-    /// Wall time spent writing files and handing frames to the view sinks [s].
-    pub write_seconds: f64,
-    /// Checkpoints written by this process, the size of the last [bytes] and the total
-    /// time spent encoding and writing them [s].
-    pub checkpoints: (u64, u64, f64),
-    /// Particle dumps written by this process.
-    pub dumps: u64,
-    /// Stop rows written by this process (0 or 1).
-    pub stops: u64,
-    /// What each view sink did (frames written, dropped).
-    pub sinks: Vec<SinkReport>,
 }
 
 /// What the recorder thread has kept so far, and why it stopped if an output failed;

@@ -2,7 +2,7 @@
 //! frame: measure it and write its rows of `series.csv`, `profiles.csv`,
 //! `wear_particles.csv` and `events.csv`.
 
-use super::recorder::Recording;
+use super::recording::Recording;
 use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;

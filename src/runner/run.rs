@@ -39,7 +39,7 @@ pub struct RunOutcome {
 }
 
 /// Makes the view sinks of a run (a live viewer, a recording) from its configuration,
-/// its folder and its cell (lengths and origin [L]); messages go through the last
+/// its folder and its cell (lengths and origin \[L\]); messages go through the last
 /// argument. The command line makes Rerun's; a library caller may make none.
 pub type ViewFactory<'a> = dyn FnMut(&SceneConfig, &RunDir, (DVec3, DVec3), &dyn Fn(String)) -> anyhow::Result<Vec<FrameSink>>
     + 'a;
@@ -261,8 +261,6 @@ fn drive(
     }
     let capture_seconds = frames.capture_seconds;
     let output_failed = link.failed();
-    drop(link);
-    drop(runner);
     bar.finish_and_clear();
     let (recording, kept) = recorder.finish_kept();
     let recording = match recording {

@@ -44,7 +44,7 @@ pub struct Status {
     pub step: u64,
     /// Simulated time [L/√(E/ρ)].
     pub time: f64,
-    /// Sliding distance [L] (sliding scenes).
+    /// Sliding distance \[L\] (sliding scenes).
     pub distance: Option<f64>,
     /// Steps per second over the last refresh interval (0 when not stepping).
     pub steps_per_second: f64,
@@ -85,7 +85,7 @@ pub struct SessionReport {
     pub steps: u64,
     /// Frames recorded over all scenes.
     pub frames: u64,
-    /// Wall time spent stepping (batches of steps, frame capture included) [s].
+    /// Wall time spent stepping (batches of steps, frame capture included) \[s\].
     pub stepping_seconds: f64,
     /// Particle-steps per second while stepping.
     pub particle_steps_per_second: f64,

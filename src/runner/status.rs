@@ -12,7 +12,7 @@ use std::path::Path;
 /// File name of the status in a run folder.
 pub const STATUS_FILE: &str = "status.json";
 
-/// Time spent in each stage of the step [s].
+/// Time spent in each stage of the step \[s\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StageSeconds {
     /// Force computation.
@@ -29,10 +29,10 @@ pub struct RunStatus {
     /// Parameter changes made in the panel (panel scenes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub changes: Option<usize>,
-    /// Size of the last checkpoint written by this process [bytes] (`run`).
+    /// Size of the last checkpoint written by this process \[bytes\] (`run`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub checkpoint_bytes: Option<u64>,
-    /// Time spent encoding and writing checkpoints [s] (`run`).
+    /// Time spent encoding and writing checkpoints \[s\] (`run`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub checkpoint_seconds: Option<f64>,
     /// Step of the checkpoint on disk (a failed output).
@@ -46,7 +46,7 @@ pub struct RunStatus {
     pub dumps: Option<u64>,
     /// When the status was written (`YYYYMMDD-HHMMSS`, UTC).
     pub finished: String,
-    /// Time spent capturing frames [s] (`run`).
+    /// Time spent capturing frames \[s\] (`run`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frame_capture_seconds: Option<f64>,
     /// Frames written.
@@ -55,7 +55,7 @@ pub struct RunStatus {
     /// Step of the last frame whose rows were all written (a failed output).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub last_frame_step: Option<Option<u64>>,
-    /// Time spent measuring frames [s].
+    /// Time spent measuring frames \[s\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub measurement_seconds: Option<f64>,
     /// Why the run stopped (a blow-up, a failed output); `null` when it did not.
@@ -78,7 +78,7 @@ pub struct RunStatus {
     pub status: String,
     /// The step reached.
     pub step: u64,
-    /// Time spent stepping, pauses left out [s] (panel scenes).
+    /// Time spent stepping, pauses left out \[s\] (panel scenes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stepping_seconds: Option<f64>,
     /// Steps done by this process.
@@ -99,10 +99,10 @@ pub struct RunStatus {
     /// What each view sink did ([`crate::output::SinkReport`] as JSON).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub views: Option<serde_json::Value>,
-    /// Wall time of this process's stepping loop [s].
+    /// Wall time of this process's stepping loop \[s\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_seconds: Option<f64>,
-    /// Time spent writing files and handing frames to the view sinks [s].
+    /// Time spent writing files and handing frames to the view sinks \[s\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub write_seconds: Option<f64>,
 }

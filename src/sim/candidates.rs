@@ -8,7 +8,7 @@
 //! perform the same IEEE operations in the same order (no fused multiply-add) and keep
 //! the candidates in index order, so the list is the same on every machine.
 
-use super::neighbours::IMAGE_SHIFT;
+use super::list_entry::IMAGE_SHIFT;
 use super::{Particles, FREE};
 use glam::DVec3;
 use std::ops::Range;

@@ -17,27 +17,12 @@
 //! y-velocity pointing outwards). It is then out of reach of every other particle; only
 //! a body moving more than (LOSS_RANGES − 1) ranges towards it could touch it again.
 
-use super::{Simulation, FREE};
+use super::{LostParticle, Simulation, FREE};
 use glam::DVec3;
 
 /// Distance beyond the outermost body particle, in interaction ranges (2 r_max +
 /// δ_cut,max), at which a free particle moving away counts as lost [-].
 pub const LOSS_RANGES: f64 = 4.0;
-
-/// A particle that left the system, as it was when detected.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LostParticle {
-    /// Stable particle id.
-    pub id: u32,
-    /// Step at which it was detected.
-    pub step: u64,
-    /// Simulated time [L/√(E/ρ)].
-    pub time: f64,
-    /// Centre when detected (unwrapped) \[L\].
-    pub position: DVec3,
-    /// Velocity it was moving away with [√(E/ρ)].
-    pub velocity: DVec3,
-}
 
 /// The outermost rigid-body particle on one side: its centre height [L] and its body's
 /// y-velocity [√(E/ρ)].

@@ -26,25 +26,11 @@
 
 use super::candidates::{CandidateData, CellScan, StencilCell};
 use super::cell_grid::Grid;
+pub use super::list_entry::{image, partner, IMAGE_SHIFT};
 use super::{Domain, Particles};
 use glam::DVec3;
 use rayon::prelude::*;
 use std::ops::Range;
-
-/// Bits of a list entry below the image code.
-pub const IMAGE_SHIFT: u32 = 27;
-
-/// Partner index of a list entry.
-#[inline(always)]
-pub fn partner(entry: u32) -> usize {
-    (entry & ((1 << IMAGE_SHIFT) - 1)) as usize
-}
-
-/// Image code of a list entry (see [`Domain::minimum_image_code`]).
-#[inline(always)]
-pub fn image(entry: u32) -> usize {
-    (entry >> IMAGE_SHIFT) as usize
-}
 
 /// The neighbour list, the cell grid and the slabs it was built with.
 #[derive(Debug, Clone, Default)]

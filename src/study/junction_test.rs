@@ -101,5 +101,5 @@ pub fn run_junction(
             Err(AdvanceError::Observer(e)) => unreachable!("the checks do not fail: {e}"),
         }
     }
-    Ok(JunctionResult::from_watch(size, thickness, checks.watch))
+    Ok(checks.watch.into_result(size, thickness))
 }

@@ -19,7 +19,7 @@ pub struct SceneOptions {
 /// `calibrate tension|shear`.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct MaterialTestOptions {
-    /// Scene and overrides (the scene must declare [bulk] and [strain]).
+    /// Scene and overrides (the scene must declare \[bulk\] and \[strain\]).
     pub scene: SceneOptions,
     /// Output folder (default `runs/calibrate-<test>-<scene>-<time>`).
     pub out: Option<PathBuf>,
@@ -30,9 +30,9 @@ pub struct MaterialTestOptions {
 /// `calibrate junction`: the junction sweep over the size d.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct JunctionSweepOptions {
-    /// Scene and overrides (the scene must declare [junction]).
+    /// Scene and overrides (the scene must declare \[junction\]).
     pub scene: SceneOptions,
-    /// Junction sizes d to test [L], comma separated (default: --factors × d*).
+    /// Junction sizes d to test \[L\], comma separated (default: --factors × d*).
     pub sizes: Vec<f64>,
     /// Sizes as multiples of the target d* = 32γE/σ_m², when --sizes is not given.
     pub factors: Vec<f64>,
@@ -85,7 +85,7 @@ pub struct TradeoffOptions {
     pub set: Vec<String>,
     /// Random seed (overrides the scenes' `seed`).
     pub seed: Option<u64>,
-    /// Sliding distance of every run [L] (overrides `run.*`).
+    /// Sliding distance of every run \[L\] (overrides `run.*`).
     pub distance: Option<f64>,
     /// Steps of every run (overrides `run.*`; variants then slide different distances:
     /// for quick checks only).

@@ -11,7 +11,7 @@ use std::path::Path;
 /// One row of `series.csv`, as far as a video frame needs it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeriesPoint {
-    /// Sliding distance [L].
+    /// Sliding distance \[L\].
     pub distance: Option<f64>,
     /// Regime name (empty cells: None).
     pub regime: Option<String>,

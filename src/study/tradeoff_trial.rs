@@ -26,9 +26,9 @@ pub struct Trial {
     pub skin: f64,
     /// Neighbour-list builds.
     pub list_builds: u64,
-    /// CPU time of the steps, all threads [s] (None without a CPU clock).
+    /// CPU time of the steps, all threads \[s\] (None without a CPU clock).
     pub cpu_seconds: Option<f64>,
-    /// Wall time of the steps [s].
+    /// Wall time of the steps \[s\].
     pub wall_seconds: f64,
     /// The summary scalars of every frame.
     pub points: Vec<SummaryPoint>,
