@@ -5,14 +5,54 @@
 use super::prepared::Prepared;
 use super::run_metadata::run_metadata;
 use super::{load_scene, PackingCache, RunOptions};
+use crate::config::SceneConfig;
 use crate::output::RunDir;
-use crate::scene::{build_scene, PackingProgress};
+use crate::scene::{build_scene, PackingProgress, Scene};
 use indicatif::ProgressBar;
 use std::time::Instant;
 
 /// A new run of the scene the command line names, ready to step.
 pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<Prepared> {
-    let command_line = &args.command_line;
+    let (config, source) = load_run_scene(args)?;
+    let quiet = args.quiet;
+    let say = |s: String| {
+        if !quiet {
+            eprintln!("{s}");
+        }
+    };
+    say(format!(
+        "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
+        env!("CARGO_PKG_VERSION"),
+        config.name,
+        config.seed
+    ));
+    let t_build = Instant::now();
+    let (scene, cached) = build_with_spinner(&config, quiet)?;
+    report_packings(&scene, &config, cached, &say)?;
+    let dir = create_run_dir(args, &config, &source, &scene, threads, t_build)?;
+    say(format!(
+        "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
+        scene.sim.len(),
+        scene.sim.settings.dt,
+        scene.run_steps,
+        scene.frame_steps,
+        dir.path.display()
+    ));
+    Ok(Prepared {
+        config,
+        sim: scene.sim,
+        kind: scene.kind,
+        run_steps: scene.run_steps,
+        frame_steps: scene.frame_steps,
+        dir,
+        recorder_state: None,
+        checkpoint_every: args.checkpoint_every,
+    })
+}
+
+/// The scene of a new run with the run length asked for; a material test is refused
+/// (it has its own command).
+fn load_run_scene(args: &RunOptions) -> anyhow::Result<(SceneConfig, String)> {
     let mut overrides = args.scene.set.clone();
     if let Some(d) = args.distance {
         overrides.push(format!("run = {{ distance = {d:?} }}"));
@@ -27,18 +67,12 @@ pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<P
             s.test.as_str()
         );
     }
-    let quiet = args.quiet;
-    let say = |s: String| {
-        if !quiet {
-            eprintln!("{s}");
-        }
-    };
-    say(format!(
-        "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
-        env!("CARGO_PKG_VERSION"),
-        config.name,
-        config.seed
-    ));
+    Ok((config, source))
+}
+
+/// Builds the scene (packings from the cache) with a spinner while packings are
+/// generated; says whether they came from the cache.
+fn build_with_spinner(config: &SceneConfig, quiet: bool) -> anyhow::Result<(Scene, bool)> {
     let mut cache = PackingCache::default_location();
     let spinner = if quiet {
         ProgressBar::hidden()
@@ -60,14 +94,24 @@ pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<P
         ));
         spinner.tick();
     };
-    let t_build = Instant::now();
-    let scene = build_scene(&config, &mut cache, &mut on_packing)?;
+    let scene = build_scene(config, &mut cache, &mut on_packing)?;
     spinner.finish_and_clear();
+    Ok((scene, cache.hits > 0))
+}
+
+/// Reports each packing (steps, fraction, coordination, stress) and warns of packings
+/// that did not converge and of large pairs.
+fn report_packings(
+    scene: &Scene,
+    config: &SceneConfig,
+    cached: bool,
+    say: &dyn Fn(String),
+) -> anyhow::Result<()> {
     for (k, r) in scene.packings.iter().enumerate() {
         say(format!(
             "packing {k}: {} steps{}, solid fraction {:.4}, coordination {:.2} (contacts {:.2}), mean stress {:+.2e} E",
             r.steps,
-            if cache.hits > 0 { " (cached)" } else { "" },
+            if cached { " (cached)" } else { "" },
             r.fraction,
             r.coordination,
             r.contact_coordination,
@@ -94,9 +138,22 @@ pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<P
             config.material.large_pair_rule.as_str()
         );
     }
+    Ok(())
+}
+
+/// Creates the run folder with the effective configuration and `run.json`.
+fn create_run_dir(
+    args: &RunOptions,
+    config: &SceneConfig,
+    source: &str,
+    scene: &Scene,
+    threads: usize,
+    t_build: Instant,
+) -> anyhow::Result<RunDir> {
+    let command_line = &args.command_line;
     let dir = RunDir::create(args.out.as_deref(), &config.name)?;
     dir.write("config.toml", &config.to_toml())?;
-    let mut meta = run_metadata(command_line, &source, &config, &scene, threads);
+    let mut meta = run_metadata(command_line, source, config, scene, threads);
     meta.insert(
         "setup_seconds".into(),
         t_build.elapsed().as_secs_f64().into(),
@@ -119,22 +176,5 @@ pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<P
     dir.write("run.json", &serde_json::to_string_pretty(&meta)?)?;
     // A folder reused for a new run: an old checkpoint must not be resumed by mistake.
     let _ = std::fs::remove_file(dir.file(super::checkpoint_file::CHECKPOINT_FILE));
-    say(format!(
-        "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
-        scene.sim.len(),
-        scene.sim.settings.dt,
-        scene.run_steps,
-        scene.frame_steps,
-        dir.path.display()
-    ));
-    Ok(Prepared {
-        config,
-        sim: scene.sim,
-        kind: scene.kind,
-        run_steps: scene.run_steps,
-        frame_steps: scene.frame_steps,
-        dir,
-        recorder_state: None,
-        checkpoint_every: args.checkpoint_every,
-    })
+    Ok(dir)
 }

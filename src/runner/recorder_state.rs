@@ -196,6 +196,26 @@ impl State {
         out.measure_seconds += (t1 - t0).as_secs_f64();
         self.series
             .write(&series_row(frame, observation.as_ref(), false))?;
+        self.record_lost(frame, bar)?;
+        if let Some(o) = &observation {
+            self.record_wear(o)?;
+            if let Some(p) = self.profiles.as_mut() {
+                p.write_many(&profile_rows(o))?;
+            }
+            self.record_regime(o, bar)?;
+            self.observations.push(SummaryPoint::from(o));
+            self.last_wear = Some((o.raw.step, o.raw.wear_particle_members.clone()));
+        }
+        out.write_seconds += t1.elapsed().as_secs_f64();
+        self.frames += 1;
+        Ok(observation)
+    }
+}
+
+impl State {
+    /// The particles that left the system since the last frame: a row of `events.csv`
+    /// each, and a warning (printed even without a progress bar: -q, or no terminal).
+    fn record_lost(&mut self, frame: &Frame, bar: &ProgressBar) -> anyhow::Result<()> {
         for l in &frame.newly_lost {
             let distance = frame.sliding.map_or(0.0, |s| s.distance);
             if let Some(e) = self.events.as_mut() {
@@ -215,63 +235,65 @@ impl State {
                 "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
                 l.id, l.step, l.position.y, l.velocity.y
             );
-            // A warning is printed even without a progress bar (-q, or no terminal).
             if bar.is_hidden() {
                 eprintln!("{warning}");
             } else {
                 bar.println(warning);
             }
         }
-        if let Some(o) = &observation {
-            if let Some(w) = self.wear.as_mut() {
-                let rows: Vec<Vec<String>> = o
-                    .raw
-                    .wear_particle_list
-                    .iter()
-                    .enumerate()
-                    .map(|(k, p)| {
-                        vec![
-                            o.raw.step.to_string(),
-                            format!("{:.9e}", o.raw.distance),
-                            k.to_string(),
-                            p.particles.to_string(),
-                            format!("{:.6e}", p.equivalent_diameter),
-                            p.angular_velocity
-                                .map(|w| format!("{:.6e}", w.z))
-                                .unwrap_or_default(),
-                            u8::from(p.detached).to_string(),
-                            format!("{:.6e}", p.span),
-                        ]
-                    })
-                    .collect();
-                w.write_many(&rows)?;
-            }
-            if let Some(p) = self.profiles.as_mut() {
-                p.write_many(&profile_rows(o))?;
-            }
-            if let (Some((from, to)), Some(e)) = (o.regime_change, self.events.as_mut()) {
-                e.write(&[
+        Ok(())
+    }
+
+    /// The frame's wear particles, largest first: a row of `wear_particles.csv` each.
+    fn record_wear(&mut self, o: &Observation) -> anyhow::Result<()> {
+        let Some(w) = self.wear.as_mut() else {
+            return Ok(());
+        };
+        let rows: Vec<Vec<String>> = o
+            .raw
+            .wear_particle_list
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                vec![
                     o.raw.step.to_string(),
-                    format!("{:.9e}", o.raw.time),
                     format!("{:.9e}", o.raw.distance),
-                    "regime".into(),
-                    from.as_str().into(),
-                    to.as_str().into(),
-                ])?;
-                bar.println(format!(
-                    "regime: {} → {} at step {} (distance {:.3} L)",
-                    from.as_str(),
-                    to.as_str(),
-                    o.raw.step,
-                    o.raw.distance
-                ));
-            }
-            self.observations.push(SummaryPoint::from(o));
-            self.last_wear = Some((o.raw.step, o.raw.wear_particle_members.clone()));
-        }
-        out.write_seconds += t1.elapsed().as_secs_f64();
-        self.frames += 1;
-        Ok(observation)
+                    k.to_string(),
+                    p.particles.to_string(),
+                    format!("{:.6e}", p.equivalent_diameter),
+                    p.angular_velocity
+                        .map(|w| format!("{:.6e}", w.z))
+                        .unwrap_or_default(),
+                    u8::from(p.detached).to_string(),
+                    format!("{:.6e}", p.span),
+                ]
+            })
+            .collect();
+        w.write_many(&rows)?;
+        Ok(())
+    }
+
+    /// A change of regime at this frame: a row of `events.csv` and a line.
+    fn record_regime(&mut self, o: &Observation, bar: &ProgressBar) -> anyhow::Result<()> {
+        let (Some((from, to)), Some(e)) = (o.regime_change, self.events.as_mut()) else {
+            return Ok(());
+        };
+        e.write(&[
+            o.raw.step.to_string(),
+            format!("{:.9e}", o.raw.time),
+            format!("{:.9e}", o.raw.distance),
+            "regime".into(),
+            from.as_str().into(),
+            to.as_str().into(),
+        ])?;
+        bar.println(format!(
+            "regime: {} → {} at step {} (distance {:.3} L)",
+            from.as_str(),
+            to.as_str(),
+            o.raw.step,
+            o.raw.distance
+        ));
+        Ok(())
     }
 }
 

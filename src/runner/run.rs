@@ -10,7 +10,7 @@ use super::prepare_resume::prepare_resume;
 use super::prepared::Prepared;
 use super::progress::Progress;
 use super::recorded_frames::RecordedFrames;
-use super::recorder::{write_summary, CheckpointContext, Kept, Record, Recorder};
+use super::recorder::{write_summary, CheckpointContext, Kept, Record, Recorder, Recording};
 use super::status::{RunStatus, StageSeconds, STATUS_FILE};
 use super::{interrupt_flag, set_threads, AdvanceError, Every, Reached, RunOptions, Runner};
 use crate::config::SceneConfig;
@@ -207,7 +207,6 @@ fn drive(
     let dt = p.sim.settings.dt;
     let schedule = checkpoint_schedule(p.checkpoint_every, dt, &p.kind)?;
     let dumps = dump_steps(&p.config, dt);
-    let interrupted = interrupt_flag();
     let bar = progress_bar(quiet, p.run_steps, p.sim.step);
     let resumed_from = p.recorder_state.as_ref().map(|_| p.sim.step);
     let mut sinks = views(&p.config, &p.dir, crate::frame::cell(&p.sim, &p.kind), &say)?;
@@ -216,23 +215,88 @@ fn drive(
         sinks.push(v.sink);
         v.stats
     });
+    let mut run = start_recording(p, sinks, &bar)?;
+    let t0 = Instant::now();
+    let start_step = run.sim.step;
+    let stepped = step_recorded(&mut run, schedule, dumps, &bar)?;
+    bar.finish_and_clear();
     let Started {
         recorder,
-        mut sim,
-        kind,
-        mut window,
+        sim,
         config,
         dir,
         run_steps,
-        frame_steps,
-    } = start_recording(p, sinks, &bar)?;
-    let mut runner = Runner::new(&mut sim, &kind, &mut window);
-    let t0 = Instant::now();
-    let start_step = runner.sim.step;
-    let link = RecorderLink::new(&recorder);
+        ..
+    } = run;
+    let (recording, kept) = recorder.finish_kept();
+    let recording = match recording {
+        Ok(r) if !stepped.output_failed => r,
+        Ok(_) => return Err(output_failure(None, kept, &dir, sim.step, run_steps)),
+        Err(e) => return Err(output_failure(Some(e), kept, &dir, sim.step, run_steps)),
+    };
+    let wall = t0.elapsed().as_secs_f64();
+    if !recording.observations.is_empty() {
+        let s = write_summary(&dir, &config, &recording.observations)?;
+        say(steady_state_line(&s));
+    }
+    let video = video_stats
+        .and_then(|s| s.lock().ok().map(|s| s.clone()))
+        .map(|s| super::video_sink::video_report(&s));
+    let steps = sim.step - start_step;
+    let rate = super::particle_steps_per_second(sim.len(), steps, wall);
+    let mut status = RunStatus::new(stepped.status, sim.step);
+    status.message = Some(stepped.failure.as_ref().map(|e| e.to_string()));
+    status.steps = Some(steps);
+    status.run_steps = Some(run_steps);
+    status.resumed_from_step = Some(resumed_from);
+    status.frame_capture_seconds = Some(stepped.capture_seconds);
+    status.video = Some(video.as_ref().map(|(json, _)| json.clone()));
+    status.wall_seconds = Some(wall);
+    status.particle_steps_per_second = Some(rate);
+    record_outputs(&mut status, &recording, &sim);
+    dir.write(STATUS_FILE, &status.to_json())?;
+    if let Some(e) = stepped.failure {
+        anyhow::bail!("{e}\n(outputs so far are in {})", dir.path.display());
+    }
+    for s in &recording.sinks {
+        report_sink(s, &say);
+    }
+    if let Some((_, line)) = &video {
+        say(line.clone());
+    }
+    say(end_line(&status, wall, &dir));
+    Ok(RunOutcome {
+        dir: dir.path,
+        status: stepped.status.into(),
+        steps,
+    })
+}
+
+/// How the stepping of a recorded run ended.
+struct Stepped {
+    /// "completed", "interrupted" or "blew-up".
+    status: &'static str,
+    /// The blow-up, if the run blew up.
+    failure: Option<crate::sim::BlowUp>,
+    /// An output failed: the recorder holds why.
+    output_failed: bool,
+    /// Wall time spent capturing frames [s].
+    capture_seconds: f64,
+}
+
+/// Steps a started run to its length with its outputs as observers (frames, dumps,
+/// periodic checkpoints, the progress bar), then sends its last checkpoint.
+fn step_recorded(
+    run: &mut Started,
+    schedule: CheckpointSchedule,
+    dumps: Option<u64>,
+    bar: &ProgressBar,
+) -> anyhow::Result<Stepped> {
+    let interrupted = interrupt_flag();
+    let link = RecorderLink::new(&run.recorder);
     let mut frames = RecordedFrames {
         link: &link,
-        frame_steps,
+        frame_steps: run.frame_steps,
         bar: bar.clone(),
         capture_seconds: 0.0,
     };
@@ -240,10 +304,11 @@ fn drive(
         link: &link,
         every: dumps,
     };
-    let mut checkpoints = Checkpoints::new(&link, schedule, run_steps);
+    let mut checkpoints = Checkpoints::new(&link, schedule, run.run_steps);
     let mut progress = Progress { bar: bar.clone() };
+    let mut runner = Runner::new(&mut run.sim, &run.kind, &mut run.window);
     let reached = runner.advance_to(
-        run_steps,
+        run.run_steps,
         true,
         &mut frames,
         &mut [&mut dump_observer, &mut checkpoints, &mut progress],
@@ -259,86 +324,68 @@ fn drive(
     if failure.is_none() {
         link.send(checkpoint_record(&runner));
     }
-    let capture_seconds = frames.capture_seconds;
-    let output_failed = link.failed();
-    bar.finish_and_clear();
-    let (recording, kept) = recorder.finish_kept();
-    let recording = match recording {
-        Ok(r) if !output_failed => r,
-        Ok(_) => return Err(output_failure(None, kept, &dir, sim.step, run_steps)),
-        Err(e) => return Err(output_failure(Some(e), kept, &dir, sim.step, run_steps)),
-    };
-    let wall = t0.elapsed().as_secs_f64();
-    if !recording.observations.is_empty() {
-        let s = write_summary(&dir, &config, &recording.observations)?;
-        say(format!(
-            "steady state ({} of {} frames): h_TBL/H {}, ρ_TBL/ρ0 {}, p_T {} E, p_T/(0.22 σ_m) {}",
-            s.frames_used,
-            s.frames_total,
-            fmt_opt(s.h_tbl_over_h),
-            fmt_opt(s.rho_tbl_over_rho0),
-            fmt_opt(s.p_t),
-            fmt_opt(s.p_t_over_tau_m)
-        ));
-    }
-    let video = video_stats
-        .and_then(|s| s.lock().ok().map(|s| s.clone()))
-        .map(|s| super::video_sink::video_report(&s));
-    let steps = sim.step - start_step;
-    let rate = super::particle_steps_per_second(sim.len(), steps, wall);
-    let t = sim.timers;
+    Ok(Stepped {
+        status,
+        failure,
+        output_failed: link.failed(),
+        capture_seconds: frames.capture_seconds,
+    })
+}
+
+/// What the recorder wrote and the stages' times, in the status.
+fn record_outputs(status: &mut RunStatus, recording: &Recording, sim: &Simulation) {
     let (ck_count, ck_bytes, ck_seconds) = recording.checkpoints;
-    let mut outcome = RunStatus::new(status, sim.step);
-    outcome.message = Some(failure.as_ref().map(|e| e.to_string()));
-    outcome.steps = Some(steps);
-    outcome.run_steps = Some(run_steps);
-    outcome.resumed_from_step = Some(resumed_from);
-    outcome.frames = Some(recording.frames);
-    outcome.stop_rows = Some(recording.stops);
-    outcome.dumps = Some(recording.dumps);
-    outcome.checkpoints = Some(ck_count);
-    outcome.checkpoint_bytes = Some(ck_bytes);
-    outcome.checkpoint_seconds = Some(ck_seconds);
-    outcome.frame_capture_seconds = Some(capture_seconds);
-    outcome.measurement_seconds = Some(recording.measure_seconds);
-    outcome.write_seconds = Some(recording.write_seconds);
-    outcome.set_views(&recording.sinks);
-    outcome.video = Some(video.as_ref().map(|(json, _)| json.clone()));
-    outcome.time = Some(sim.time);
-    outcome.wall_seconds = Some(wall);
-    outcome.particle_steps_per_second = Some(rate);
-    outcome.stage_seconds = Some(StageSeconds {
+    status.frames = Some(recording.frames);
+    status.stop_rows = Some(recording.stops);
+    status.dumps = Some(recording.dumps);
+    status.checkpoints = Some(ck_count);
+    status.checkpoint_bytes = Some(ck_bytes);
+    status.checkpoint_seconds = Some(ck_seconds);
+    status.measurement_seconds = Some(recording.measure_seconds);
+    status.write_seconds = Some(recording.write_seconds);
+    status.set_views(&recording.sinks);
+    status.time = Some(sim.time);
+    let t = sim.timers;
+    status.stage_seconds = Some(StageSeconds {
         neighbours: t.neighbours.as_secs_f64(),
         forces: t.forces.as_secs_f64(),
         integration: t.integration.as_secs_f64(),
     });
-    dir.write(STATUS_FILE, &outcome.to_json())?;
-    if let Some(e) = failure {
-        anyhow::bail!("{e}\n(outputs so far are in {})", dir.path.display());
-    }
-    for s in &recording.sinks {
-        report_sink(s, &say);
-    }
-    if let Some((_, line)) = &video {
-        say(line.clone());
-    }
-    say(format!(
-        "{status} at step {} of {run_steps}: {steps} steps in {} ({:.3e} particle-steps/s); outputs in {}{}",
-        sim.step,
+}
+
+/// The steady state of the summary, in one line.
+fn steady_state_line(s: &crate::measure::Summary) -> String {
+    format!(
+        "steady state ({} of {} frames): h_TBL/H {}, ρ_TBL/ρ0 {}, p_T {} E, p_T/(0.22 σ_m) {}",
+        s.frames_used,
+        s.frames_total,
+        fmt_opt(s.h_tbl_over_h),
+        fmt_opt(s.rho_tbl_over_rho0),
+        fmt_opt(s.p_t),
+        fmt_opt(s.p_t_over_tau_m)
+    )
+}
+
+/// The last line of a run: how it ended, its pace, its folder, how to go on.
+fn end_line(status: &RunStatus, wall: f64, dir: &RunDir) -> String {
+    format!(
+        "{} at step {} of {}: {} steps in {} ({:.3e} particle-steps/s); outputs in {}{}",
+        status.status,
+        status.step,
+        status.run_steps.unwrap_or(status.step),
+        status.steps.unwrap_or(0),
         human_duration(wall),
-        rate,
+        status.particle_steps_per_second.unwrap_or(0.0),
         dir.path.display(),
-        if status == "interrupted" {
-            format!("; continue with `thirdbody run --resume {}`", dir.path.display())
+        if status.status == "interrupted" {
+            format!(
+                "; continue with `thirdbody run --resume {}`",
+                dir.path.display()
+            )
         } else {
             String::new()
         }
-    ));
-    Ok(RunOutcome {
-        dir: dir.path,
-        status: status.into(),
-        steps,
-    })
+    )
 }
 
 /// The error of a run stopped by a failed output: the file and the OS error, the step
