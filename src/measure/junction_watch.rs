@@ -119,6 +119,34 @@ impl JunctionWatch {
     }
 }
 
+impl JunctionWatch {
+    /// The result of the finished junction test of side `size` and thickness
+    /// `thickness` this watch followed.
+    pub fn into_result(self, size: f64, thickness: f64) -> JunctionResult {
+        let outcome = self.outcome();
+        let (detached_at, separated_at) = (self.detached_at(), self.separated_at());
+        let checks = self.into_checks();
+        let largest = checks
+            .iter()
+            .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
+            .copied();
+        let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
+        JunctionResult {
+            size,
+            thickness,
+            outcome,
+            largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
+            largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
+            detached_at,
+            separated_at,
+            peak_shear_force: peak,
+            peak_junction_stress: peak / (size * thickness),
+            bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
+            checks,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -235,33 +263,5 @@ mod tests {
         w.record(check(0.6, true, 1.0));
         assert_eq!(w.detached_at(), None);
         assert_eq!(w.outcome(), JunctionOutcome::PlasticFlow);
-    }
-}
-
-impl JunctionWatch {
-    /// The result of the finished junction test of side `size` and thickness
-    /// `thickness` this watch followed.
-    pub fn into_result(self, size: f64, thickness: f64) -> JunctionResult {
-        let outcome = self.outcome();
-        let (detached_at, separated_at) = (self.detached_at(), self.separated_at());
-        let checks = self.into_checks();
-        let largest = checks
-            .iter()
-            .max_by(|a, b| a.debris_side.total_cmp(&b.debris_side))
-            .copied();
-        let peak = checks.iter().map(|c| c.shear_force).fold(0.0, f64::max);
-        JunctionResult {
-            size,
-            thickness,
-            outcome,
-            largest_debris_side: largest.map(|c| c.debris_side).unwrap_or(0.0),
-            largest_debris_particles: largest.map(|c| c.debris_particles).unwrap_or(0),
-            detached_at,
-            separated_at,
-            peak_shear_force: peak,
-            peak_junction_stress: peak / (size * thickness),
-            bodies_connected_at_end: checks.last().map(|c| c.bodies_connected).unwrap_or(true),
-            checks,
-        }
     }
 }
