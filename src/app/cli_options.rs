@@ -1,7 +1,10 @@
-//! The command line's arguments as the studies' typed options: field by field, the
-//! flattened scene arguments included.
+//! The command line's arguments as the library's typed options (the studies', and the
+//! runner's for `check` and `export`): field by field, the flattened scene arguments
+//! included.
 
 use super::cli::*;
+use super::run_command::scene_choice;
+use crate::runner::{CheckOptions, ExportOptions};
 use crate::study::*;
 
 impl From<&SceneArgs> for SceneOptions {
@@ -93,6 +96,48 @@ impl From<&AnalyzeArgs> for AnalyzeOptions {
             transient_fraction: a.transient_fraction,
             large_particle_fraction: a.large_particle_fraction,
             gap_density: a.gap_density,
+            out: a.out.clone(),
+        }
+    }
+}
+
+impl From<&BenchArgs> for BenchOptions {
+    fn from(a: &BenchArgs) -> Self {
+        BenchOptions {
+            scene: SceneOptions::from(&a.scene),
+            steps: a.steps,
+            energy_balance: a.energy_balance,
+            from: a.from.clone(),
+            scaling: a.scaling,
+        }
+    }
+}
+
+impl From<&VideoArgs> for VideoOptions {
+    fn from(a: &VideoArgs) -> Self {
+        VideoOptions {
+            run_dir: a.run_dir.clone(),
+            out: a.out.clone(),
+            set: a.set.clone(),
+            quiet: a.quiet,
+        }
+    }
+}
+
+impl From<&CheckArgs> for CheckOptions {
+    fn from(a: &CheckArgs) -> Self {
+        CheckOptions {
+            scenes: a.scenes.clone(),
+            set: a.set.clone(),
+        }
+    }
+}
+
+impl From<&ExportArgs> for ExportOptions {
+    fn from(a: &ExportArgs) -> Self {
+        ExportOptions {
+            scene: scene_choice(&a.scene),
+            checkpoint: a.checkpoint.clone(),
             out: a.out.clone(),
         }
     }

@@ -3,17 +3,13 @@
 //! ([`viewer`]) and the panel's command. The library does the work: [`crate::runner`]
 //! runs, [`crate::study`] studies.
 
-mod bench;
-mod bench_scaling;
-mod check;
 pub mod cli;
 mod cli_examples;
 mod cli_options;
-mod export;
 pub mod gui_command;
 mod run_command;
+mod scene_commands;
 mod study_commands;
-mod video;
 #[cfg(feature = "rerun")]
 pub mod viewer;
 
@@ -38,15 +34,15 @@ pub fn main() -> ExitCode {
         in_pool(|| match cli.command {
             None => run(&cli.run, &command_line).map(|_| ()),
             Some(cli::Command::Run(args)) => run(&args, &command_line).map(|_| ()),
-            Some(cli::Command::Check(args)) => check::check(&args),
-            Some(cli::Command::Bench(args)) => bench::bench(&args),
+            Some(cli::Command::Check(args)) => scene_commands::check(&args),
+            Some(cli::Command::Bench(args)) => study_commands::bench(&args),
             Some(cli::Command::Analyze(args)) => study_commands::analyze(&args),
             Some(cli::Command::Calibrate(args)) => study_commands::calibrate(&args, &command_line),
             Some(cli::Command::Sweep(args)) => study_commands::sweep(&args, &command_line),
             Some(cli::Command::Report(args)) => study_commands::report(&args),
             Some(cli::Command::Tradeoff(args)) => study_commands::tradeoff(&args, &command_line),
-            Some(cli::Command::Export(args)) => export::export(&args),
-            Some(cli::Command::Video(args)) => video::video(&args),
+            Some(cli::Command::Export(args)) => scene_commands::export(&args),
+            Some(cli::Command::Video(args)) => study_commands::video(&args),
             Some(cli::Command::Gui(_)) => Ok(()),
         })
     });

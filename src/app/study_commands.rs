@@ -1,7 +1,11 @@
-//! The study subcommands: the command line's arguments as the studies' options
-//! ([`crate::study`]), and the viewers of a sweep member run in this process.
+//! The study subcommands, `bench` and `video` among them: the command line's arguments
+//! as the studies' options ([`crate::study`]), and the viewers of a sweep member run in
+//! this process.
 
-use super::cli::{AnalyzeArgs, CalibrateArgs, CalibrateTest, ReportArgs, SweepArgs, TradeoffArgs};
+use super::cli::{
+    AnalyzeArgs, BenchArgs, CalibrateArgs, CalibrateTest, ReportArgs, SweepArgs, TradeoffArgs,
+    VideoArgs,
+};
 use crate::config::StrainTest;
 use crate::study;
 
@@ -43,4 +47,14 @@ pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
 /// `thirdbody analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
     study::analyze(&args.into())
+}
+
+/// `thirdbody bench` (and `bench --scaling`).
+pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
+    study::bench(&args.into())
+}
+
+/// `thirdbody video RUN_DIR`.
+pub fn video(args: &VideoArgs) -> anyhow::Result<()> {
+    study::video_from_dumps(&args.into())
 }

@@ -2,63 +2,24 @@
 //! 0) or of a run's checkpoint, as a LAMMPS data file (atom_style sphere) or an extended
 //! XYZ file.
 
-use super::cli::ExportArgs;
+use super::options::ExportOptions;
+use super::{load_scene, restore_checkpoint, PackingCache};
+use crate::config::SceneConfig;
 use crate::frame::ParticleDump;
 use crate::output::{write_lammps_data, write_xyz, DumpWear};
-use crate::runner::restore_checkpoint;
-use crate::runner::{load_scene, PackingCache};
 use crate::scene::build_scene;
 use anyhow::Context;
 use std::io::Write;
+use std::path::Path;
 
-/// Writes the export file.
-pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
-    let (config, dump, title) = match &args.checkpoint {
-        Some(dir) => {
-            let r = restore_checkpoint(dir)?;
-            let title = format!(
-                "`{}` at step {} (checkpoint of {})",
-                r.config.name,
-                r.sim.step,
-                dir.display()
-            );
-            let dump = ParticleDump::capture(&r.sim, &r.kind);
-            (r.config, dump, title)
-        }
-        None => {
-            let (config, source) = load_scene(
-                args.scene.scene.as_deref(),
-                &args.scene.set,
-                args.scene.seed,
-            )?;
-            let mut cache = PackingCache::default_location();
-            let scene = build_scene(&config, &mut cache, &mut |_| {})?;
-            let title = format!(
-                "`{}` from {source}, seed {}, as built",
-                config.name, config.seed
-            );
-            let dump = ParticleDump::capture(&scene.sim, &scene.kind);
-            (config, dump, title)
-        }
-    };
-    let path = &args.out;
-    let file =
-        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-    let mut w = std::io::BufWriter::new(file);
+/// Writes the export file and says what it holds.
+pub fn export_particles(options: &ExportOptions) -> anyhow::Result<()> {
+    let (config, dump, title) = exported_state(options)?;
+    let path = &options.out;
     let xyz = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
-    if xyz {
-        // No frame, no wear window: the detached clusters (docs/wear-rule.md).
-        let wear = DumpWear::Connectivity {
-            min_particles: config.measurements.min_wear_particles,
-        };
-        write_xyz(&mut w, &dump, wear)
-    } else {
-        write_lammps_data(&mut w, &dump, config.particles.density, &title)
-    }
-    .and_then(|_| w.flush())
-    .with_context(|| format!("cannot write {}", path.display()))?;
+    write_export(path, xyz, &dump, &config, &title)?;
     eprintln!(
         "{} particles written to {} ({})",
         dump.particles.radius.len(),
@@ -70,4 +31,58 @@ pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
         }
     );
     Ok(())
+}
+
+/// The particles to export, their scene and the data file's title: the checkpoint's
+/// state, or the scene as built.
+fn exported_state(options: &ExportOptions) -> anyhow::Result<(SceneConfig, ParticleDump, String)> {
+    match &options.checkpoint {
+        Some(dir) => {
+            let r = restore_checkpoint(dir)?;
+            let title = format!(
+                "`{}` at step {} (checkpoint of {})",
+                r.config.name,
+                r.sim.step,
+                dir.display()
+            );
+            let dump = ParticleDump::capture(&r.sim, &r.kind);
+            Ok((r.config, dump, title))
+        }
+        None => {
+            let scene = &options.scene;
+            let (config, source) = load_scene(scene.path.as_deref(), &scene.set, scene.seed)?;
+            let mut cache = PackingCache::default_location();
+            let built = build_scene(&config, &mut cache, &mut |_| {})?;
+            let title = format!(
+                "`{}` from {source}, seed {}, as built",
+                config.name, config.seed
+            );
+            let dump = ParticleDump::capture(&built.sim, &built.kind);
+            Ok((config, dump, title))
+        }
+    }
+}
+
+/// Writes the extended XYZ file (`xyz`) or the LAMMPS data file.
+fn write_export(
+    path: &Path,
+    xyz: bool,
+    dump: &ParticleDump,
+    config: &SceneConfig,
+    title: &str,
+) -> anyhow::Result<()> {
+    let file =
+        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut w = std::io::BufWriter::new(file);
+    if xyz {
+        // No frame, no wear window: the detached clusters (docs/wear-rule.md).
+        let wear = DumpWear::Connectivity {
+            min_particles: config.measurements.min_wear_particles,
+        };
+        write_xyz(&mut w, dump, wear)
+    } else {
+        write_lammps_data(&mut w, dump, config.particles.density, title)
+    }
+    .and_then(|_| w.flush())
+    .with_context(|| format!("cannot write {}", path.display()))
 }

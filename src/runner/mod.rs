@@ -11,6 +11,7 @@
 mod checkpoint_file;
 mod checkpoints;
 mod dumps;
+mod export;
 mod interrupt;
 mod interval;
 mod link;
@@ -31,6 +32,7 @@ mod restore;
 mod run;
 mod run_loop;
 mod run_metadata;
+mod scene_check;
 mod scene_loading;
 mod session;
 mod session_driver;
@@ -39,11 +41,12 @@ mod status;
 mod video_sink;
 
 pub use checkpoint_file::{read_checkpoint, write_checkpoint, CHECKPOINT_FILE};
+pub use export::export_particles;
 pub use interrupt::interrupt_flag;
 pub use interval::Every;
 pub use live_run::{Advance, LiveRun};
 pub use memory::{available_memory, check_scene_size};
-pub use options::{RunOptions, SceneChoice};
+pub use options::{CheckOptions, ExportOptions, RunOptions, SceneChoice};
 pub use packing_cache::PackingCache;
 pub use pool::{in_pool, particle_steps_per_second, set_threads};
 pub use restore::{check_time_step, restore_checkpoint, RestoredCheckpoint};
@@ -52,6 +55,7 @@ pub use run_loop::{
     AdvanceError, Flow, FrameDue, FrameObserver, Observer, Reached, Runner, Trigger,
 };
 pub use run_metadata::run_metadata;
+pub use scene_check::check_scenes;
 pub use scene_loading::load_scene;
 pub use session::Session;
 pub use session_types::{SessionOptions, SessionReport, SinkFactory, Status, Waker};

@@ -45,3 +45,23 @@ pub struct RunOptions {
     /// The command line, for `run.json`.
     pub command_line: String,
 }
+
+/// `check`: the derived quantities of scene files.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct CheckOptions {
+    /// Scene files.
+    pub scenes: Vec<PathBuf>,
+    /// Overrides `KEY=VALUE` of every scene, applied in order.
+    pub set: Vec<String>,
+}
+
+/// `export`: the particles of a scene as built, or of a run's checkpoint, to a file.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ExportOptions {
+    /// The scene to build (must be empty with `checkpoint`).
+    pub scene: SceneChoice,
+    /// Export the state in this run folder's checkpoint instead of a freshly built scene.
+    pub checkpoint: Option<PathBuf>,
+    /// Output file; `.xyz` writes extended XYZ, anything else a LAMMPS data file.
+    pub out: PathBuf,
+}

@@ -102,7 +102,12 @@ impl Copies {
 /// independent copies (see the module's doc) after each pair; prints each stage's time
 /// per step on both sides, the speed-up per stage, the host's ceiling and, last,
 /// `speed-up: <number>`.
-pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> anyhow::Result<()> {
+pub(super) fn scaling(
+    sim: &mut Simulation,
+    steps: u64,
+    block: u64,
+    threads: usize,
+) -> anyhow::Result<()> {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let pairs = (steps / (2 * block)).max(1);
     let (mut single, mut pool) = (Side::default(), Side::default());
@@ -117,6 +122,31 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         "{} steps on each side in blocks of {block}, alternating 1 and {threads} threads; list builds {} and {}",
         single.steps, single.builds, pool.builds
     );
+    print_stages(&single, &pool, threads);
+    let rate = |s: &Side| particle_steps_per_second(n, s.steps, s.wall.as_secs_f64());
+    println!(
+        "particle-steps/s: {:.4e} on 1 thread, {:.4e} on {threads}",
+        rate(&single),
+        rate(&pool)
+    );
+    let speed_up = single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9);
+    let together =
+        particle_steps_per_second(n, threads as u64 * copies.steps, copies.wall.as_secs_f64());
+    let ceiling = together / rate(&single).max(1e-9);
+    println!(
+        "host ceiling: {threads} independent one-thread copies at once, {together:.4e} particle-steps/s in all: {ceiling:.2}× one thread"
+    );
+    println!(
+        "speed-up over the ceiling: {:.0}%",
+        100.0 * speed_up / ceiling.max(1e-9)
+    );
+    println!("speed-up: {speed_up:.3}");
+    Ok(())
+}
+
+/// The table of each stage's time per step on one thread and on the pool, with the
+/// speed-up.
+fn print_stages(single: &Side, pool: &Side, threads: usize) {
     println!(
         "{:<22}{:>12}{:>12}{:>10}",
         "per step [ms]",
@@ -142,23 +172,4 @@ pub fn scaling(sim: &mut Simulation, steps: u64, block: u64, threads: usize) -> 
         };
         println!("{:<22}{:>12.3}{:>12.3}{speed_up:>10}", names[k], a[k], b[k]);
     }
-    let rate = |s: &Side| particle_steps_per_second(n, s.steps, s.wall.as_secs_f64());
-    println!(
-        "particle-steps/s: {:.4e} on 1 thread, {:.4e} on {threads}",
-        rate(&single),
-        rate(&pool)
-    );
-    let speed_up = single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9);
-    let together =
-        particle_steps_per_second(n, threads as u64 * copies.steps, copies.wall.as_secs_f64());
-    let ceiling = together / rate(&single).max(1e-9);
-    println!(
-        "host ceiling: {threads} independent one-thread copies at once, {together:.4e} particle-steps/s in all: {ceiling:.2}× one thread"
-    );
-    println!(
-        "speed-up over the ceiling: {:.0}%",
-        100.0 * speed_up / ceiling.max(1e-9)
-    );
-    println!("speed-up: {speed_up:.3}");
-    Ok(())
 }

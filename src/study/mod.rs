@@ -32,3 +32,11 @@ pub use run_tables::{RunTables, SeriesPoint};
 pub use sweep::sweep;
 pub use tradeoff::tradeoff;
 pub use tradeoff_trial::{run_trial, Trial};
+
+mod bench;
+mod bench_scaling;
+mod video_from_dumps;
+
+pub use bench::bench;
+pub use options::{BenchOptions, VideoOptions};
+pub use video_from_dumps::video_from_dumps;

@@ -135,3 +135,40 @@ pub struct AnalyzeOptions {
     /// Where to write the summary (default RUN_DIR/summary-analyze.json).
     pub out: Option<PathBuf>,
 }
+
+impl SceneOptions {
+    /// Whether a scene file, `--set` or `--seed` was given (refused where a checkpoint
+    /// fixes the scene).
+    pub fn selects_a_scene(&self) -> bool {
+        self.scene.is_some() || !self.set.is_empty() || self.seed.is_some()
+    }
+}
+
+/// `bench`: throughput of the simulation step on a scene or a run's checkpoint.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BenchOptions {
+    /// Scene, overrides and threads (only the threads with `from`).
+    pub scene: SceneOptions,
+    /// Steps to time (after 50 warm-up steps).
+    pub steps: u64,
+    /// Keep the energy ledger open (as `tradeoff` does), to measure what it costs.
+    pub energy_balance: bool,
+    /// Time the state of this run folder's last checkpoint instead of the scene's start.
+    pub from: Option<PathBuf>,
+    /// Measure the speed-up over one thread instead, in alternating blocks of this many
+    /// steps (see `bench --scaling`).
+    pub scaling: Option<u64>,
+}
+
+/// `video`: a finished run rendered from its particle dumps.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct VideoOptions {
+    /// The run folder (written with `output.dump_time` or `output.dump_steps`).
+    pub run_dir: PathBuf,
+    /// The video: FILE.mp4, or a folder for PNG frames (default RUN_DIR/video.mp4).
+    pub out: Option<PathBuf>,
+    /// Overrides of the run's config, e.g. `video.fps=60` (applied in order).
+    pub set: Vec<String>,
+    /// Quiet: no progress bar, only warnings and errors.
+    pub quiet: bool,
+}
