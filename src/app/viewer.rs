@@ -157,6 +157,19 @@ pub fn plan(
     if args.headless {
         return Ok(plan);
     }
+    plan.destinations = flag_destinations(args, machine)?;
+    if plan.destinations.is_empty() {
+        default_destination(&mut plan, run_dir, machine);
+    }
+    Ok(plan)
+}
+
+/// The destinations the flags name (`--spawn`, `--connect`, `--save`, `--stdout`).
+fn flag_destinations(
+    args: &ViewerArgs,
+    machine: &ViewerAvailability,
+) -> anyhow::Result<Vec<Destination>> {
+    let mut destinations = Vec::new();
     if args.spawn && args.connect.is_some() {
         anyhow::bail!("give --spawn or --connect, not both (one live viewer per run)");
     }
@@ -167,23 +180,26 @@ pub fn plan(
                  or record with --save FILE.rrd"
             );
         }
-        plan.destinations.push(Destination::Spawn);
+        destinations.push(Destination::Spawn);
     }
     if let Some(url) = &args.connect {
         let url = url
             .clone()
             .unwrap_or_else(|| rerun::DEFAULT_CONNECT_URL.to_string());
-        plan.destinations.push(Destination::Connect(url));
+        destinations.push(Destination::Connect(url));
     }
     if let Some(path) = &args.save {
-        plan.destinations.push(Destination::File(path.clone()));
+        destinations.push(Destination::File(path.clone()));
     }
     if args.stdout {
-        plan.destinations.push(Destination::Stdout);
+        destinations.push(Destination::Stdout);
     }
-    if !plan.destinations.is_empty() {
-        return Ok(plan);
-    }
+    Ok(destinations)
+}
+
+/// No flag: spawn the viewer when it is on PATH and a display is there, else record
+/// to the run folder, with notes saying why and how to open the recording.
+fn default_destination(plan: &mut Plan, run_dir: &Path, machine: &ViewerAvailability) {
     match (&machine.executable, machine.display) {
         (Some(exe), true) => {
             plan.notes.push(format!(
@@ -210,7 +226,6 @@ pub fn plan(
             plan.destinations.push(Destination::File(path));
         }
     }
-    Ok(plan)
 }
 
 /// `recording.rrd` in `run_dir`, or, when it exists (a resumed run), the first free
