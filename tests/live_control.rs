@@ -312,3 +312,26 @@ fn changes_give_the_same_bits_for_any_thread_count() {
     let two = common::with_threads(2, go);
     assert!(same_state(&one, &two));
 }
+
+/// The end of single steps off the frame grid gives a stop frame, which takes no means:
+/// the regular frames after it carry the means of a plain run's frames, bit for bit.
+#[test]
+fn a_stop_frame_leaves_the_next_frames_as_a_plain_runs() {
+    let mut run = live();
+    run.handle(&Control::Pause);
+    run.handle(&Control::Step(16));
+    let stop = advance_to(&mut run, 16);
+    assert_eq!(stop.iter().map(|f| f.step).collect::<Vec<_>>(), [16]);
+    assert_eq!(run.mode(), Mode::Paused);
+    run.handle(&Control::Resume);
+    let after = advance_to(&mut run, 40);
+    let plain = advance_to(&mut live(), 40);
+    let p_t = |frames: &[Frame]| -> Vec<(u64, u64)> {
+        frames
+            .iter()
+            .map(|f| (f.step, f.sliding.expect("sliding").p_t_top.to_bits()))
+            .collect()
+    };
+    assert_eq!(p_t(&after), p_t(&plain));
+    assert_eq!(p_t(&after).len(), 2, "frames at 20 and 40");
+}
