@@ -12,6 +12,18 @@ pub fn scene_config(text: &str) -> SceneConfig {
     SceneConfig::parse(text, "<test>", &[]).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Every position and velocity component of `sim`, as bits (for bit-for-bit
+/// comparisons of two simulations).
+pub fn state_bits(sim: &thirdbody::sim::Simulation) -> Vec<u64> {
+    sim.particles
+        .position
+        .iter()
+        .chain(&sim.particles.velocity)
+        .flat_map(|v| v.to_array())
+        .map(f64::to_bits)
+        .collect()
+}
+
 /// Builds a scene, generating its packings (no cache).
 pub fn build(config: &SceneConfig) -> Scene {
     build_scene(config, &mut GeneratePackings, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"))

@@ -161,14 +161,5 @@ fn the_run_loop_calls_each_observer_on_its_trigger_and_moves_no_bit() {
             (45, Stop)
         ]
     );
-    let bits = |s: &thirdbody::sim::Simulation| -> Vec<u64> {
-        s.particles
-            .position
-            .iter()
-            .chain(&s.particles.velocity)
-            .flat_map(|v| v.to_array())
-            .map(f64::to_bits)
-            .collect()
-    };
-    assert_eq!(bits(&sim), bits(&plain));
+    assert_eq!(common::state_bits(&sim), common::state_bits(&plain));
 }

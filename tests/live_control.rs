@@ -45,15 +45,7 @@ fn advance_to(run: &mut LiveRun, step: u64) -> Vec<Frame> {
 }
 
 fn same_state(a: &Simulation, b: &Simulation) -> bool {
-    let bits = |s: &Simulation| {
-        s.particles
-            .position
-            .iter()
-            .chain(&s.particles.velocity)
-            .flat_map(|v| v.to_array())
-            .map(f64::to_bits)
-            .collect::<Vec<_>>()
-    };
+    let bits = common::state_bits;
     bits(a) == bits(b) && a.step == b.step && a.particles.id == b.particles.id
 }
 
