@@ -12,7 +12,7 @@ pub fn calibrate(args: &CalibrateArgs, command_line: &str) -> anyhow::Result<()>
             study::material_test(&a.into(), StrainTest::Tension, command_line)
         }
         CalibrateTest::Shear(a) => study::material_test(&a.into(), StrainTest::Shear, command_line),
-        CalibrateTest::Junction(a) => study::junction_sweep(&a.into(), command_line),
+        CalibrateTest::Junction(a) => study::junction_sweep(&a.into(), command_line).map(|_| ()),
     }
 }
 

@@ -8,6 +8,7 @@ mod calibrate;
 mod calibrate_junction;
 mod calibrate_report;
 mod calibration_scene;
+mod junction_charts;
 mod junction_test;
 pub mod options;
 mod report;
@@ -21,7 +22,7 @@ mod tradeoff_variants;
 
 pub use analyze::analyze;
 pub use calibrate::material_test;
-pub use calibrate_junction::junction_sweep;
+pub use calibrate_junction::{junction_sweep, JunctionRun, JunctionSweep};
 pub use junction_test::run_junction;
 pub use options::{
     AnalyzeOptions, JunctionSweepOptions, MaterialTestOptions, ReportOptions, SceneOptions,
