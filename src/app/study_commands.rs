@@ -42,5 +42,5 @@ pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
 
 /// `thirdbody analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
-    study::analyze(&args.into())
+    study::analyze(&args.into()).map(|_| ())
 }

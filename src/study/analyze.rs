@@ -3,10 +3,11 @@
 //! thresholds or windows, without re-running.
 
 use super::options::AnalyzeOptions;
-use crate::config::SceneConfig;
+use crate::config::{MeasurementsConfig, SceneConfig};
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, Summary, SummaryPoint};
 use anyhow::{bail, Context};
 use std::collections::HashMap;
+use std::path::{Path, PathBuf};
 
 /// One frame's profiles read back from `profiles.csv`, per bin: the sum of the
 /// particles' x-velocities [√(E/ρ)], their count, the `density` column as written, and
@@ -51,13 +52,79 @@ fn column(header: &[String], name: &str, file: &str) -> anyhow::Result<usize> {
         .with_context(|| format!("{file} has no column `{name}`"))
 }
 
-/// Re-analyses a run folder; prints the summary and writes it to `--out` (default
-/// `RUN_DIR/summary-analyze.json`).
-pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<()> {
+/// What `analyze` recomputed: the run's measurement settings with the options'
+/// changes, the points the summary averages, and the summary.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// The measurement settings used.
+    pub measurements: MeasurementsConfig,
+    /// Every frame's summary scalars, in the order of `series.csv`.
+    pub points: Vec<SummaryPoint>,
+    /// The steady-state averages.
+    pub summary: Summary,
+    /// Where the summary was written.
+    pub out: PathBuf,
+}
+
+/// Re-analyses a run folder; prints the summary, writes it to `--out` (default
+/// `RUN_DIR/summary-analyze.json`) and returns it.
+pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<Analysis> {
     let dir = &args.run_dir;
     let config_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&config_path)
         .with_context(|| format!("cannot read {}", config_path.display()))?;
+    let config = SceneConfig::parse(
+        &text,
+        &config_path.display().to_string(),
+        &measurement_overrides(args),
+    )?;
+    let Some(sliding) = &config.sliding else {
+        bail!(
+            "{}: not a sliding scene, nothing to analyse",
+            config_path.display()
+        );
+    };
+    let (sh, series) = read_series(&dir.join("series.csv"))?;
+    let (ph, profiles) = read_csv(&dir.join("profiles.csv"))?;
+    let sc = SeriesColumns::find(&sh)?;
+    let pc = ProfileColumns::find(&ph)?;
+    let bins = config.measurements.bins;
+    let mut per_step = profiles_per_step(&profiles, &pc, bins, sliding.velocity)?;
+    let d0 = config.particles.diameter;
+    let rigid = sliding.rigid_layer * d0 + d0;
+    let mut analyzer = Analyzer::new(AnalyzerSettings::from(&config.measurements));
+    let mut points = Vec::new();
+    for row in &series {
+        let step: u64 = row[sc.step].parse()?;
+        let Some(profiles) = per_step.remove(&step) else {
+            continue;
+        };
+        let raw = raw_measurement(row, &sc, step, profiles, sliding.velocity, rigid)?;
+        points.push(SummaryPoint::from(&analyzer.push(raw)));
+    }
+    if points.is_empty() {
+        bail!("{}: no frame with profiles to analyse", dir.display());
+    }
+    let summary = Summary::of(
+        &points,
+        config.material.strength,
+        config.measurements.transient_fraction,
+    );
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| dir.join("summary-analyze.json"));
+    write_summary(&config.measurements, &summary, &out)?;
+    Ok(Analysis {
+        measurements: config.measurements,
+        points,
+        summary,
+        out,
+    })
+}
+
+/// The options' `--set measurements.KEY=VALUE` overrides.
+fn measurement_overrides(args: &AnalyzeOptions) -> Vec<String> {
     let given: [(&str, Option<String>); 7] = [
         (
             "lower_threshold",
@@ -85,57 +152,105 @@ pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<()> {
         ),
         ("gap_density", args.gap_density.map(|v| v.to_string())),
     ];
-    let overrides: Vec<String> = given
+    given
         .into_iter()
         .filter_map(|(k, v)| v.map(|v| format!("measurements.{k}={v}")))
-        .collect();
-    let config = SceneConfig::parse(&text, &config_path.display().to_string(), &overrides)?;
-    let Some(sliding) = &config.sliding else {
-        bail!(
-            "{}: not a sliding scene, nothing to analyse",
-            config_path.display()
-        );
-    };
-    let (sh, series) = read_series(&dir.join("series.csv"))?;
-    let (ph, profiles) = read_csv(&dir.join("profiles.csv"))?;
-    let sc = |n| column(&sh, n, "series.csv");
-    let pc = |n| column(&ph, n, "profiles.csv");
-    let (c_step, c_time, c_dist, c_h) = (sc("step")?, sc("time")?, sc("distance")?, sc("height")?);
-    let (c_pt, c_ptb, c_pn, c_ke) = (
-        sc("p_t_top")?,
-        sc("p_t_bottom")?,
-        sc("p_n")?,
-        sc("kinetic_energy")?,
-    );
-    let (c_wear, c_lw, c_lwd, c_conn) = (
-        sc("wear_particles")?,
-        sc("largest_wear_particle")?,
-        sc("largest_wear_diameter")?,
-        sc("bodies_connected")?,
-    );
-    let (p_step, p_bin, p_count, p_v, p_rho) = (
-        pc("step")?,
-        pc("bin")?,
-        pc("count")?,
-        pc("v_frame_over_v0")?,
-        pc("density")?,
-    );
-    // Optional: runs written before 047b78f (2026-12-15) have no fluctuation column.
-    let p_fluct = column(&ph, "v_fluctuation_over_v0", "profiles.csv").ok();
-    // Optional: runs written before the motion wear rule have no window columns.
-    let c_window = column(&sh, "wear_window", "series.csv").ok();
-    let c_flowing = column(&sh, "flowing_fraction", "series.csv").ok();
-    let c_span = column(&sh, "largest_wear_span", "series.csv").ok();
-    let bins = config.measurements.bins;
-    let num = |s: &str| -> anyhow::Result<f64> {
-        s.parse::<f64>()
-            .with_context(|| format!("not a number: `{s}`"))
-    };
-    // Profiles per step.
+        .collect()
+}
+
+/// The columns of `series.csv` the analysis reads.
+struct SeriesColumns {
+    step: usize,
+    time: usize,
+    distance: usize,
+    height: usize,
+    p_t_top: usize,
+    p_t_bottom: usize,
+    p_n: usize,
+    kinetic_energy: usize,
+    wear: usize,
+    largest_wear: usize,
+    largest_wear_diameter: usize,
+    connected: usize,
+    /// Optional: runs written before the motion wear rule have no window columns.
+    window: Option<usize>,
+    flowing: Option<usize>,
+    span: Option<usize>,
+}
+
+impl SeriesColumns {
+    fn find(header: &[String]) -> anyhow::Result<Self> {
+        let c = |n| column(header, n, "series.csv");
+        Ok(SeriesColumns {
+            step: c("step")?,
+            time: c("time")?,
+            distance: c("distance")?,
+            height: c("height")?,
+            p_t_top: c("p_t_top")?,
+            p_t_bottom: c("p_t_bottom")?,
+            p_n: c("p_n")?,
+            kinetic_energy: c("kinetic_energy")?,
+            wear: c("wear_particles")?,
+            largest_wear: c("largest_wear_particle")?,
+            largest_wear_diameter: c("largest_wear_diameter")?,
+            connected: c("bodies_connected")?,
+            window: c("wear_window").ok(),
+            flowing: c("flowing_fraction").ok(),
+            span: c("largest_wear_span").ok(),
+        })
+    }
+}
+
+/// The columns of `profiles.csv` the analysis reads.
+struct ProfileColumns {
+    step: usize,
+    bin: usize,
+    count: usize,
+    velocity: usize,
+    density: usize,
+    /// Optional: runs written before 047b78f (2026-12-15) have no fluctuation column.
+    fluctuation: Option<usize>,
+}
+
+impl ProfileColumns {
+    fn find(header: &[String]) -> anyhow::Result<Self> {
+        let c = |n| column(header, n, "profiles.csv");
+        Ok(ProfileColumns {
+            step: c("step")?,
+            bin: c("bin")?,
+            count: c("count")?,
+            velocity: c("v_frame_over_v0")?,
+            density: c("density")?,
+            fluctuation: c("v_fluctuation_over_v0").ok(),
+        })
+    }
+}
+
+fn num(s: &str) -> anyhow::Result<f64> {
+    s.parse::<f64>()
+        .with_context(|| format!("not a number: `{s}`"))
+}
+
+/// An optional column's number (None without the column or in an empty cell).
+fn opt_num(row: &[String], c: Option<usize>) -> anyhow::Result<Option<f64>> {
+    match c.map(|c| row[c].as_str()) {
+        None | Some("") => Ok(None),
+        Some(v) => Ok(Some(num(v)?)),
+    }
+}
+
+/// The profiles of `profiles.csv` by step, for a run of `bins` bins sliding at
+/// `velocity` [√(E/ρ)].
+fn profiles_per_step(
+    profiles: &[Vec<String>],
+    c: &ProfileColumns,
+    bins: usize,
+    velocity: f64,
+) -> anyhow::Result<HashMap<u64, StepProfiles>> {
     let mut per_step: HashMap<u64, StepProfiles> = HashMap::new();
-    for row in &profiles {
-        let step: u64 = row[p_step].parse()?;
-        let bin: usize = row[p_bin].parse()?;
+    for row in profiles {
+        let step: u64 = row[c.step].parse()?;
+        let bin: usize = row[c.bin].parse()?;
         if bin >= bins {
             bail!("profiles.csv: bin {bin} beyond the run's {bins} bins");
         }
@@ -147,80 +262,69 @@ pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<()> {
                 vec![None; bins],
             )
         });
-        let count: u32 = row[p_count].parse()?;
+        let count: u32 = row[c.count].parse()?;
         entry.1[bin] = count;
-        if !row[p_v].is_empty() {
-            entry.0[bin] = num(&row[p_v])? * sliding.velocity * count as f64;
+        if !row[c.velocity].is_empty() {
+            entry.0[bin] = num(&row[c.velocity])? * velocity * count as f64;
         }
-        entry.2[bin] = num(&row[p_rho])?;
-        if let Some(c) = p_fluct.filter(|&c| !row[c].is_empty()) {
+        entry.2[bin] = num(&row[c.density])?;
+        if let Some(c) = c.fluctuation.filter(|&c| !row[c].is_empty()) {
             entry.3[bin] = Some(num(&row[c])?);
         }
     }
-    let d0 = config.particles.diameter;
-    let rigid = sliding.rigid_layer * d0 + d0;
-    let mut analyzer = Analyzer::new(AnalyzerSettings::from(&config.measurements));
-    let mut observations = Vec::new();
-    let opt_num = |row: &[String], c: Option<usize>| -> anyhow::Result<Option<f64>> {
-        match c.map(|c| row[c].as_str()) {
-            None | Some("") => Ok(None),
-            Some(v) => Ok(Some(num(v)?)),
-        }
-    };
-    for row in &series {
-        let step: u64 = row[c_step].parse()?;
-        let Some((vsum, vcount, density, fluctuation)) = per_step.remove(&step) else {
-            continue;
-        };
-        let height = num(&row[c_h])?;
-        let raw = RawMeasurement {
-            step,
-            time: num(&row[c_time])?,
-            distance: num(&row[c_dist])?,
-            height,
-            velocity: sliding.velocity,
-            p_t_top: num(&row[c_pt])?,
-            p_t_bottom: num(&row[c_ptb])?,
-            p_n: num(&row[c_pn])?,
-            kinetic_energy: num(&row[c_ke])?,
-            velocity_sum: vsum,
-            velocity_count: vcount,
-            velocity_fluctuation: fluctuation,
-            density,
-            wear_particles: row[c_wear].parse()?,
-            largest_wear_particles: row[c_lw].parse()?,
-            largest_wear_diameter: if row[c_lwd].is_empty() {
-                None
-            } else {
-                Some(num(&row[c_lwd])?)
-            },
-            bodies_connected: row[c_conn] == "1",
-            wear_particle_list: Vec::new(),
-            wear_particle_members: Vec::new(),
-            wear_window: opt_num(row, c_window)?,
-            flowing_fraction: opt_num(row, c_flowing)?,
-            largest_wear_span: opt_num(row, c_span)?,
-            rigid_fraction: rigid / height,
-        };
-        observations.push(SummaryPoint::from(&analyzer.push(raw)));
-    }
-    if observations.is_empty() {
-        bail!("{}: no frame with profiles to analyse", dir.display());
-    }
-    let summary = Summary::of(
-        &observations,
-        config.material.strength,
-        config.measurements.transient_fraction,
-    );
+    Ok(per_step)
+}
+
+/// The measurement of the `series.csv` row `row` at `step`, with that step's
+/// `profiles`; `rigid` is the height of the rigid layers [L].
+fn raw_measurement(
+    row: &[String],
+    c: &SeriesColumns,
+    step: u64,
+    profiles: StepProfiles,
+    velocity: f64,
+    rigid: f64,
+) -> anyhow::Result<RawMeasurement> {
+    let (velocity_sum, velocity_count, density, velocity_fluctuation) = profiles;
+    let height = num(&row[c.height])?;
+    Ok(RawMeasurement {
+        step,
+        time: num(&row[c.time])?,
+        distance: num(&row[c.distance])?,
+        height,
+        velocity,
+        p_t_top: num(&row[c.p_t_top])?,
+        p_t_bottom: num(&row[c.p_t_bottom])?,
+        p_n: num(&row[c.p_n])?,
+        kinetic_energy: num(&row[c.kinetic_energy])?,
+        velocity_sum,
+        velocity_count,
+        velocity_fluctuation,
+        density,
+        wear_particles: row[c.wear].parse()?,
+        largest_wear_particles: row[c.largest_wear].parse()?,
+        largest_wear_diameter: opt_num(row, Some(c.largest_wear_diameter))?,
+        bodies_connected: row[c.connected] == "1",
+        wear_particle_list: Vec::new(),
+        wear_particle_members: Vec::new(),
+        wear_window: opt_num(row, c.window)?,
+        flowing_fraction: opt_num(row, c.flowing)?,
+        largest_wear_span: opt_num(row, c.span)?,
+        rigid_fraction: rigid / height,
+    })
+}
+
+/// Writes the settings and the summary to `out` as JSON and prints them.
+fn write_summary(
+    measurements: &MeasurementsConfig,
+    summary: &Summary,
+    out: &Path,
+) -> anyhow::Result<()> {
     let json = serde_json::to_string_pretty(&serde_json::json!({
-        "measurements": config.measurements,
+        "measurements": measurements,
         "summary": summary,
     }))?;
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| dir.join("summary-analyze.json"));
-    std::fs::write(&out, &json).with_context(|| format!("cannot write {}", out.display()))?;
+    std::fs::write(out, &json).with_context(|| format!("cannot write {}", out.display()))?;
     println!("{json}");
     eprintln!("written to {}", out.display());
     Ok(())
