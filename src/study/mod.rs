@@ -14,6 +14,7 @@ pub mod options;
 mod report;
 mod run_tables;
 mod sweep;
+mod sweep_jobs;
 mod tradeoff;
 mod tradeoff_plot;
 mod tradeoff_table;

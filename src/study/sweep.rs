@@ -3,42 +3,39 @@
 //! copying folders. Finished members are skipped, interrupted ones resumed from their
 //! checkpoint, the others started. `--jobs N` runs N members at once as child
 //! processes; `--member K` runs member K in this process (a scheduler's array task);
-//! `--emit-slurm` prints a Slurm array script doing that.
+//! `--emit-slurm` prints a Slurm array script doing that. The child processes are run
+//! by `sweep_jobs.rs`.
 
 use super::options::SweepOptions;
 use crate::config::{Member, RunConfig, SceneConfig, SweepFile};
-use crate::output::human_duration;
-use crate::runner::interrupt_flag;
 use crate::runner::CHECKPOINT_FILE;
 use crate::runner::{RunOptions, RunStatus, SceneChoice, ViewFactory};
 use crate::scene::{run_and_frame_steps, scene_time_step};
 use anyhow::{bail, Context};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
-use std::sync::atomic::Ordering;
-use std::time::{Duration, Instant};
+use std::process::Command;
 
 /// A sweep read from its file, with every member's effective configuration.
-struct Sweep {
-    file: SweepFile,
+pub(super) struct Sweep {
+    pub(super) file: SweepFile,
     /// The sweep file's absolute path.
-    path: PathBuf,
-    scene: Option<PathBuf>,
-    out: PathBuf,
-    members: Vec<Planned>,
+    pub(super) path: PathBuf,
+    pub(super) scene: Option<PathBuf>,
+    pub(super) out: PathBuf,
+    pub(super) members: Vec<Planned>,
 }
 
 /// A member with its configuration and length.
-struct Planned {
-    member: Member,
-    config: SceneConfig,
-    run_steps: u64,
-    dir: PathBuf,
+pub(super) struct Planned {
+    pub(super) member: Member,
+    pub(super) config: SceneConfig,
+    pub(super) run_steps: u64,
+    pub(super) dir: PathBuf,
 }
 
 /// Where a member stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum MemberState {
+pub(super) enum MemberState {
     /// Not started (or started and killed before its first checkpoint).
     Pending,
     /// Has a checkpoint short of its end.
@@ -50,7 +47,7 @@ enum MemberState {
 }
 
 impl MemberState {
-    fn as_str(self) -> String {
+    pub(super) fn as_str(self) -> String {
         match self {
             MemberState::Pending => "pending".into(),
             MemberState::Resumable(s) => format!("resumable at step {s}"),
@@ -104,7 +101,7 @@ fn load(args: &SweepOptions) -> anyhow::Result<Sweep> {
 
 /// Reads where a member's folder stands; fails when the folder holds a run of another
 /// configuration (the sweep file changed under it).
-fn state_of(p: &Planned) -> anyhow::Result<MemberState> {
+pub(super) fn state_of(p: &Planned) -> anyhow::Result<MemberState> {
     let config_path = p.dir.join("config.toml");
     let Ok(text) = std::fs::read_to_string(&config_path) else {
         return Ok(MemberState::Pending);
@@ -138,7 +135,7 @@ fn state_of(p: &Planned) -> anyhow::Result<MemberState> {
 }
 
 /// Step of the last row of a run's `series.csv` (its progress), if any.
-fn last_series_step(dir: &Path) -> Option<u64> {
+pub(super) fn last_series_step(dir: &Path) -> Option<u64> {
     use std::io::{Read, Seek, SeekFrom};
     let mut f = std::fs::File::open(dir.join("series.csv")).ok()?;
     let len = f.metadata().ok()?.len();
@@ -152,7 +149,7 @@ fn last_series_step(dir: &Path) -> Option<u64> {
 }
 
 /// The run of a member: a new run, or a resume.
-fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Result<RunOptions> {
+pub(super) fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Result<RunOptions> {
     let resume = matches!(state_of(p)?, MemberState::Resumable(_));
     let checkpoint_every = match &sweep.file.checkpoint_every {
         Some(c) => Some(c.parse().map_err(|e: String| anyhow::anyhow!(e))?),
@@ -182,7 +179,7 @@ fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Result<RunOpt
 }
 
 /// The same run as the command line of a child process on `threads` threads.
-fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) -> Command {
+pub(super) fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) -> Command {
     let mut c = Command::new(exe);
     c.arg("run");
     if let Some(s) = &a.scene.path {
@@ -282,188 +279,8 @@ pub fn sweep(
             }
         };
     }
-    run_all(&sweep, args)
+    super::sweep_jobs::run_all(&sweep, args)
 }
-
-struct Running {
-    index: usize,
-    child: Child,
-    started: Instant,
-}
-
-fn run_all(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<()> {
-    let jobs = args.jobs.max(1);
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let threads = (args.threads.unwrap_or(cores) / jobs).max(1);
-    let exe = std::env::current_exe().context("cannot find the thirdbody executable")?;
-    let mut queue = Vec::new();
-    let mut done_steps = vec![0u64; sweep.members.len()];
-    let mut failed = Vec::new();
-    for (k, p) in sweep.members.iter().enumerate() {
-        match state_of(p)? {
-            MemberState::Done => done_steps[k] = p.run_steps,
-            MemberState::Failed => failed.push(k),
-            MemberState::Resumable(s) => {
-                done_steps[k] = s;
-                queue.push(k);
-            }
-            MemberState::Pending => queue.push(k),
-        }
-    }
-    let total: u64 = sweep.members.iter().map(|p| p.run_steps).sum();
-    let at_start: u64 = done_steps.iter().sum();
-    let say = |s: String| {
-        if !args.quiet {
-            eprintln!("{s}");
-        }
-    };
-    say(format!(
-        "sweep `{}`: {} members ({} done, {} to run, {} failed), {jobs} at a time with {threads} threads each → {}",
-        sweep.file.name,
-        sweep.members.len(),
-        sweep.members.len() - queue.len() - failed.len(),
-        queue.len(),
-        failed.len(),
-        sweep.out.display()
-    ));
-    for &k in &failed {
-        eprintln!(
-            "warning: member {k} `{}` blew up earlier and is skipped (see {})",
-            sweep.members[k].member.label,
-            sweep.members[k].dir.display()
-        );
-    }
-    queue.reverse();
-    let interrupted = interrupt_flag();
-    let mut running: Vec<Running> = Vec::new();
-    let t0 = Instant::now();
-    let mut last_line = Instant::now();
-    let mut errors = Vec::new();
-    let mut signalled = false;
-    loop {
-        let stop = interrupted.load(Ordering::SeqCst);
-        if stop && !signalled {
-            // Forward the interruption (a terminal's Ctrl-C reaches the children too;
-            // a `kill` of this process only reaches it).
-            for r in &running {
-                send_term(&r.child);
-            }
-            signalled = true;
-        }
-        while !stop && running.len() < jobs {
-            let Some(k) = queue.pop() else { break };
-            let p = &sweep.members[k];
-            let a = run_options(sweep, p, true)?;
-            std::fs::create_dir_all(&p.dir)
-                .with_context(|| format!("cannot create {}", p.dir.display()))?;
-            let log = std::fs::File::create(p.dir.join("run.log"))
-                .with_context(|| format!("cannot create {}", p.dir.join("run.log").display()))?;
-            let child = command_for(&exe, &a, Some(threads))
-                .stdout(Stdio::null())
-                .stderr(log)
-                .spawn()
-                .with_context(|| format!("cannot start member {k}"))?;
-            say(format!(
-                "member {k} `{}`: {}",
-                p.member.label,
-                if a.resume.is_some() {
-                    "resuming"
-                } else {
-                    "starting"
-                }
-            ));
-            running.push(Running {
-                index: k,
-                child,
-                started: Instant::now(),
-            });
-        }
-        if running.is_empty() {
-            break;
-        }
-        std::thread::sleep(Duration::from_millis(250));
-        let mut still = Vec::new();
-        for mut r in running {
-            match r.child.try_wait()? {
-                None => still.push(r),
-                Some(code) => {
-                    let p = &sweep.members[r.index];
-                    let state = state_of(p)?;
-                    if state == MemberState::Done {
-                        done_steps[r.index] = p.run_steps;
-                    }
-                    let line = format!(
-                        "member {} `{}`: {} after {}",
-                        r.index,
-                        p.member.label,
-                        if code.success() {
-                            state.as_str()
-                        } else {
-                            format!("failed ({code})")
-                        },
-                        human_duration(r.started.elapsed().as_secs_f64())
-                    );
-                    if !code.success() {
-                        errors.push(format!("{line}; see {}", p.dir.join("run.log").display()));
-                    }
-                    say(line);
-                }
-            }
-        }
-        running = still;
-        for r in &running {
-            if let Some(s) = last_series_step(&sweep.members[r.index].dir) {
-                done_steps[r.index] = s;
-            }
-        }
-        if last_line.elapsed() >= Duration::from_secs(30) {
-            last_line = Instant::now();
-            let done: u64 = done_steps.iter().sum();
-            let rate = (done - at_start.min(done)) as f64 / t0.elapsed().as_secs_f64().max(1e-9);
-            let eta = if rate > 0.0 {
-                human_duration(total.saturating_sub(done) as f64 / rate)
-            } else {
-                "unknown".into()
-            };
-            say(format!(
-                "sweep: {:.1}% of {} steps, {} running, {} queued, elapsed {}, ETA {eta}",
-                100.0 * done as f64 / total.max(1) as f64,
-                total,
-                running.len(),
-                queue.len(),
-                human_duration(t0.elapsed().as_secs_f64())
-            ));
-        }
-    }
-    if interrupted.load(Ordering::SeqCst) {
-        say(format!(
-            "sweep interrupted after {}: members wrote checkpoints; run the same command again to resume",
-            human_duration(t0.elapsed().as_secs_f64())
-        ));
-        return Ok(());
-    }
-    if !errors.is_empty() {
-        bail!("{} member(s) failed:\n{}", errors.len(), errors.join("\n"));
-    }
-    say(format!(
-        "sweep `{}` finished in {}; tables and figures: thirdbody report {}",
-        sweep.file.name,
-        human_duration(t0.elapsed().as_secs_f64()),
-        sweep.out.display()
-    ));
-    Ok(())
-}
-
-#[cfg(unix)]
-fn send_term(child: &Child) {
-    // SAFETY: kill(2) on the id of a child this process started and has not reaped.
-    unsafe {
-        libc::kill(child.id() as libc::pid_t, libc::SIGTERM);
-    }
-}
-
-#[cfg(not(unix))]
-fn send_term(_child: &Child) {}
 
 fn slurm_script(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<String> {
     let exe = std::env::current_exe().context("cannot find the thirdbody executable")?;
