@@ -252,12 +252,37 @@ fn density_lines(
         .collect()
 }
 
+/// Writes the figures (Fig. 4, 5a, 5b and p_T against τ_m ρ_TBL/ρ0) into `out`;
+/// returns their stems.
 fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
     let d_ref = nearest(results, |r| r.d_star, REFERENCE_DSTAR).unwrap_or(REFERENCE_DSTAR);
     let s_ref = nearest(results, |r| r.strength, REFERENCE_STRENGTH).unwrap_or(REFERENCE_STRENGTH);
-    // Fig. 4.
     let at_d: Vec<&Result> = results.iter().filter(|r| close(r.d_star, d_ref)).collect();
+    let at_s: Vec<&Result> = results
+        .iter()
+        .filter(|r| close(r.strength, s_ref))
+        .collect();
+    Ok(vec![
+        fig4_thickness(&at_d, d_ref, out)?,
+        density_figure(
+            out,
+            "fig5a_rho_vs_pressure_by_dstar",
+            format!("TBL density against p_N, σ_m = {s_ref} E (cf. Fig. 5a)"),
+            density_lines(&at_s, |r| r.d_star, |v| format!("d* = {v} L")),
+        )?,
+        density_figure(
+            out,
+            "fig5b_rho_vs_pressure_by_strength",
+            format!("TBL density against p_N, d* = {d_ref} L (cf. Fig. 5b)"),
+            density_lines(&at_d, |r| r.strength, |v| format!("σ_m = {v} E")),
+        )?,
+        friction_figure(results, out)?,
+    ])
+}
+
+/// Fig. 4: h_TBL/H over the distance, raw and averaged, of the runs `at_d` (those at
+/// d* = `d_ref`) at their highest p_N, by σ_m; returns the figure's stem.
+fn fig4_thickness(at_d: &[&Result], d_ref: f64, out: &Path) -> anyhow::Result<PathBuf> {
     let p_max = at_d
         .iter()
         .map(|r| r.pressure)
@@ -299,35 +324,32 @@ fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             y_range: Some((0.0, 1.05)),
         },
     )?;
-    written.push(stem);
-    // Fig. 5a and 5b.
-    let at_s: Vec<&Result> = results
-        .iter()
-        .filter(|r| close(r.strength, s_ref))
-        .collect();
-    let density_figure = |name: &str, title: String, series: Vec<Series>| {
-        let stem = out.join(name);
-        let figure = Figure {
-            title,
-            x_label: "p_N [E]".into(),
-            y_label: "ρ_TBL / ρ0".into(),
-            series,
-            equality_line: false,
-            y_range: None,
-        };
-        write_figure(&stem, &figure).map(|_| stem)
+    Ok(stem)
+}
+
+/// Fig. 5a or 5b, ρ_TBL/ρ0 against p_N, as `out/name`; returns its stem.
+fn density_figure(
+    out: &Path,
+    name: &str,
+    title: String,
+    series: Vec<Series>,
+) -> anyhow::Result<PathBuf> {
+    let stem = out.join(name);
+    let figure = Figure {
+        title,
+        x_label: "p_N [E]".into(),
+        y_label: "ρ_TBL / ρ0".into(),
+        series,
+        equality_line: false,
+        y_range: None,
     };
-    written.push(density_figure(
-        "fig5a_rho_vs_pressure_by_dstar",
-        format!("TBL density against p_N, σ_m = {s_ref} E (cf. Fig. 5a)"),
-        density_lines(&at_s, |r| r.d_star, |v| format!("d* = {v} L")),
-    )?);
-    written.push(density_figure(
-        "fig5b_rho_vs_pressure_by_strength",
-        format!("TBL density against p_N, d* = {d_ref} L (cf. Fig. 5b)"),
-        density_lines(&at_d, |r| r.strength, |v| format!("σ_m = {v} E")),
-    )?);
-    // p_T against τ_m ρ_TBL/ρ0.
+    write_figure(&stem, &figure)?;
+    Ok(stem)
+}
+
+/// p_T against τ_m ρ_TBL/ρ0, marked by regime, with the line of equality; returns the
+/// figure's stem.
+fn friction_figure(results: &[Result], out: &Path) -> anyhow::Result<PathBuf> {
     let regimes = [
         ("mixed", Marker::Circle, 0),
         ("shear-band", Marker::Triangle, 1),
@@ -363,8 +385,7 @@ fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             y_range: None,
         },
     )?;
-    written.push(stem);
-    Ok(written)
+    Ok(stem)
 }
 
 /// Writes the report of a sweep folder.
