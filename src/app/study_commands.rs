@@ -16,7 +16,7 @@ pub fn calibrate(args: &CalibrateArgs, command_line: &str) -> anyhow::Result<()>
             study::material_test(&a.into(), StrainTest::Tension, command_line)
         }
         CalibrateTest::Shear(a) => study::material_test(&a.into(), StrainTest::Shear, command_line),
-        CalibrateTest::Junction(a) => study::junction_sweep(&a.into(), command_line),
+        CalibrateTest::Junction(a) => study::junction_sweep(&a.into(), command_line).map(|_| ()),
     }
 }
 
@@ -46,7 +46,7 @@ pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
 
 /// `thirdbody analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
-    study::analyze(&args.into())
+    study::analyze(&args.into()).map(|_| ())
 }
 
 /// `thirdbody bench` (and `bench --scaling`).

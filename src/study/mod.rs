@@ -8,20 +8,22 @@ mod calibrate;
 mod calibrate_junction;
 mod calibrate_report;
 mod calibration_scene;
+mod junction_charts;
 mod junction_test;
 pub mod options;
 mod report;
 mod run_tables;
 mod sweep;
+mod sweep_jobs;
 mod tradeoff;
 mod tradeoff_plot;
 mod tradeoff_table;
 mod tradeoff_trial;
 mod tradeoff_variants;
 
-pub use analyze::analyze;
+pub use analyze::{analyze, Analysis};
 pub use calibrate::material_test;
-pub use calibrate_junction::junction_sweep;
+pub use calibrate_junction::{junction_sweep, JunctionRun, JunctionSweep};
 pub use junction_test::run_junction;
 pub use options::{
     AnalyzeOptions, JunctionSweepOptions, MaterialTestOptions, ReportOptions, SceneOptions,
