@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 /// Builds the scene (packings from the cache), or restores a run's checkpoint with
 /// `from`, warms up, times `steps` steps, prints the stage times, the memory per
 /// particle and, last, `particle-steps/s: <number>` (with `scaling`, the speed-up over
-/// one thread instead: [`super::bench_scaling`]).
+/// one thread instead: `bench_scaling.rs`).
 pub fn bench(options: &BenchOptions) -> anyhow::Result<()> {
     let threads = set_threads(options.scene.threads)?;
     let (config, name, mut sim) = bench_state(options)?;

@@ -45,7 +45,7 @@ pub struct JunctionRun {
     pub position: f64,
     /// Particles in the test [-].
     pub particles: usize,
-    /// Wall time [s].
+    /// Wall time \[s\].
     pub wall: f64,
 }
 
@@ -56,7 +56,7 @@ pub struct JunctionSweep {
     pub name: String,
     /// Where the scene came from (its file, or the embedded scene).
     pub source: String,
-    /// The model's d* = 32γE/σ_m² [L].
+    /// The model's d* = 32γE/σ_m² \[L\].
     pub target: f64,
     /// Tests per size [-].
     pub realisations: usize,
