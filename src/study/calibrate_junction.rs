@@ -7,6 +7,7 @@
 use super::calibrate_report::RunInfo;
 use super::calibration_scene::{build_calibration_scene, load_calibration_scene, progress_bar};
 use super::junction_charts::{outcome_chart, probability_chart, stress_chart};
+pub use super::junction_run::JunctionRun;
 use super::options::JunctionSweepOptions;
 use crate::config::{SceneConfig, JUNCTION_SCENE};
 use crate::measure::{
@@ -35,19 +36,6 @@ const CHECK_COLUMNS: [&str; 10] = [
     "debris_particles",
     "debris_side",
 ];
-
-/// One junction test of the sweep.
-#[derive(Debug, Clone, PartialEq)]
-pub struct JunctionRun {
-    /// What the test measured.
-    pub result: JunctionResult,
-    /// x of the junction's centre [× L_x].
-    pub position: f64,
-    /// Particles in the test [-].
-    pub particles: usize,
-    /// Wall time \[s\].
-    pub wall: f64,
-}
 
 /// What a junction sweep measured.
 #[derive(Debug, Clone, PartialEq)]

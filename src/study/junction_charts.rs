@@ -2,8 +2,8 @@
 //! on the junction against travel, and (with several realisations) the fraction of
 //! each size's tests that made a wear particle.
 
-use super::calibrate_junction::JunctionRun;
 use super::calibrate_report::{BLUE, GREEN, GREY, ORANGE, PURPLE, RED};
+use super::junction_run::JunctionRun;
 use crate::measure::{DStarBracket, JunctionOutcome, SizeTally};
 use crate::output::{Chart, ChartSeries as Series, Style};
 

@@ -3,7 +3,7 @@
 //! forwarded to them (they write checkpoints; the same command resumes them).
 
 use super::options::SweepOptions;
-use super::sweep::{command_for, last_series_step, run_options, state_of, MemberState, Sweep};
+use super::sweep_plan::{command_for, last_series_step, run_options, state_of, MemberState, Sweep};
 use crate::output::human_duration;
 use crate::runner::interrupt_flag;
 use anyhow::{bail, Context};
