@@ -5,9 +5,10 @@
 #   benches/soak.sh [SCENE] [DISTANCE] [CHECKPOINT_EVERY] [-- extra `run` arguments]
 #
 # Defaults: the paper's system (configs/paper/p0.01-dstar0.1-sigma0.1.toml, 3.3e4
-# particles), 10 L of sliding, checkpoints every 2 L: not run on this machine (half an
-# hour or more per run); over 2 L with checkpoints every 0.4 L it ended identical after
-# two kills (docs/stability.md, 2026-12-22).
+# particles), 10 L of sliding, checkpoints every 2 L. On 2026-12-22 (binary of 49c0cbc,
+# THREADS=2 THREADS_RESUMED=1 SEED=20261224) it ended identical after two kills,
+# resumed from steps 40007 and 80014, in 1 h 45 min on a shared 2-core machine
+# (docs/stability.md).
 # A quick check on a small scene:
 #
 #   benches/soak.sh configs/regimes/mixed.toml 1 0.2L -- --set sliding.length=0.3
