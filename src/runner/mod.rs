@@ -38,6 +38,7 @@ mod session;
 mod session_driver;
 mod session_types;
 mod status;
+mod tables;
 mod video_sink;
 
 pub use checkpoint_file::{read_checkpoint, write_checkpoint, CHECKPOINT_FILE};

@@ -1,43 +1,29 @@
 //! The recorder's state (all of it goes into a checkpoint) and what it does with a
-//! frame: measure it and write its rows of `series.csv`, `profiles.csv`,
-//! `wear_particles.csv` and `events.csv`.
+//! frame: measure it, write its row of `series.csv` (with the stop rows) and hand the
+//! measured frame to the other tables ([`super::tables`]).
 
 use super::recording::Recording;
+use super::tables::{
+    encode_table, EventsTable, ProfilesTable, Table, WearTable, EVENTS_FILE, EVENT_COLUMNS,
+    PROFILES_FILE, WEAR_COLUMNS, WEAR_FILE,
+};
 use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;
 use crate::measure::{
     Analyzer, AnalyzerSettings, Observation, RawMeasurement, SummaryPoint, WearSettings,
 };
-use crate::output::{
-    profile_rows, series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS,
-};
+use crate::output::{series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS};
 use anyhow::Context;
 use indicatif::ProgressBar;
 use std::path::PathBuf;
 
-/// Columns of `wear_particles.csv`: one row per wear particle and frame, largest first
-/// (`rank` 0); `angular_velocity_z` [√(E/ρ)/L] is empty for a frame without a wear
-/// window; `detached` is 1 for a cluster that touches neither body; `span` [L] is its
-/// size in the plane (2√2 R_g).
-const WEAR_COLUMNS: [&str; 8] = [
-    "step",
-    "distance",
-    "rank",
-    "particles",
-    "equivalent_diameter",
-    "angular_velocity_z",
-    "detached",
-    "span",
-];
-const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "to"];
-
 /// The recorder's own state, all of it in the checkpoint but `last_wear`.
 pub(super) struct State {
     series: SeriesWriter,
-    profiles: Option<SeriesWriter>,
-    wear: Option<SeriesWriter>,
-    events: Option<SeriesWriter>,
+    profiles: Option<ProfilesTable>,
+    wear: Option<WearTable>,
+    events: Option<EventsTable>,
     analyzer: Option<Analyzer>,
     pub(super) observations: Vec<SummaryPoint>,
     pub(super) frames: u64,
@@ -72,13 +58,13 @@ impl State {
         Ok(State {
             series: table("series.csv", &series_columns(first, measured))?,
             profiles: (measured && config.measurements.profiles)
-                .then(|| table("profiles.csv", &PROFILE_COLUMNS))
+                .then(|| table(PROFILES_FILE, &PROFILE_COLUMNS).map(ProfilesTable))
                 .transpose()?,
             wear: measured
-                .then(|| table("wear_particles.csv", &WEAR_COLUMNS))
+                .then(|| table(WEAR_FILE, &WEAR_COLUMNS).map(WearTable))
                 .transpose()?,
             events: measured
-                .then(|| table("events.csv", &EVENT_COLUMNS))
+                .then(|| table(EVENTS_FILE, &EVENT_COLUMNS).map(EventsTable))
                 .transpose()?,
             analyzer: measured.then(|| Analyzer::new(AnalyzerSettings::from(&config.measurements))),
             observations: Vec::new(),
@@ -88,14 +74,6 @@ impl State {
             series_before_stop: None,
             stops: 0,
         })
-    }
-}
-
-fn put_writer(w: &mut Writer, s: Option<&SeriesWriter>) {
-    w.bool(s.is_some());
-    if let Some(s) = s {
-        w.usize(s.columns());
-        w.u64(s.len());
     }
 }
 
@@ -118,9 +96,9 @@ impl State {
         w.bool(true);
         w.usize(self.series.columns());
         w.u64(self.series_before_stop.unwrap_or(self.series.len()));
-        put_writer(&mut w, self.profiles.as_ref());
-        put_writer(&mut w, self.wear.as_ref());
-        put_writer(&mut w, self.events.as_ref());
+        encode_table(&mut w, self.profiles.as_ref().map(|t| t as &dyn Table));
+        encode_table(&mut w, self.wear.as_ref().map(|t| t as &dyn Table));
+        encode_table(&mut w, self.events.as_ref().map(|t| t as &dyn Table));
         w.bool(self.analyzer.is_some());
         if let Some(a) = &self.analyzer {
             a.encode_state(&mut w);
@@ -142,9 +120,9 @@ impl State {
                 what: "recorder state",
                 detail: "no series.csv".into(),
             })?;
-        let profiles = get_writer(&mut r, dir.file("profiles.csv"))?;
-        let wear = get_writer(&mut r, dir.file("wear_particles.csv"))?;
-        let events = get_writer(&mut r, dir.file("events.csv"))?;
+        let profiles = get_writer(&mut r, dir.file(PROFILES_FILE))?.map(ProfilesTable);
+        let wear = get_writer(&mut r, dir.file(WEAR_FILE))?.map(WearTable);
+        let events = get_writer(&mut r, dir.file(EVENTS_FILE))?.map(EventsTable);
         let analyzer = if r.bool("analyzer flag")? {
             let mut a = Analyzer::new(AnalyzerSettings::from(&config.measurements));
             a.decode_state(&mut r)?;
@@ -196,104 +174,22 @@ impl State {
         out.measure_seconds += (t1 - t0).as_secs_f64();
         self.series
             .write(&series_row(frame, observation.as_ref(), false))?;
-        self.record_lost(frame, bar)?;
+        // The tables in a fixed order; each knows which rows a frame gives it.
+        let tables: [Option<&mut dyn Table>; 3] = [
+            self.events.as_mut().map(|t| t as &mut dyn Table),
+            self.wear.as_mut().map(|t| t as &mut dyn Table),
+            self.profiles.as_mut().map(|t| t as &mut dyn Table),
+        ];
+        for t in tables.into_iter().flatten() {
+            t.record(frame, observation.as_ref(), bar)?;
+        }
         if let Some(o) = &observation {
-            self.record_wear(o)?;
-            if let Some(p) = self.profiles.as_mut() {
-                p.write_many(&profile_rows(o))?;
-            }
-            self.record_regime(o, bar)?;
             self.observations.push(SummaryPoint::from(o));
             self.last_wear = Some((o.raw.step, o.raw.wear_particle_members.clone()));
         }
         out.write_seconds += t1.elapsed().as_secs_f64();
         self.frames += 1;
         Ok(observation)
-    }
-}
-
-impl State {
-    /// The particles that left the system since the last frame: a row of `events.csv`
-    /// each, and a warning (printed even without a progress bar: -q, or no terminal).
-    fn record_lost(&mut self, frame: &Frame, bar: &ProgressBar) -> anyhow::Result<()> {
-        for l in &frame.newly_lost {
-            let distance = frame.sliding.map_or(0.0, |s| s.distance);
-            if let Some(e) = self.events.as_mut() {
-                e.write(&[
-                    l.step.to_string(),
-                    format!("{:.9e}", l.time),
-                    format!("{distance:.9e}"),
-                    "lost particle".into(),
-                    format!("id {}", l.id),
-                    format!(
-                        "frozen at y = {:.6e} L; v = ({:.3e} {:.3e} {:.3e})",
-                        l.position.y, l.velocity.x, l.velocity.y, l.velocity.z
-                    ),
-                ])?;
-            }
-            let warning = format!(
-                "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
-                l.id, l.step, l.position.y, l.velocity.y
-            );
-            if bar.is_hidden() {
-                eprintln!("{warning}");
-            } else {
-                bar.println(warning);
-            }
-        }
-        Ok(())
-    }
-
-    /// The frame's wear particles, largest first: a row of `wear_particles.csv` each.
-    fn record_wear(&mut self, o: &Observation) -> anyhow::Result<()> {
-        let Some(w) = self.wear.as_mut() else {
-            return Ok(());
-        };
-        let rows: Vec<Vec<String>> = o
-            .raw
-            .wear_particle_list
-            .iter()
-            .enumerate()
-            .map(|(k, p)| {
-                vec![
-                    o.raw.step.to_string(),
-                    format!("{:.9e}", o.raw.distance),
-                    k.to_string(),
-                    p.particles.to_string(),
-                    format!("{:.6e}", p.equivalent_diameter),
-                    p.angular_velocity
-                        .map(|w| format!("{:.6e}", w.z))
-                        .unwrap_or_default(),
-                    u8::from(p.detached).to_string(),
-                    format!("{:.6e}", p.span),
-                ]
-            })
-            .collect();
-        w.write_many(&rows)?;
-        Ok(())
-    }
-
-    /// A change of regime at this frame: a row of `events.csv` and a line.
-    fn record_regime(&mut self, o: &Observation, bar: &ProgressBar) -> anyhow::Result<()> {
-        let (Some((from, to)), Some(e)) = (o.regime_change, self.events.as_mut()) else {
-            return Ok(());
-        };
-        e.write(&[
-            o.raw.step.to_string(),
-            format!("{:.9e}", o.raw.time),
-            format!("{:.9e}", o.raw.distance),
-            "regime".into(),
-            from.as_str().into(),
-            to.as_str().into(),
-        ])?;
-        bar.println(format!(
-            "regime: {} → {} at step {} (distance {:.3} L)",
-            from.as_str(),
-            to.as_str(),
-            o.raw.step,
-            o.raw.distance
-        ));
-        Ok(())
     }
 }
 

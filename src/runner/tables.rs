@@ -1,0 +1,197 @@
+//! The tables a recorded run writes from its measured frames besides `series.csv`:
+//! `profiles.csv`, `wear_particles.csv` and `events.csv`. Each is one [`Table`]: the
+//! recorder hands it every measured frame, and a checkpoint holds its length
+//! ([`Table::encode_state`]), so a resumed run cuts it back and appends to it.
+
+use crate::codec::Writer;
+use crate::frame::Frame;
+use crate::measure::Observation;
+use crate::output::{profile_rows, SeriesWriter};
+use indicatif::ProgressBar;
+
+/// File name of the profiles table.
+pub const PROFILES_FILE: &str = "profiles.csv";
+/// File name of the wear-particle table.
+pub const WEAR_FILE: &str = "wear_particles.csv";
+/// File name of the events table.
+pub const EVENTS_FILE: &str = "events.csv";
+
+/// Columns of `wear_particles.csv`: one row per wear particle and frame, largest first
+/// (`rank` 0); `angular_velocity_z` [√(E/ρ)/L] is empty for a frame without a wear
+/// window; `detached` is 1 for a cluster that touches neither body; `span` [L] is its
+/// size in the plane (2√2 R_g).
+pub const WEAR_COLUMNS: [&str; 8] = [
+    "step",
+    "distance",
+    "rank",
+    "particles",
+    "equivalent_diameter",
+    "angular_velocity_z",
+    "detached",
+    "span",
+];
+/// Columns of `events.csv`: the particles lost and the regime changes.
+pub const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from", "to"];
+
+/// A table written from measured frames.
+pub trait Table {
+    /// Writes the rows `frame` (measured as `observation`, None for a frame that is not
+    /// measured) gives this table; messages of note go to `bar`.
+    fn record(
+        &mut self,
+        frame: &Frame,
+        observation: Option<&Observation>,
+        bar: &ProgressBar,
+    ) -> anyhow::Result<()>;
+
+    /// The file's writer.
+    fn writer(&self) -> &SeriesWriter;
+
+    /// The table's part of a checkpoint: its columns and its length in bytes.
+    fn encode_state(&self, w: &mut Writer) {
+        w.usize(self.writer().columns());
+        w.u64(self.writer().len());
+    }
+}
+
+/// A table's slot in a checkpoint: whether the run has it, then its state.
+pub fn encode_table(w: &mut Writer, table: Option<&dyn Table>) {
+    w.bool(table.is_some());
+    if let Some(t) = table {
+        t.encode_state(w);
+    }
+}
+
+/// `profiles.csv`: the velocity and density profiles of each measured frame.
+pub struct ProfilesTable(pub SeriesWriter);
+
+impl Table for ProfilesTable {
+    fn record(
+        &mut self,
+        _: &Frame,
+        o: Option<&Observation>,
+        _: &ProgressBar,
+    ) -> anyhow::Result<()> {
+        if let Some(o) = o {
+            self.0.write_many(&profile_rows(o))?;
+        }
+        Ok(())
+    }
+
+    fn writer(&self) -> &SeriesWriter {
+        &self.0
+    }
+}
+
+/// `wear_particles.csv`: the frame's wear particles, largest first.
+pub struct WearTable(pub SeriesWriter);
+
+impl Table for WearTable {
+    fn record(
+        &mut self,
+        _: &Frame,
+        o: Option<&Observation>,
+        _: &ProgressBar,
+    ) -> anyhow::Result<()> {
+        let Some(o) = o else {
+            return Ok(());
+        };
+        let rows: Vec<Vec<String>> = o
+            .raw
+            .wear_particle_list
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                vec![
+                    o.raw.step.to_string(),
+                    format!("{:.9e}", o.raw.distance),
+                    k.to_string(),
+                    p.particles.to_string(),
+                    format!("{:.6e}", p.equivalent_diameter),
+                    p.angular_velocity
+                        .map(|w| format!("{:.6e}", w.z))
+                        .unwrap_or_default(),
+                    u8::from(p.detached).to_string(),
+                    format!("{:.6e}", p.span),
+                ]
+            })
+            .collect();
+        self.0.write_many(&rows)?;
+        Ok(())
+    }
+
+    fn writer(&self) -> &SeriesWriter {
+        &self.0
+    }
+}
+
+/// `events.csv`: the particles that left the system since the last frame, with a
+/// warning each (printed even without a progress bar: -q, or no terminal), and a change
+/// of regime at the frame, with a line.
+pub struct EventsTable(pub SeriesWriter);
+
+impl Table for EventsTable {
+    fn record(
+        &mut self,
+        frame: &Frame,
+        o: Option<&Observation>,
+        bar: &ProgressBar,
+    ) -> anyhow::Result<()> {
+        for l in &frame.newly_lost {
+            let distance = frame.sliding.map_or(0.0, |s| s.distance);
+            self.0.write(&[
+                l.step.to_string(),
+                format!("{:.9e}", l.time),
+                format!("{distance:.9e}"),
+                "lost particle".into(),
+                format!("id {}", l.id),
+                format!(
+                    "frozen at y = {:.6e} L; v = ({:.3e} {:.3e} {:.3e})",
+                    l.position.y, l.velocity.x, l.velocity.y, l.velocity.z
+                ),
+            ])?;
+            let warning = format!(
+                "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
+                l.id, l.step, l.position.y, l.velocity.y
+            );
+            if bar.is_hidden() {
+                eprintln!("{warning}");
+            } else {
+                bar.println(warning);
+            }
+        }
+        if let Some(o) = o {
+            self.record_regime(o, bar)?;
+        }
+        Ok(())
+    }
+
+    fn writer(&self) -> &SeriesWriter {
+        &self.0
+    }
+}
+
+impl EventsTable {
+    /// A change of regime at this frame: a row and a line.
+    fn record_regime(&mut self, o: &Observation, bar: &ProgressBar) -> anyhow::Result<()> {
+        let Some((from, to)) = o.regime_change else {
+            return Ok(());
+        };
+        self.0.write(&[
+            o.raw.step.to_string(),
+            format!("{:.9e}", o.raw.time),
+            format!("{:.9e}", o.raw.distance),
+            "regime".into(),
+            from.as_str().into(),
+            to.as_str().into(),
+        ])?;
+        bar.println(format!(
+            "regime: {} → {} at step {} (distance {:.3} L)",
+            from.as_str(),
+            to.as_str(),
+            o.raw.step,
+            o.raw.distance
+        ));
+        Ok(())
+    }
+}
