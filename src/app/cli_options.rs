@@ -10,9 +10,7 @@ use crate::study::*;
 impl From<&SceneArgs> for SceneOptions {
     fn from(a: &SceneArgs) -> Self {
         SceneOptions {
-            scene: a.scene.clone(),
-            set: a.set.clone(),
-            seed: a.seed,
+            choice: super::run_command::scene_choice(a),
             threads: a.threads,
         }
     }

@@ -4,7 +4,7 @@
 //! and the channels; this is the state machine and the simulation, with no files and
 //! no window.
 
-use super::{AdvanceError, Flow, FrameDue, FrameObserver, Runner};
+use super::{next_multiple, AdvanceError, Flow, FrameDue, FrameObserver, Runner};
 use crate::config::SceneConfig;
 use crate::control::{
     config_value, reason_of, retune, Change, ChangeRecord, Control, Event, LiveParameters, Mode,
@@ -40,8 +40,7 @@ struct LiveFrames<'a> {
 
 impl FrameObserver for LiveFrames<'_> {
     fn next_frame(&self, step: u64) -> u64 {
-        let every = self.frame_steps.max(1);
-        (step / every + 1) * every
+        next_multiple(step, self.frame_steps.max(1))
     }
 
     fn frame(&mut self, runner: &mut Runner<'_>, due: FrameDue) -> anyhow::Result<Flow> {
@@ -313,8 +312,7 @@ fn scene_window_steps(config: &SceneConfig, scene: &Scene) -> u64 {
 
 /// The next regular frame of `scene` (the multiples of the interval from step 0).
 fn next_frame(scene: &Scene) -> u64 {
-    let every = scene.frame_steps.max(1);
-    (scene.sim.step / every + 1) * every
+    next_multiple(scene.sim.step, scene.frame_steps.max(1))
 }
 
 /// The sliding distance of a sliding scene [L].

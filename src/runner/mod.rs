@@ -53,7 +53,7 @@ pub use pool::{in_pool, particle_steps_per_second, set_threads};
 pub use restore::{check_time_step, restore_checkpoint, RestoredCheckpoint};
 pub use run::{run, RunOutcome, ViewFactory};
 pub use run_loop::{
-    AdvanceError, Flow, FrameDue, FrameObserver, Observer, Reached, Runner, Trigger,
+    next_multiple, AdvanceError, Flow, FrameDue, FrameObserver, Observer, Reached, Runner, Trigger,
 };
 pub use run_metadata::run_metadata;
 pub use scene_check::check_scenes;

@@ -3,7 +3,7 @@
 
 use super::link::RecorderLink;
 use super::recorder::Record;
-use super::{Flow, FrameDue, FrameObserver, Runner};
+use super::{next_multiple, Flow, FrameDue, FrameObserver, Runner};
 use indicatif::ProgressBar;
 use std::time::Instant;
 
@@ -21,7 +21,7 @@ pub struct RecordedFrames<'a> {
 
 impl FrameObserver for RecordedFrames<'_> {
     fn next_frame(&self, step: u64) -> u64 {
-        (step / self.frame_steps + 1) * self.frame_steps
+        next_multiple(step, self.frame_steps)
     }
 
     fn frame(&mut self, runner: &mut Runner<'_>, due: FrameDue) -> anyhow::Result<Flow> {

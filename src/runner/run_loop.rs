@@ -44,11 +44,17 @@ pub enum Trigger {
     Never,
 }
 
+/// The first multiple of `every` (> 0) after `step`: the next step of a schedule counted
+/// from step 0.
+pub fn next_multiple(step: u64, every: u64) -> u64 {
+    (step / every + 1) * every
+}
+
 impl Trigger {
     /// The first step after `step` at which the trigger fires (None: never).
     pub fn next_after(self, step: u64) -> Option<u64> {
         match self {
-            Trigger::Periodic(n) if n > 0 => Some((step / n + 1) * n),
+            Trigger::Periodic(n) if n > 0 => Some(next_multiple(step, n)),
             _ => None,
         }
     }

@@ -4,7 +4,7 @@ use super::options::BenchOptions;
 use crate::config::SceneConfig;
 use crate::output::process_cpu_seconds;
 use crate::runner::{check_time_step, restore_checkpoint};
-use crate::runner::{load_scene, particle_steps_per_second, set_threads, PackingCache};
+use crate::runner::{particle_steps_per_second, set_threads, PackingCache};
 use crate::scene::build_scene;
 use crate::sim::{Simulation, StepTimers};
 use anyhow::bail;
@@ -57,7 +57,7 @@ fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, S
     let scene = &options.scene;
     match &options.from {
         Some(dir) => {
-            if scene.selects_a_scene() {
+            if scene.choice.selects_a_scene() {
                 bail!("--from times a run's checkpoint as it was configured: a scene file, --set and --seed are not accepted");
             }
             let r = restore_checkpoint(dir)?;
@@ -66,7 +66,7 @@ fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, S
             Ok((r.config, name, r.sim))
         }
         None => {
-            let (config, name) = load_scene(scene.scene.as_deref(), &scene.set, scene.seed)?;
+            let (config, name) = scene.choice.load()?;
             let mut cache = PackingCache::default_location();
             let built = build_scene(&config, &mut cache, &mut |_| {})?;
             Ok((config, name, built.sim))

@@ -15,12 +15,13 @@ pub fn load_calibration_scene(
     embedded: (&str, &str),
     extra: &[String],
 ) -> anyhow::Result<(SceneConfig, String)> {
-    let mut overrides = args.set.clone();
+    let choice = &args.choice;
+    let mut overrides = choice.set.clone();
     overrides.extend_from_slice(extra);
-    if args.scene.is_some() {
-        return load_scene(args.scene.as_deref(), &overrides, args.seed);
+    if choice.path.is_some() {
+        return load_scene(choice.path.as_deref(), &overrides, choice.seed);
     }
-    if let Some(s) = args.seed {
+    if let Some(s) = choice.seed {
         overrides.push(format!("seed={s}"));
     }
     let config = SceneConfig::parse(embedded.0, embedded.1, &overrides)?;

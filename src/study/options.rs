@@ -1,17 +1,15 @@
 //! The options of each study, as plain data: the command line fills them (`thirdbody
 //! calibrate`, `sweep`, `tradeoff`, `report`, `analyze`), as a script may.
 
+use crate::runner::SceneChoice;
 use std::path::PathBuf;
 
 /// A scene file (or the embedded scene of the study) with overrides, and the threads to run it on.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct SceneOptions {
-    /// Scene file (TOML); the embedded default scene when omitted.
-    pub scene: Option<PathBuf>,
-    /// Override a scene field, e.g. `--set material.strength=0.2` (repeatable).
-    pub set: Vec<String>,
-    /// Random seed (overrides the scene's `seed`).
-    pub seed: Option<u64>,
+    /// The scene file (the study's embedded scene when it names none), its overrides and
+    /// seed.
+    pub choice: SceneChoice,
     /// Worker threads (default: all cores).
     pub threads: Option<usize>,
 }
@@ -134,14 +132,6 @@ pub struct AnalyzeOptions {
     pub gap_density: Option<f64>,
     /// Where to write the summary (default RUN_DIR/summary-analyze.json).
     pub out: Option<PathBuf>,
-}
-
-impl SceneOptions {
-    /// Whether a scene file, `--set` or `--seed` was given (refused where a checkpoint
-    /// fixes the scene).
-    pub fn selects_a_scene(&self) -> bool {
-        self.scene.is_some() || !self.set.is_empty() || self.seed.is_some()
-    }
 }
 
 /// `bench`: throughput of the simulation step on a scene or a run's checkpoint.

@@ -3,10 +3,11 @@
 //! and time the stepping alone (CPU and wall).
 
 use crate::config::SceneConfig;
-use crate::frame::FrameContent;
 use crate::measure::{Analyzer, AnalyzerSettings, RawMeasurement, SummaryPoint, WearSettings};
 use crate::output::process_cpu_seconds;
-use crate::runner::{AdvanceError, Flow, FrameDue, FrameObserver, PackingCache, Runner};
+use crate::runner::{
+    next_multiple, AdvanceError, Flow, FrameDue, FrameObserver, PackingCache, Runner,
+};
 use crate::scene::{build_scene, SceneKind};
 use crate::sim::EnergyBalance;
 use crate::window_capture::{window_steps, WindowCapture};
@@ -75,11 +76,8 @@ pub fn run_trial(
             wall: 0.0,
         },
     };
+    // A sliding scene: its frames carry particles and pairs, as `run`'s do.
     let mut runner = Runner::new(&mut sim, &kind, &mut window);
-    runner.content = FrameContent {
-        particles: true,
-        pairs: true,
-    };
     frames.measure(&mut runner);
     // The stepping is timed: the whole advance less the frames' measurement.
     let (c0, t0) = (process_cpu_seconds(), Instant::now());
@@ -140,7 +138,7 @@ impl MeasuredFrames {
 
 impl FrameObserver for MeasuredFrames {
     fn next_frame(&self, step: u64) -> u64 {
-        ((step / self.frame_steps + 1) * self.frame_steps).min(self.run_steps)
+        next_multiple(step, self.frame_steps).min(self.run_steps)
     }
 
     fn frame(&mut self, runner: &mut Runner<'_>, _due: FrameDue) -> anyhow::Result<Flow> {
