@@ -117,7 +117,6 @@ impl From<&VideoArgs> for VideoOptions {
             run_dir: a.run_dir.clone(),
             out: a.out.clone(),
             set: a.set.clone(),
-            quiet: a.quiet,
         }
     }
 }

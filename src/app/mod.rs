@@ -10,6 +10,7 @@ pub mod gui_command;
 mod run_command;
 mod scene_commands;
 mod study_commands;
+mod terminal_progress;
 #[cfg(feature = "rerun")]
 pub mod viewer;
 

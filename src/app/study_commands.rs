@@ -6,6 +6,7 @@ use super::cli::{
     AnalyzeArgs, BenchArgs, CalibrateArgs, CalibrateTest, ReportArgs, SweepArgs, TradeoffArgs,
     VideoArgs,
 };
+use super::terminal_progress::TerminalProgress;
 use crate::config::StrainTest;
 use crate::study;
 
@@ -56,5 +57,9 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
 
 /// `thirdbody video RUN_DIR`.
 pub fn video(args: &VideoArgs) -> anyhow::Result<()> {
-    study::video_from_dumps(&args.into())
+    let video = study::video_from_dumps(&args.into(), &TerminalProgress::new(args.quiet))?;
+    if !args.quiet {
+        eprintln!("{video}");
+    }
+    Ok(())
 }

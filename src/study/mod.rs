@@ -1,7 +1,8 @@
 //! Studies built on runs: the material and junction tests that calibrate the model,
 //! the speed-for-accuracy trade, sweeps, their reports and the re-analysis of a run.
-//! Each is a function of typed options ([`options`]); the command line only fills
-//! them.
+//! Each is a function of typed options ([`options`]) that reports while it runs
+//! through a [`StudyProgress`] and returns what it found as a typed result; the
+//! command line only fills the options and prints.
 
 mod analyze;
 mod calibrate;
@@ -12,6 +13,7 @@ mod junction_charts;
 mod junction_run;
 mod junction_test;
 pub mod options;
+mod progress;
 mod report;
 mod run_tables;
 mod sweep;
@@ -31,6 +33,7 @@ pub use options::{
     AnalyzeOptions, JunctionSweepOptions, MaterialTestOptions, ReportOptions, SceneOptions,
     SweepOptions, TradeoffOptions,
 };
+pub use progress::{Collected, LineKind, Silent, StudyProgress};
 pub use report::report;
 pub use run_tables::{RunTables, SeriesPoint};
 pub use sweep::sweep;
@@ -43,4 +46,4 @@ mod video_from_dumps;
 
 pub use bench::bench;
 pub use options::{BenchOptions, VideoOptions};
-pub use video_from_dumps::video_from_dumps;
+pub use video_from_dumps::{video_from_dumps, RenderedVideo};

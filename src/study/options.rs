@@ -159,6 +159,4 @@ pub struct VideoOptions {
     pub out: Option<PathBuf>,
     /// Overrides of the run's config, e.g. `video.fps=60` (applied in order).
     pub set: Vec<String>,
-    /// Quiet: no progress bar, only warnings and errors.
-    pub quiet: bool,
 }

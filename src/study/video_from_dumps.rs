@@ -3,7 +3,7 @@
 //! while running, through a file sink on its own thread (it never drops a frame).
 
 use super::options::VideoOptions;
-use super::RunTables;
+use super::{RunTables, StudyProgress};
 use crate::config::SceneConfig;
 use crate::output::video::{
     thread_cpu_seconds, FrameRenderer, Picture, VideoStats, VideoStyle, VideoTarget, VideoWriter,
@@ -11,7 +11,7 @@ use crate::output::video::{
 use crate::output::{read_xyz, XyzFrame};
 use crate::runner::video_report;
 use anyhow::Context;
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -60,25 +60,30 @@ fn read_run_config(dir: &Path, set: &[String]) -> anyhow::Result<SceneConfig> {
     Ok(config)
 }
 
-/// The frames' progress bar (hidden when quiet).
-fn progress_bar(frames: usize, quiet: bool) -> ProgressBar {
-    let bar = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(frames as u64)
-    };
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {pos}/{len} frames · {per_sec} · ETA {eta}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
-    bar
+/// A video rendered from a run's dumps: what was written and how long it took.
+#[derive(Debug, Clone)]
+pub struct RenderedVideo {
+    /// Frames, times and the file or folder written.
+    pub stats: VideoStats,
+    /// The same as JSON (path, frames, seconds per stage, frames per second).
+    pub json: serde_json::Value,
+    /// One line for the terminal: the path, frames and rates.
+    pub line: String,
+}
+
+impl std::fmt::Display for RenderedVideo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.line)
+    }
 }
 
 /// `thirdbody video RUN_DIR`: one video frame per `frame_stride`-th dump.
-pub fn video_from_dumps(options: &VideoOptions) -> anyhow::Result<()> {
+/// Says through `progress` when frames go to PNG files rather than an MP4, and ticks a
+/// bar per frame.
+pub fn video_from_dumps(
+    options: &VideoOptions,
+    progress: &dyn StudyProgress,
+) -> anyhow::Result<RenderedVideo> {
     let dir = &options.run_dir;
     let config = read_run_config(dir, &options.set)?;
     let stride = usize::try_from(config.video.frame_stride).unwrap_or(usize::MAX);
@@ -90,9 +95,9 @@ pub fn video_from_dumps(options: &VideoOptions) -> anyhow::Result<()> {
     let v = style.video.clone();
     let (writer, note) = VideoWriter::open(&target, v.width, v.height, v.fps, v.crf)?;
     if let Some(n) = note {
-        eprintln!("{n}");
+        progress.warning(&n);
     }
-    let bar = progress_bar(dumps.len(), options.quiet);
+    let bar = progress.bar(dumps.len() as u64, "frames");
     let mut frames = Frames {
         tables: &tables,
         style: &style,
@@ -107,11 +112,8 @@ pub fn video_from_dumps(options: &VideoOptions) -> anyhow::Result<()> {
     let t = Instant::now();
     stats.summary = Some(frames.writer.finish()?);
     stats.encode_seconds += t.elapsed().as_secs_f64();
-    let (_, line) = video_report(&stats);
-    if !options.quiet {
-        eprintln!("{line}");
-    }
-    Ok(())
+    let (json, line) = video_report(&stats);
+    Ok(RenderedVideo { stats, json, line })
 }
 
 /// The renderer, the writer and their times, frame after frame.
