@@ -163,3 +163,84 @@ fn the_run_loop_calls_each_observer_on_its_trigger_and_moves_no_bit() {
     );
     assert_eq!(common::state_bits(&sim), common::state_bits(&plain));
 }
+
+/// The studies a script calls on a finished run return what they measured: `analyze`
+/// the summary the run wrote (same frames, p_T to series.csv's 10 digits) and the file's
+/// text; `video` one frame per dump; `bench` the steps it timed on the scene's
+/// particles, its `Display` ending in the rate it returns.
+#[test]
+fn studies_called_from_a_script_return_what_they_measured() {
+    use thirdbody::study::{self, Bench, Silent};
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let mut options = tiny(300, &out);
+    options.scene.set.push("output.dump_steps=100".into());
+    let mut none = |_: &SceneConfig,
+                    _: &RunDir,
+                    _: (DVec3, DVec3),
+                    _: &dyn Fn(String)|
+     -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
+    run(&options, &mut none).unwrap();
+
+    let analysis = study::analyze(&study::AnalyzeOptions {
+        run_dir: out.clone(),
+        ..Default::default()
+    })
+    .unwrap();
+    let written = std::fs::read_to_string(&analysis.out).unwrap();
+    assert_eq!(written, analysis.json);
+    let original: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(
+        original["frames_used"].as_u64(),
+        Some(analysis.summary.frames_used as u64)
+    );
+    let (pa, pb) = (
+        original["p_t"].as_f64().unwrap(),
+        analysis.summary.p_t.unwrap(),
+    );
+    assert!((pa - pb).abs() <= 1e-8 * pa.abs(), "p_T {pa} vs {pb}");
+
+    let frames = dir.path().join("frames");
+    let video = study::video_from_dumps(
+        &study::VideoOptions {
+            run_dir: out.clone(),
+            out: Some(frames.clone()),
+            ..Default::default()
+        },
+        &Silent,
+    )
+    .unwrap();
+    let dumps = std::fs::read_dir(out.join("dumps")).unwrap().count();
+    assert!(dumps >= 3, "{dumps} dumps");
+    assert_eq!(video.stats.frames, dumps as u64);
+    let pngs = std::fs::read_dir(&frames).unwrap().count();
+    assert_eq!(pngs, dumps);
+
+    let bench = study::bench(&study::BenchOptions {
+        scene: study::SceneOptions {
+            choice: options.scene.clone(),
+            threads: None,
+        },
+        steps: 20,
+        ..Default::default()
+    })
+    .unwrap();
+    let Bench::Timing(t) = &bench else {
+        panic!("bench without --scaling gives a timing")
+    };
+    let sim = thirdbody::runner::restore_checkpoint(&out).unwrap().sim;
+    assert_eq!((t.steps, t.scene.particles), (20, sim.len()));
+    assert!((0.0..=1.0).contains(&t.interacting_fraction));
+    let text = bench.to_string();
+    let last = text.lines().last().unwrap();
+    let rate: f64 = last
+        .strip_prefix("particle-steps/s: ")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (rate - t.particle_steps_per_second).abs() <= 1e-4 * rate,
+        "{last}"
+    );
+}

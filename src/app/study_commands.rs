@@ -47,12 +47,16 @@ pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
 
 /// `thirdbody analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
-    study::analyze(&args.into()).map(|_| ())
+    let analysis = study::analyze(&args.into())?;
+    println!("{}", analysis.json);
+    eprintln!("written to {}", analysis.out.display());
+    Ok(())
 }
 
 /// `thirdbody bench` (and `bench --scaling`).
 pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
-    study::bench(&args.into())
+    println!("{}", study::bench(&args.into())?);
+    Ok(())
 }
 
 /// `thirdbody video RUN_DIR`.

@@ -64,10 +64,12 @@ pub struct Analysis {
     pub summary: Summary,
     /// Where the summary was written.
     pub out: PathBuf,
+    /// The file's text: the settings and the summary as pretty-printed JSON.
+    pub json: String,
 }
 
-/// Re-analyses a run folder; prints the summary, writes it to `--out` (default
-/// `RUN_DIR/summary-analyze.json`) and returns it.
+/// Re-analyses a run folder; writes the settings and the summary to `--out` (default
+/// `RUN_DIR/summary-analyze.json`) and returns them.
 pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<Analysis> {
     let dir = &args.run_dir;
     let config_path = dir.join("config.toml");
@@ -114,12 +116,13 @@ pub fn analyze(args: &AnalyzeOptions) -> anyhow::Result<Analysis> {
         .out
         .clone()
         .unwrap_or_else(|| dir.join("summary-analyze.json"));
-    write_summary(&config.measurements, &summary, &out)?;
+    let json = write_summary(&config.measurements, &summary, &out)?;
     Ok(Analysis {
         measurements: config.measurements,
         points,
         summary,
         out,
+        json,
     })
 }
 
@@ -314,18 +317,16 @@ fn raw_measurement(
     })
 }
 
-/// Writes the settings and the summary to `out` as JSON and prints them.
+/// Writes the settings and the summary to `out` as JSON, and returns the text.
 fn write_summary(
     measurements: &MeasurementsConfig,
     summary: &Summary,
     out: &Path,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<String> {
     let json = serde_json::to_string_pretty(&serde_json::json!({
         "measurements": measurements,
         "summary": summary,
     }))?;
     std::fs::write(out, &json).with_context(|| format!("cannot write {}", out.display()))?;
-    println!("{json}");
-    eprintln!("written to {}", out.display());
-    Ok(())
+    Ok(json)
 }

@@ -1,5 +1,6 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
+use super::bench_scaling::BenchScaling;
 use super::options::BenchOptions;
 use crate::config::SceneConfig;
 use crate::output::process_cpu_seconds;
@@ -10,46 +11,78 @@ use crate::sim::{Simulation, StepTimers};
 use anyhow::bail;
 use std::time::{Duration, Instant};
 
+/// What `bench` measured: the plain timing, or the speed-up over one thread.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Bench {
+    /// Stage times, rates and memory of `steps` steps on the pool's threads.
+    Timing(BenchTiming),
+    /// The speed-up from one thread to the pool's (`bench --scaling`).
+    Scaling(BenchScaling),
+}
+
+impl std::fmt::Display for Bench {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Bench::Timing(t) => t.fmt(f),
+            Bench::Scaling(s) => s.fmt(f),
+        }
+    }
+}
+
+/// The scene timed: its name and size.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchScene {
+    /// The scene file (or embedded scene), or `DIR at step N` for `--from`.
+    pub source: String,
+    /// The scene's `name`.
+    pub name: String,
+    /// Particles.
+    pub particles: usize,
+}
+
 /// Builds the scene (packings from the cache), or restores a run's checkpoint with
-/// `from`, warms up, times `steps` steps, prints the stage times, the memory per
-/// particle and, last, `particle-steps/s: <number>` (with `scaling`, the speed-up over
-/// one thread instead: `bench_scaling.rs`).
-pub fn bench(options: &BenchOptions) -> anyhow::Result<()> {
+/// `from`, warms up 50 steps and times `steps` steps: the stage times, the CPU time, the
+/// memory per particle and the throughput (with `scaling`, the speed-up over one thread
+/// instead: `bench_scaling.rs`). Its `Display` prints them, ending with
+/// `particle-steps/s: <number>` (or `speed-up: <number>`).
+pub fn bench(options: &BenchOptions) -> anyhow::Result<Bench> {
     let threads = set_threads(options.scene.threads)?;
-    let (config, name, mut sim) = bench_state(options)?;
+    let (config, source, mut sim) = bench_state(options)?;
     let sim = &mut sim;
     if options.energy_balance {
         sim.open_energy_ledger();
     }
     sim.run(50)?;
+    let scene = BenchScene {
+        source,
+        name: config.name.clone(),
+        particles: sim.len(),
+    };
     if let Some(block) = options.scaling {
-        println!("scene: {name} ({}), {} particles", config.name, sim.len());
-        return super::bench_scaling::scaling(sim, options.steps, block, threads);
+        let scaling = super::bench_scaling::scaling(sim, options.steps, block, threads, scene)?;
+        return Ok(Bench::Scaling(scaling));
     }
     sim.timers = StepTimers::default();
     let builds0 = sim.neighbours.builds;
     let cpu0 = process_cpu_seconds();
     let t0 = Instant::now();
     sim.run(options.steps)?;
-    let timing = Timing {
-        steps: options.steps,
+    let wall = t0.elapsed().as_secs_f64();
+    let cpu_seconds = process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
+    Ok(Bench::Timing(BenchTiming {
+        scene,
         threads,
-        wall: t0.elapsed().as_secs_f64(),
-        cpu: process_cpu_seconds().zip(cpu0).map(|(b, a)| b - a),
-        builds: sim.neighbours.builds - builds0,
-    };
-    println!(
-        "scene: {name} ({}), {} particles, {threads} threads{}",
-        config.name,
-        sim.len(),
-        if options.energy_balance {
-            ", energy ledger open"
-        } else {
-            ""
-        }
-    );
-    timing.print(sim);
-    Ok(())
+        energy_ledger: options.energy_balance,
+        steps: options.steps,
+        wall_seconds: wall,
+        cpu_seconds,
+        list_builds: sim.neighbours.builds - builds0,
+        entries_per_particle: sim.neighbours.stats().per_particle,
+        interacting_fraction: sim.interacting_fraction(),
+        stages: StageTimes::per_step(&sim.timers, options.steps),
+        memory_bytes_per_particle: sim.memory_bytes() as f64 / sim.len().max(1) as f64,
+        particle_steps_per_second: particle_steps_per_second(sim.len(), options.steps, wall),
+    }))
 }
 
 /// The simulation to time: a run's checkpoint (`from`), or the scene as built.
@@ -74,56 +107,117 @@ fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, S
     }
 }
 
-/// The timed steps: their wall and CPU time, and the list builds among them.
-struct Timing {
-    steps: u64,
-    threads: usize,
-    /// Wall time \[s\].
-    wall: f64,
-    /// CPU time of the process over all threads \[s\], where the platform tells it.
-    cpu: Option<f64>,
-    builds: u64,
+/// Time per step of each stage of the step \[ms\].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StageTimes {
+    /// The neighbour list: sorting and building \[ms\].
+    pub neighbours: f64,
+    /// Sorting the particles into cells \[ms\].
+    pub sort: f64,
+    /// Building the list \[ms\].
+    pub list: f64,
+    /// The pair forces \[ms\].
+    pub forces: f64,
+    /// The integration \[ms\].
+    pub integration: f64,
 }
 
-impl Timing {
-    /// Prints the steps' rates, stage times, CPU time, memory per particle and, last,
-    /// `particle-steps/s: <number>`.
-    fn print(&self, sim: &Simulation) {
-        let (steps, wall, threads, n) = (self.steps, self.wall, self.threads, sim.len());
-        let t = sim.timers;
-        let per = |d: Duration| d.as_secs_f64() / steps as f64 * 1e3;
-        println!(
+impl StageTimes {
+    /// The timers' totals over `steps` steps, per step \[ms\].
+    pub fn per_step(t: &StepTimers, steps: u64) -> Self {
+        let per = |d: Duration| d.as_secs_f64() / steps.max(1) as f64 * 1e3;
+        StageTimes {
+            neighbours: per(t.neighbours),
+            sort: per(t.neighbour_sort),
+            list: per(t.list_build()),
+            forces: per(t.forces),
+            integration: per(t.integration),
+        }
+    }
+}
+
+/// The timed steps of `bench`: wall and CPU time, list builds, stage times, memory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchTiming {
+    /// The scene timed.
+    pub scene: BenchScene,
+    /// Threads of the pool.
+    pub threads: usize,
+    /// Whether the energy ledger was open (`--energy-balance`).
+    pub energy_ledger: bool,
+    /// Steps timed (after 50 warm-up steps).
+    pub steps: u64,
+    /// Wall time of the timed steps \[s\].
+    pub wall_seconds: f64,
+    /// CPU time of the process over all threads \[s\], where the platform tells it.
+    pub cpu_seconds: Option<f64>,
+    /// Neighbour-list builds among the timed steps.
+    pub list_builds: u64,
+    /// List entries per particle at the end.
+    pub entries_per_particle: f64,
+    /// Fraction of list entries within their pair's interaction range at the end.
+    pub interacting_fraction: f64,
+    /// Time per step of each stage \[ms\].
+    pub stages: StageTimes,
+    /// Memory of the simulation per particle \[bytes\].
+    pub memory_bytes_per_particle: f64,
+    /// Particles × steps per wall second.
+    pub particle_steps_per_second: f64,
+}
+
+impl std::fmt::Display for BenchTiming {
+    /// The scene, the steps' rates, stage times, CPU time, memory per particle and,
+    /// last, `particle-steps/s: <number>`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (steps, wall, threads) = (self.steps, self.wall_seconds, self.threads);
+        let s = &self.scene;
+        let ledger = if self.energy_ledger {
+            ", energy ledger open"
+        } else {
+            ""
+        };
+        writeln!(
+            f,
+            "scene: {} ({}), {} particles, {threads} threads{ledger}",
+            s.source, s.name, s.particles
+        )?;
+        writeln!(
+            f,
             "steps: {steps}, wall {wall:.3} s, {:.1} steps/s, list builds {} ({:.1} entries/particle)",
             steps as f64 / wall,
-            self.builds,
-            sim.neighbours.stats().per_particle
-        );
-        println!(
+            self.list_builds,
+            self.entries_per_particle
+        )?;
+        writeln!(
+            f,
             "list entries within their pair's interaction range at the end: {:.1}%",
-            100.0 * sim.interacting_fraction()
-        );
-        println!(
+            100.0 * self.interacting_fraction
+        )?;
+        let t = &self.stages;
+        writeln!(
+            f,
             "per step: neighbours {:.3} ms (sort {:.3}, list {:.3}), forces {:.3} ms, integration {:.3} ms",
-            per(t.neighbours),
-            per(t.neighbour_sort),
-            per(t.list_build()),
-            per(t.forces),
-            per(t.integration)
-        );
-        if let Some(cpu) = self.cpu {
+            t.neighbours, t.sort, t.list, t.forces, t.integration
+        )?;
+        if let Some(cpu) = self.cpu_seconds {
             // CPU time is what a loaded machine cannot inflate: compare builds by it.
-            println!(
+            writeln!(
+                f,
                 "cpu: {:.3} ms per step over all threads ({:.0}% of wall × threads), {:.4e} particle-steps per cpu-second",
                 cpu / steps as f64 * 1e3,
                 100.0 * cpu / (wall * threads as f64),
-                n as f64 * steps as f64 / cpu
-            );
+                s.particles as f64 * steps as f64 / cpu
+            )?;
         }
-        println!(
+        writeln!(
+            f,
             "memory: {:.0} bytes/particle",
-            sim.memory_bytes() as f64 / n.max(1) as f64
-        );
-        let rate = particle_steps_per_second(n, steps, wall);
-        println!("particle-steps/s: {rate:.4e}");
+            self.memory_bytes_per_particle
+        )?;
+        write!(
+            f,
+            "particle-steps/s: {:.4e}",
+            self.particle_steps_per_second
+        )
     }
 }

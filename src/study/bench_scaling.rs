@@ -10,6 +10,7 @@
 //! thread's is the host's ceiling for that many threads (shared caches, memory
 //! bandwidth, clock), which no parallel step can beat.
 
+use super::bench::{BenchScene, StageTimes};
 use crate::runner::particle_steps_per_second;
 use crate::sim::{BlowUp, Simulation, StepTimers};
 use std::time::{Duration, Instant};
@@ -36,19 +37,14 @@ impl Side {
         Ok(())
     }
 
-    /// Stage times per step [ms]: neighbours, sort, list, forces, integration, and the
-    /// whole step (wall).
-    fn per_step(&self) -> [f64; 6] {
-        let t = self.timers;
-        let per = |d: Duration| d.as_secs_f64() / self.steps.max(1) as f64 * 1e3;
-        [
-            per(t.neighbours),
-            per(t.neighbour_sort),
-            per(t.list_build()),
-            per(t.forces),
-            per(t.integration),
-            per(self.wall),
-        ]
+    /// Stage times per step \[ms\].
+    fn stages(&self) -> StageTimes {
+        StageTimes::per_step(&self.timers, self.steps)
+    }
+
+    /// Wall time per step \[ms\].
+    fn wall_per_step(&self) -> f64 {
+        self.wall.as_secs_f64() / self.steps.max(1) as f64 * 1e3
     }
 }
 
@@ -97,17 +93,44 @@ impl Copies {
     }
 }
 
+/// The speed-up of the step from one thread to the pool's threads, with the host's
+/// ceiling (see the module's doc).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchScaling {
+    /// The scene timed.
+    pub scene: BenchScene,
+    /// Threads of the pool.
+    pub threads: usize,
+    /// Steps per block.
+    pub block: u64,
+    /// Steps on each side.
+    pub steps: u64,
+    /// Neighbour-list builds on one thread and on the pool.
+    pub list_builds: [u64; 2],
+    /// Stage times per step on one thread and on the pool \[ms\].
+    pub stages: [StageTimes; 2],
+    /// Wall time per step on one thread and on the pool \[ms\].
+    pub step_wall_ms: [f64; 2],
+    /// Particles × steps per wall second on one thread and on the pool.
+    pub particle_steps_per_second: [f64; 2],
+    /// The independent one-thread copies' combined particles × steps per wall second.
+    pub copies_particle_steps_per_second: f64,
+    /// The copies' throughput over one thread's: the host's ceiling for `threads`.
+    pub ceiling: f64,
+    /// Wall time on one thread over wall time on the pool.
+    pub speed_up: f64,
+}
+
 /// Runs `steps` steps (rounded down to whole pairs of blocks) in blocks of `block`,
 /// alternately on one thread and on the global pool's `threads`, with a block of the
-/// independent copies (see the module's doc) after each pair; prints each stage's time
-/// per step on both sides, the speed-up per stage, the host's ceiling and, last,
-/// `speed-up: <number>`.
+/// independent copies (see the module's doc) after each pair.
 pub(super) fn scaling(
     sim: &mut Simulation,
     steps: u64,
     block: u64,
     threads: usize,
-) -> anyhow::Result<()> {
+    scene: BenchScene,
+) -> anyhow::Result<BenchScaling> {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let pairs = (steps / (2 * block)).max(1);
     let (mut single, mut pool) = (Side::default(), Side::default());
@@ -118,58 +141,104 @@ pub(super) fn scaling(
         copies.run(block)?;
     }
     let n = sim.len();
-    println!(
-        "{} steps on each side in blocks of {block}, alternating 1 and {threads} threads; list builds {} and {}",
-        single.steps, single.builds, pool.builds
-    );
-    print_stages(&single, &pool, threads);
     let rate = |s: &Side| particle_steps_per_second(n, s.steps, s.wall.as_secs_f64());
-    println!(
-        "particle-steps/s: {:.4e} on 1 thread, {:.4e} on {threads}",
-        rate(&single),
-        rate(&pool)
-    );
-    let speed_up = single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9);
     let together =
         particle_steps_per_second(n, threads as u64 * copies.steps, copies.wall.as_secs_f64());
-    let ceiling = together / rate(&single).max(1e-9);
-    println!(
-        "host ceiling: {threads} independent one-thread copies at once, {together:.4e} particle-steps/s in all: {ceiling:.2}× one thread"
-    );
-    println!(
-        "speed-up over the ceiling: {:.0}%",
-        100.0 * speed_up / ceiling.max(1e-9)
-    );
-    println!("speed-up: {speed_up:.3}");
-    Ok(())
+    Ok(BenchScaling {
+        scene,
+        threads,
+        block,
+        steps: single.steps,
+        list_builds: [single.builds, pool.builds],
+        stages: [single.stages(), pool.stages()],
+        step_wall_ms: [single.wall_per_step(), pool.wall_per_step()],
+        particle_steps_per_second: [rate(&single), rate(&pool)],
+        copies_particle_steps_per_second: together,
+        ceiling: together / rate(&single).max(1e-9),
+        speed_up: single.wall.as_secs_f64() / pool.wall.as_secs_f64().max(1e-9),
+    })
 }
 
-/// The table of each stage's time per step on one thread and on the pool, with the
-/// speed-up.
-fn print_stages(single: &Side, pool: &Side, threads: usize) {
-    println!(
-        "{:<22}{:>12}{:>12}{:>10}",
-        "per step [ms]",
-        "1 thread",
-        format!("{threads} threads"),
-        "speed-up"
-    );
-    let names = [
-        "neighbours",
-        "  sort",
-        "  list",
-        "forces",
-        "integration",
-        "step (wall)",
-    ];
-    let (a, b) = (single.per_step(), pool.per_step());
-    for k in 0..names.len() {
-        // A stage that did not run on one side (no list build in its blocks) has no
-        // speed-up.
-        let speed_up = match a[k] > 0.0 && b[k] > 0.0 {
-            true => format!("{:.2}×", a[k] / b[k]),
-            false => "-".to_string(),
+impl std::fmt::Display for BenchScaling {
+    /// The scene, each stage's time per step on both sides with the speed-up per stage,
+    /// the rates, the host's ceiling and, last, `speed-up: <number>`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (threads, s) = (self.threads, &self.scene);
+        writeln!(
+            f,
+            "scene: {} ({}), {} particles",
+            s.source, s.name, s.particles
+        )?;
+        writeln!(
+            f,
+            "{} steps on each side in blocks of {}, alternating 1 and {threads} threads; list builds {} and {}",
+            self.steps, self.block, self.list_builds[0], self.list_builds[1]
+        )?;
+        self.write_stages(f)?;
+        let [one, all] = self.particle_steps_per_second;
+        writeln!(
+            f,
+            "particle-steps/s: {one:.4e} on 1 thread, {all:.4e} on {threads}"
+        )?;
+        writeln!(
+            f,
+            "host ceiling: {threads} independent one-thread copies at once, {:.4e} particle-steps/s in all: {:.2}× one thread",
+            self.copies_particle_steps_per_second, self.ceiling
+        )?;
+        writeln!(
+            f,
+            "speed-up over the ceiling: {:.0}%",
+            100.0 * self.speed_up / self.ceiling.max(1e-9)
+        )?;
+        write!(f, "speed-up: {:.3}", self.speed_up)
+    }
+}
+
+impl BenchScaling {
+    /// The table of each stage's time per step on one thread and on the pool, with the
+    /// speed-up.
+    fn write_stages(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "{:<22}{:>12}{:>12}{:>10}",
+            "per step [ms]",
+            "1 thread",
+            format!("{} threads", self.threads),
+            "speed-up"
+        )?;
+        let names = [
+            "neighbours",
+            "  sort",
+            "  list",
+            "forces",
+            "integration",
+            "step (wall)",
+        ];
+        let column = |k: usize| {
+            let t = &self.stages[k];
+            [
+                t.neighbours,
+                t.sort,
+                t.list,
+                t.forces,
+                t.integration,
+                self.step_wall_ms[k],
+            ]
         };
-        println!("{:<22}{:>12.3}{:>12.3}{speed_up:>10}", names[k], a[k], b[k]);
+        let (a, b) = (column(0), column(1));
+        for k in 0..names.len() {
+            // A stage that did not run on one side (no list build in its blocks) has no
+            // speed-up.
+            let speed_up = match a[k] > 0.0 && b[k] > 0.0 {
+                true => format!("{:.2}×", a[k] / b[k]),
+                false => "-".to_string(),
+            };
+            writeln!(
+                f,
+                "{:<22}{:>12.3}{:>12.3}{speed_up:>10}",
+                names[k], a[k], b[k]
+            )?;
+        }
+        Ok(())
     }
 }

@@ -44,6 +44,7 @@ mod bench;
 mod bench_scaling;
 mod video_from_dumps;
 
-pub use bench::bench;
+pub use bench::{bench, Bench, BenchScene, BenchTiming, StageTimes};
+pub use bench_scaling::BenchScaling;
 pub use options::{BenchOptions, VideoOptions};
 pub use video_from_dumps::{video_from_dumps, RenderedVideo};
