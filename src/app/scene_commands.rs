@@ -6,10 +6,11 @@ use crate::runner;
 
 /// `thirdbody check SCENE...`.
 pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
-    runner::check_scenes(&args.into())
+    runner::check_scenes(&args.into(), &mut |scene| println!("{scene}")).map(|_| ())
 }
 
 /// `thirdbody export`.
 pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
-    runner::export_particles(&args.into())
+    eprintln!("{}", runner::export_particles(&args.into())?);
+    Ok(())
 }

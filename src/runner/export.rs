@@ -12,25 +12,46 @@ use anyhow::Context;
 use std::io::Write;
 use std::path::Path;
 
+/// What `export` wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exported {
+    /// Particles written.
+    pub particles: usize,
+    /// The file written.
+    pub path: std::path::PathBuf,
+    /// Extended XYZ (the file ends in `.xyz`), else a LAMMPS data file.
+    pub xyz: bool,
+}
+
+impl std::fmt::Display for Exported {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} particles written to {} ({})",
+            self.particles,
+            self.path.display(),
+            if self.xyz {
+                "extended XYZ"
+            } else {
+                "LAMMPS data, atom_style sphere"
+            }
+        )
+    }
+}
+
 /// Writes the export file and says what it holds.
-pub fn export_particles(options: &ExportOptions) -> anyhow::Result<()> {
+pub fn export_particles(options: &ExportOptions) -> anyhow::Result<Exported> {
     let (config, dump, title) = exported_state(options)?;
     let path = &options.out;
     let xyz = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
     write_export(path, xyz, &dump, &config, &title)?;
-    eprintln!(
-        "{} particles written to {} ({})",
-        dump.particles.radius.len(),
-        path.display(),
-        if xyz {
-            "extended XYZ"
-        } else {
-            "LAMMPS data, atom_style sphere"
-        }
-    );
-    Ok(())
+    Ok(Exported {
+        particles: dump.particles.radius.len(),
+        path: path.clone(),
+        xyz,
+    })
 }
 
 /// The particles to export, their scene and the data file's title: the checkpoint's

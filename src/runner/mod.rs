@@ -42,7 +42,7 @@ mod tables;
 mod video_sink;
 
 pub use checkpoint_file::{read_checkpoint, write_checkpoint, CHECKPOINT_FILE};
-pub use export::export_particles;
+pub use export::{export_particles, Exported};
 pub use interrupt::interrupt_flag;
 pub use interval::Every;
 pub use live_run::{Advance, LiveRun};
@@ -56,7 +56,7 @@ pub use run_loop::{
     next_multiple, AdvanceError, Flow, FrameDue, FrameObserver, Observer, Reached, Runner, Trigger,
 };
 pub use run_metadata::run_metadata;
-pub use scene_check::check_scenes;
+pub use scene_check::{check_scenes, SceneCheck};
 pub use scene_loading::load_scene;
 pub use session::Session;
 pub use session_types::{SessionOptions, SessionReport, SinkFactory, Status, Waker};

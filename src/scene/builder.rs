@@ -5,7 +5,9 @@ use super::{
     run_and_frame_steps, time_step, JunctionSetup, LayerProfile, Packing, PackingProgress,
     PackingReport, PackingSpec, SizeDistribution, SlidingSetup,
 };
-use crate::config::{Interface, NormalControl, SceneConfig};
+use crate::config::{
+    BulkConfig, Interface, JunctionConfig, NormalControl, SceneConfig, SlidingConfig,
+};
 use crate::model::{large_pair_fraction, PairLaw};
 use crate::sim::{BlowUp, BodyKind, Domain, Particles, Simulation, SimulationSettings};
 use glam::DVec3;
@@ -222,120 +224,13 @@ pub fn build_scene(
     }
     let reports = made.iter().map(|p| p.report).collect();
     let (sim, kind) = if let Some(s) = &config.sliding {
-        let setup = SlidingSetup {
-            rigid_layer: s.rigid_layer * d0,
-            roughness: s.layer_roughness * d0,
-            wavelength: s.layer_wavelength * d0,
-            pressure: s.pressure,
-            velocity: s.velocity,
-            density: config.particles.density,
-        };
-        // The top half's lateral offset: a quarter to three quarters of L_x, seeded.
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
-        rng.set_stream(7);
-        let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
-        let (particles, mut bodies, height) = match s.interface {
-            Interface::Cut => assemble_sliding(&made[0], offset, &setup),
-            Interface::Independent => assemble_sliding_independent(&made[0], &made[1], &setup),
-        };
-        if s.normal == NormalControl::Gap {
-            bodies[crate::scene::TOP].kind = BodyKind::GapControlled {
-                velocity_x: s.velocity,
-                gap_change: s.gap_change,
-                gap_ramp: s.gap_ramp,
-            };
-        }
-        let bottom = (0..particles.len())
-            .filter(|&i| particles.body[i] == crate::scene::BOTTOM as u8)
-            .map(|i| particles.position[i].y - particles.radius[i])
-            .fold(f64::INFINITY, f64::min);
-        let domain = Domain::new(
-            DVec3::new(made[0].lengths.x, height, made[0].lengths.z),
-            [true, false, true],
-        );
-        let initial_density =
-            made.iter().map(|p| p.report.fraction).sum::<f64>() / made.len() as f64;
-        let sim = Simulation::new(particles, domain, law, bodies, settings);
-        (
-            sim,
-            SceneKind::Sliding {
-                pressure: s.pressure,
-                velocity: s.velocity,
-                initial_height: height,
-                initial_density,
-                bottom,
-                // To the teeth's tips: the measurements exclude the layers.
-                rigid_layer: setup.rigid_layer
-                    + LayerProfile::new(setup.roughness, setup.wavelength, made[0].lengths.x)
-                        .crest(),
-                diameter: d0,
-            },
-        )
+        sliding_scene(config, s, &made, law, settings)
     } else if let Some(j) = &config.junction {
-        let packing = &made[0];
-        let setup = JunctionSetup {
-            size: j.size,
-            centre: j.position * packing.lengths.x,
-            rigid_layer: j.rigid_layer * d0,
-            velocity: j.velocity,
-            density: config.particles.density,
-        };
-        let (particles, bodies) = assemble_junction(packing, &setup);
-        let domain = Domain::new(packing.lengths, [true, false, true]);
-        (
-            Simulation::new(particles, domain, law, bodies, settings),
-            SceneKind::Junction {
-                size: j.size,
-                velocity: j.velocity,
-                thickness: packing.lengths.z,
-                solid_fraction: packing.report.fraction,
-            },
-        )
+        junction_scene(config, j, &made[0], law, settings)
     } else if let Some(b) = &config.bulk {
-        let packing = &made[0];
-        let mut particles = Particles::default();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
-        rng.set_stream(4);
-        let normal = Normal::new(0.0, b.agitation.max(0.0)).ok();
-        for (p, &r) in packing.positions.iter().zip(&packing.radii) {
-            let v = match (&normal, b.agitation > 0.0) {
-                (Some(n), true) => {
-                    DVec3::new(n.sample(&mut rng), n.sample(&mut rng), n.sample(&mut rng))
-                }
-                _ => DVec3::ZERO,
-            };
-            particles.push(*p, v, r, config.particles.density);
-        }
-        remove_net_momentum(&mut particles);
-        let domain = Domain::new(packing.lengths, [true; 3]);
-        (
-            Simulation::new(particles, domain, law, Vec::new(), settings),
-            SceneKind::Bulk,
-        )
+        bulk_scene(config, b, &made[0], law, settings)
     } else {
-        let mut particles = Particles::default();
-        for q in &config.particle {
-            particles.push(
-                DVec3::from_array(q.position),
-                DVec3::from_array(q.velocity),
-                q.radius,
-                config.particles.density,
-            );
-        }
-        let (bx, periodic) = match &config.domain {
-            Some(b) => (DVec3::from_array(b.size), b.periodic),
-            None => (DVec3::ONE, [false; 3]),
-        };
-        (
-            Simulation::new(
-                particles,
-                Domain::new(bx, periodic),
-                law,
-                Vec::new(),
-                settings,
-            ),
-            SceneKind::Particles,
-        )
+        listed_scene(config, law, settings)
     };
     let radii: Vec<f64> = sim.particles.radius.clone();
     let (run_steps, frame_steps) = run_and_frame_steps(config, dt)?;
@@ -348,6 +243,154 @@ pub fn build_scene(
         frame_steps,
         packings: reports,
     })
+}
+
+/// The sliding system: two bodies cut from one packing (or two), rigid layers, the top
+/// body dragged under the pressure or at a controlled gap.
+fn sliding_scene(
+    config: &SceneConfig,
+    s: &SlidingConfig,
+    made: &[Packing],
+    law: PairLaw,
+    settings: SimulationSettings,
+) -> (Simulation, SceneKind) {
+    let d0 = config.particles.diameter;
+    let setup = SlidingSetup {
+        rigid_layer: s.rigid_layer * d0,
+        roughness: s.layer_roughness * d0,
+        wavelength: s.layer_wavelength * d0,
+        pressure: s.pressure,
+        velocity: s.velocity,
+        density: config.particles.density,
+    };
+    // The top half's lateral offset: a quarter to three quarters of L_x, seeded.
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
+    rng.set_stream(7);
+    let offset = made[0].lengths.x * (0.25 + 0.5 * rand::Rng::random::<f64>(&mut rng));
+    let (particles, mut bodies, height) = match s.interface {
+        Interface::Cut => assemble_sliding(&made[0], offset, &setup),
+        Interface::Independent => assemble_sliding_independent(&made[0], &made[1], &setup),
+    };
+    if s.normal == NormalControl::Gap {
+        bodies[crate::scene::TOP].kind = BodyKind::GapControlled {
+            velocity_x: s.velocity,
+            gap_change: s.gap_change,
+            gap_ramp: s.gap_ramp,
+        };
+    }
+    let bottom = (0..particles.len())
+        .filter(|&i| particles.body[i] == crate::scene::BOTTOM as u8)
+        .map(|i| particles.position[i].y - particles.radius[i])
+        .fold(f64::INFINITY, f64::min);
+    let domain = Domain::new(
+        DVec3::new(made[0].lengths.x, height, made[0].lengths.z),
+        [true, false, true],
+    );
+    let initial_density = made.iter().map(|p| p.report.fraction).sum::<f64>() / made.len() as f64;
+    let sim = Simulation::new(particles, domain, law, bodies, settings);
+    (
+        sim,
+        SceneKind::Sliding {
+            pressure: s.pressure,
+            velocity: s.velocity,
+            initial_height: height,
+            initial_density,
+            bottom,
+            // To the teeth's tips: the measurements exclude the layers.
+            rigid_layer: setup.rigid_layer
+                + LayerProfile::new(setup.roughness, setup.wavelength, made[0].lengths.x).crest(),
+            diameter: d0,
+        },
+    )
+}
+
+/// The junction test: a junction of size `j.size` between two rigid layers.
+fn junction_scene(
+    config: &SceneConfig,
+    j: &JunctionConfig,
+    packing: &Packing,
+    law: PairLaw,
+    settings: SimulationSettings,
+) -> (Simulation, SceneKind) {
+    let d0 = config.particles.diameter;
+    let setup = JunctionSetup {
+        size: j.size,
+        centre: j.position * packing.lengths.x,
+        rigid_layer: j.rigid_layer * d0,
+        velocity: j.velocity,
+        density: config.particles.density,
+    };
+    let (particles, bodies) = assemble_junction(packing, &setup);
+    let domain = Domain::new(packing.lengths, [true, false, true]);
+    (
+        Simulation::new(particles, domain, law, bodies, settings),
+        SceneKind::Junction {
+            size: j.size,
+            velocity: j.velocity,
+            thickness: packing.lengths.z,
+            solid_fraction: packing.report.fraction,
+        },
+    )
+}
+
+/// A periodic bulk sample of the packing, agitated with seeded random velocities.
+fn bulk_scene(
+    config: &SceneConfig,
+    b: &BulkConfig,
+    packing: &Packing,
+    law: PairLaw,
+    settings: SimulationSettings,
+) -> (Simulation, SceneKind) {
+    let mut particles = Particles::default();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(config.seed);
+    rng.set_stream(4);
+    let normal = Normal::new(0.0, b.agitation.max(0.0)).ok();
+    for (p, &r) in packing.positions.iter().zip(&packing.radii) {
+        let v = match (&normal, b.agitation > 0.0) {
+            (Some(n), true) => {
+                DVec3::new(n.sample(&mut rng), n.sample(&mut rng), n.sample(&mut rng))
+            }
+            _ => DVec3::ZERO,
+        };
+        particles.push(*p, v, r, config.particles.density);
+    }
+    remove_net_momentum(&mut particles);
+    let domain = Domain::new(packing.lengths, [true; 3]);
+    (
+        Simulation::new(particles, domain, law, Vec::new(), settings),
+        SceneKind::Bulk,
+    )
+}
+
+/// The particles listed in the scene file, in its domain (a unit box by default).
+fn listed_scene(
+    config: &SceneConfig,
+    law: PairLaw,
+    settings: SimulationSettings,
+) -> (Simulation, SceneKind) {
+    let mut particles = Particles::default();
+    for q in &config.particle {
+        particles.push(
+            DVec3::from_array(q.position),
+            DVec3::from_array(q.velocity),
+            q.radius,
+            config.particles.density,
+        );
+    }
+    let (bx, periodic) = match &config.domain {
+        Some(b) => (DVec3::from_array(b.size), b.periodic),
+        None => (DVec3::ONE, [false; 3]),
+    };
+    (
+        Simulation::new(
+            particles,
+            Domain::new(bx, periodic),
+            law,
+            Vec::new(),
+            settings,
+        ),
+        SceneKind::Particles,
+    )
 }
 
 /// Subtracts the mass-weighted mean velocity.

@@ -169,6 +169,53 @@ impl Simulation {
         self.refresh_kick(half);
         let area = self.domain.area_xz();
         // 1. Rigid bodies: first half of their velocity update, and their displacement.
+        let (mut body_v, body_dx) = self.move_bodies(half, area);
+        // 2. Half kick and drift of the free particles, rigid motion of the others.
+        let (step2, since2) = self.kick_and_drift(pending, &body_v, &body_dx);
+        // Spins: the same half kicks (no drift: a sphere's orientation does not matter).
+        let spin2 = match self.particles.rotates() {
+            true => self.kick_spins(if pending { 2 } else { 1 }),
+            false => 0.0,
+        };
+        // 3. Blow-up checks.
+        self.check_motion(step2, spin2, since2)?;
+        self.timers.integration += t0.elapsed();
+        // 4. Neighbour list when anything moved more than half the skin.
+        if since2.sqrt() > 0.5 * self.effective_skin() {
+            self.rebuild();
+        }
+        // 5. Forces at the new positions (damping with the half-step velocities), the
+        //    tangential histories advanced by dt.
+        self.evaluate(true);
+        // 6. Second half kick.
+        let t1 = Instant::now();
+        for (k, b) in self.bodies.iter_mut().enumerate() {
+            if let BodyKind::Driven { pressure, .. } = b.kind {
+                b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
+            }
+            body_v[k] = b.velocity;
+            self.body_force_sum[k] += b.force;
+        }
+        self.refresh_kick(half);
+        if !deferred {
+            self.second_half_kick(&body_v);
+        }
+        if let Some(l) = self.energy.as_mut() {
+            l.close_step(dt);
+        }
+        self.body_force_samples += 1;
+        self.step += 1;
+        self.time += dt;
+        self.timers.integration += t1.elapsed();
+        Ok(())
+    }
+
+    /// The rigid bodies' first half of their velocity update (a driven body's y by its
+    /// force and the pressure over `area` \[L²\]; a gap-controlled body's by the imposed
+    /// path) and their displacement over the step; returns each body's velocity
+    /// \[√(E/ρ)\] and displacement \[L\].
+    fn move_bodies(&mut self, half: f64, area: f64) -> ([DVec3; MAX_BODIES], [DVec3; MAX_BODIES]) {
+        let dt = self.settings.dt;
         let mut body_v = [DVec3::ZERO; MAX_BODIES];
         let mut body_dx = [DVec3::ZERO; MAX_BODIES];
         for (k, b) in self.bodies.iter_mut().enumerate() {
@@ -198,51 +245,61 @@ impl Simulation {
             body_dx[k] = b.velocity * dt;
             b.displacement += body_dx[k];
         }
-        // 2. Half kick and drift of the free particles, rigid motion of the others;
-        //    largest step and largest displacement since the list was built
-        //    (NaN-propagating maxima, exact in any order).
-        let (step2, since2) = {
-            let p = &mut self.particles;
-            let built = &self.neighbours.built_positions;
-            let kick = &self.kick;
-            let (x, v, f, body) = (&mut p.position, &mut p.velocity, &p.force, &p.body);
-            x.par_chunks_mut(CHUNK)
-                .zip(v.par_chunks_mut(CHUNK))
-                .enumerate()
-                .map(|(c, (xc, vc))| {
-                    let lo = c * CHUNK;
-                    let mut step2: f64 = 0.0;
-                    let mut since2: f64 = 0.0;
-                    for k in 0..xc.len() {
-                        let i = lo + k;
-                        let b = body[i];
-                        let dx = if b == FREE {
-                            let mut vi = vc[k];
-                            if pending {
-                                // The previous step's second half kick.
-                                vi += f[i] * kick[i];
-                            }
+        (body_v, body_dx)
+    }
+
+    /// Half kick (two with `pending`: the previous step's second one first) and drift of
+    /// the free particles, the rigid motion `body_v`, `body_dx` of the others; returns
+    /// the largest squared step and the largest squared displacement since the list was
+    /// built \[L²\] (NaN-propagating maxima, exact in any order).
+    fn kick_and_drift(
+        &mut self,
+        pending: bool,
+        body_v: &[DVec3; MAX_BODIES],
+        body_dx: &[DVec3; MAX_BODIES],
+    ) -> (f64, f64) {
+        let dt = self.settings.dt;
+        let p = &mut self.particles;
+        let built = &self.neighbours.built_positions;
+        let kick = &self.kick;
+        let (x, v, f, body) = (&mut p.position, &mut p.velocity, &p.force, &p.body);
+        x.par_chunks_mut(CHUNK)
+            .zip(v.par_chunks_mut(CHUNK))
+            .enumerate()
+            .map(|(c, (xc, vc))| {
+                let lo = c * CHUNK;
+                let mut step2: f64 = 0.0;
+                let mut since2: f64 = 0.0;
+                for k in 0..xc.len() {
+                    let i = lo + k;
+                    let b = body[i];
+                    let dx = if b == FREE {
+                        let mut vi = vc[k];
+                        if pending {
+                            // The previous step's second half kick.
                             vi += f[i] * kick[i];
-                            vc[k] = vi;
-                            vi * dt
-                        } else {
-                            vc[k] = body_v[b as usize];
-                            body_dx[b as usize]
-                        };
-                        xc[k] += dx;
-                        step2 = nan_max(step2, dx.length_squared());
-                        since2 = nan_max(since2, (xc[k] - built[i]).length_squared());
-                    }
-                    (step2, since2)
-                })
-                .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
-        };
-        // Spins: the same half kicks (no drift: a sphere's orientation does not matter).
-        let spin2 = match self.particles.rotates() {
-            true => self.kick_spins(if pending { 2 } else { 1 }),
-            false => 0.0,
-        };
-        // 3. Blow-up checks.
+                        }
+                        vi += f[i] * kick[i];
+                        vc[k] = vi;
+                        vi * dt
+                    } else {
+                        vc[k] = body_v[b as usize];
+                        body_dx[b as usize]
+                    };
+                    xc[k] += dx;
+                    step2 = nan_max(step2, dx.length_squared());
+                    since2 = nan_max(since2, (xc[k] - built[i]).length_squared());
+                }
+                (step2, since2)
+            })
+            .reduce(|| (0.0, 0.0), |a, b| (nan_max(a.0, b.0), nan_max(a.1, b.1)))
+    }
+
+    /// The blow-up checks of a step: every squared step, spin and displacement
+    /// (`step2`, `spin2`, `since2`) and every body velocity finite, and no particle
+    /// moved more than `max_step_displacement` diameters.
+    fn check_motion(&self, step2: f64, spin2: f64, since2: f64) -> Result<(), BlowUp> {
+        let dt = self.settings.dt;
         let d0 = self.settings.reference_diameter;
         if !step2.is_finite()
             || !spin2.is_finite()
@@ -265,52 +322,30 @@ impl Simulation {
                 limit: self.settings.max_step_displacement,
             });
         }
-        self.timers.integration += t0.elapsed();
-        // 4. Neighbour list when anything moved more than half the skin.
-        if since2.sqrt() > 0.5 * self.effective_skin() {
-            self.rebuild();
-        }
-        // 5. Forces at the new positions (damping with the half-step velocities), the
-        //    tangential histories advanced by dt.
-        self.evaluate(true);
-        // 6. Second half kick.
-        let t1 = Instant::now();
-        for (k, b) in self.bodies.iter_mut().enumerate() {
-            if let BodyKind::Driven { pressure, .. } = b.kind {
-                b.velocity.y += half * (b.force.y - pressure * area) / b.mass;
-            }
-            body_v[k] = b.velocity;
-            self.body_force_sum[k] += b.force;
-        }
-        self.refresh_kick(half);
-        if !deferred && self.particles.rotates() {
+        Ok(())
+    }
+
+    /// The second half kick of the spins and of the free particles' velocities; the
+    /// others take their body's velocity `body_v` \[√(E/ρ)\].
+    fn second_half_kick(&mut self, body_v: &[DVec3; MAX_BODIES]) {
+        if self.particles.rotates() {
             self.kick_spins(1);
         }
-        if !deferred {
-            let kick = &self.kick;
-            let p = &mut self.particles;
-            let (v, f, body) = (&mut p.velocity, &p.force, &p.body);
-            v.par_chunks_mut(CHUNK).enumerate().for_each(|(c, vc)| {
-                let lo = c * CHUNK;
-                for (k, vk) in vc.iter_mut().enumerate() {
-                    let i = lo + k;
-                    let b = body[i];
-                    if b == FREE {
-                        *vk += f[i] * kick[i];
-                    } else {
-                        *vk = body_v[b as usize];
-                    }
+        let kick = &self.kick;
+        let p = &mut self.particles;
+        let (v, f, body) = (&mut p.velocity, &p.force, &p.body);
+        v.par_chunks_mut(CHUNK).enumerate().for_each(|(c, vc)| {
+            let lo = c * CHUNK;
+            for (k, vk) in vc.iter_mut().enumerate() {
+                let i = lo + k;
+                let b = body[i];
+                if b == FREE {
+                    *vk += f[i] * kick[i];
+                } else {
+                    *vk = body_v[b as usize];
                 }
-            });
-        }
-        if let Some(l) = self.energy.as_mut() {
-            l.close_step(dt);
-        }
-        self.body_force_samples += 1;
-        self.step += 1;
-        self.time += dt;
-        self.timers.integration += t1.elapsed();
-        Ok(())
+            }
+        });
     }
 
     /// `halves` half kicks of the free particles' spins by their spin forces:
