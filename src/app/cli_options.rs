@@ -69,7 +69,6 @@ impl From<&TradeoffArgs> for TradeoffOptions {
             out: a.out.clone(),
             replot: a.replot.clone(),
             threads: a.threads,
-            quiet: a.quiet,
         }
     }
 }

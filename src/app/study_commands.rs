@@ -24,25 +24,71 @@ pub fn calibrate(args: &CalibrateArgs, command_line: &str) -> anyhow::Result<()>
 /// `thirdbody sweep`: a member run in this process (`--member K`) gets the viewers `run`
 /// gives by default.
 pub fn sweep(args: &SweepArgs, command_line: &str) -> anyhow::Result<()> {
+    let progress = TerminalProgress::new(args.quiet);
     #[cfg(feature = "rerun")]
-    {
+    let outcome = {
         let viewer = super::viewer::ViewerArgs::default();
-        study::sweep(&args.into(), command_line, &mut |config, dir, cell, say| {
-            super::viewer::start_sinks(&viewer, config, dir, cell, say)
-        })
-    }
+        study::sweep(
+            &args.into(),
+            command_line,
+            &mut |config, dir, cell, say| {
+                super::viewer::start_sinks(&viewer, config, dir, cell, say)
+            },
+            &progress,
+        )?
+    };
     #[cfg(not(feature = "rerun"))]
-    study::sweep(&args.into(), command_line, &mut |_, _, _, _| Ok(Vec::new()))
+    let outcome = study::sweep(
+        &args.into(),
+        command_line,
+        &mut |_, _, _, _| Ok(Vec::new()),
+        &progress,
+    )?;
+    print_sweep(&outcome, args.quiet);
+    Ok(())
 }
 
-/// `thirdbody tradeoff`.
+/// The Slurm script and the member list on standard output; a member found done, and
+/// the sweep's last line unless `quiet`, on standard error.
+fn print_sweep(outcome: &study::SweepOutcome, quiet: bool) {
+    match outcome {
+        study::SweepOutcome::SlurmScript(script) => print!("{script}"),
+        study::SweepOutcome::Members(members) => {
+            for m in members {
+                println!("{m}");
+            }
+        }
+        study::SweepOutcome::AlreadyDone(m) => {
+            eprintln!("member {} `{}`: already done", m.index, m.label)
+        }
+        study::SweepOutcome::MemberRan { .. } => {}
+        study::SweepOutcome::Ran(run) if !quiet => eprintln!("{run}"),
+        study::SweepOutcome::Ran(_) => {}
+    }
+}
+
+/// `thirdbody tradeoff`: the variants' lines on standard error unless quiet; the
+/// redrawn charts of `--replot`, one path a line, on standard error always.
 pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
-    study::tradeoff(&args.into(), command_line)
+    let progress = TerminalProgress::new(args.quiet);
+    let t = study::tradeoff(&args.into(), command_line, &progress)?;
+    if t.replotted {
+        for chart in &t.charts {
+            eprintln!("{}", chart.display());
+        }
+    } else if !args.quiet {
+        eprintln!("{t}");
+    }
+    Ok(())
 }
 
-/// `thirdbody report`.
+/// `thirdbody report`: the table as Markdown on standard output, what was written on
+/// standard error.
 pub fn report(args: &ReportArgs) -> anyhow::Result<()> {
-    study::report(&args.into())
+    let report = study::report(&args.into())?;
+    print!("{}", report.markdown);
+    eprintln!("{report}");
+    Ok(())
 }
 
 /// `thirdbody analyze`.

@@ -34,11 +34,15 @@ pub use options::{
     SweepOptions, TradeoffOptions,
 };
 pub use progress::{Collected, LineKind, Silent, StudyProgress};
-pub use report::report;
+pub use report::{report, Report, ReportRow};
 pub use run_tables::{RunTables, SeriesPoint};
-pub use sweep::sweep;
-pub use tradeoff::tradeoff;
+pub use sweep::{sweep, SweepMember, SweepOutcome};
+pub use sweep_jobs::{MemberEnd, SweepRun};
+pub use sweep_plan::MemberState;
+pub use tradeoff::{tradeoff, Tradeoff};
+pub use tradeoff_table::{Row as TradeoffRow, SceneResult};
 pub use tradeoff_trial::{run_trial, Trial};
+pub use tradeoff_variants::{Role as VariantRole, Variant};
 
 mod bench;
 mod bench_scaling;

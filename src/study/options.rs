@@ -69,7 +69,9 @@ pub struct SweepOptions {
     pub threads: Option<usize>,
     /// Wall-time limit per task in the Slurm script (HH:MM:SS).
     pub slurm_time: String,
-    /// Quiet: no progress line.
+    /// The member run in this process ([`member`](Self::member)) is quiet: its
+    /// `RunOptions::quiet`, no progress bar. (Members run as child processes are always
+    /// quiet; the sweep's own lines go through its `StudyProgress`.)
     pub quiet: bool,
 }
 
@@ -98,8 +100,6 @@ pub struct TradeoffOptions {
     pub replot: Option<PathBuf>,
     /// Worker threads (default: all cores; use 1 for comparable CPU times).
     pub threads: Option<usize>,
-    /// Quiet: no progress lines.
-    pub quiet: bool,
 }
 
 /// `report`: a sweep's table and figures.

@@ -28,28 +28,45 @@ use std::path::{Path, PathBuf};
 const REFERENCE_DSTAR: f64 = 0.1;
 const REFERENCE_STRENGTH: f64 = 0.1;
 
-/// One member's results.
-struct Result {
-    label: String,
-    pressure: f64,
-    d_star: f64,
-    strength: f64,
-    status: String,
-    distance: f64,
-    frames_used: u64,
-    h_tbl: Option<f64>,
-    rho: Option<f64>,
-    rho_std: Option<f64>,
-    p_t: Option<f64>,
-    p_n: Option<f64>,
-    regime: String,
-    large_from: Option<f64>,
-    /// (distance, h_TBL/H, moving average) of every frame.
-    thickness: Vec<(f64, f64, f64)>,
+/// One member's row of the report: its parameters, state and steady-state means.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportRow {
+    /// The member's label (its folder's name).
+    pub label: String,
+    /// The imposed normal pressure p_N \[E\].
+    pub pressure: f64,
+    /// The critical junction size d* = 32γE/σ_m² \[L\].
+    pub d_star: f64,
+    /// The junction strength σ_m \[E\].
+    pub strength: f64,
+    /// The run's status ("completed", "interrupted", "blew-up"; "running" without a
+    /// `status.json`).
+    pub status: String,
+    /// The sliding distance of its last frame \[L\].
+    pub distance: f64,
+    /// Frames in the steady-state means [-].
+    pub frames_used: u64,
+    /// Steady-state h_TBL/H [-].
+    pub h_tbl: Option<f64>,
+    /// Steady-state ρ_TBL/ρ0 [-].
+    pub rho: Option<f64>,
+    /// Standard deviation of ρ_TBL/ρ0 over the steady-state frames [-].
+    pub rho_std: Option<f64>,
+    /// Steady-state friction stress p_T \[E\].
+    pub p_t: Option<f64>,
+    /// Steady-state normal stress p_N on the top body, as measured \[E\].
+    pub p_n: Option<f64>,
+    /// The most frequent regime over the steady-state frames ("n/a" without frames).
+    pub regime: String,
+    /// The first sliding distance labelled large-particles, if any \[L\].
+    pub large_from: Option<f64>,
+    /// (distance \[L\], h_TBL/H, its moving average) of every frame.
+    pub thickness: Vec<(f64, f64, f64)>,
 }
 
-impl Result {
-    fn tau_rho(&self) -> Option<f64> {
+impl ReportRow {
+    /// τ_m ρ_TBL/ρ0 with τ_m = 0.22 σ_m \[E\].
+    pub fn tau_rho(&self) -> Option<f64> {
         self.rho.map(|r| 0.22 * self.strength * r)
     }
 }
@@ -63,7 +80,9 @@ fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-6 * a.abs().max(b.abs())
 }
 
-fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
+/// The row of the member in `dir`; None when `dir` holds no `config.toml` and
+/// `summary.json`, or not a sliding run.
+fn read_member(dir: &Path) -> anyhow::Result<Option<ReportRow>> {
     let (Ok(config_text), Ok(summary_text)) = (
         std::fs::read_to_string(dir.join("config.toml")),
         std::fs::read_to_string(dir.join("summary.json")),
@@ -86,6 +105,42 @@ fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
             .as_f64()
             .unwrap_or(f64::INFINITY),
     ];
+    let series = read_frames(dir, range)?;
+    Ok(Some(ReportRow {
+        label: dir
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+        pressure: tidy(sliding.pressure),
+        d_star: tidy(config.material()?.critical_length()),
+        strength: tidy(config.material.strength),
+        status,
+        distance: series.thickness.last().map_or(0.0, |t| t.0),
+        frames_used: summary["frames_used"].as_u64().unwrap_or(0),
+        h_tbl: summary["h_tbl_over_h"].as_f64(),
+        rho: summary["rho_tbl_over_rho0"].as_f64(),
+        rho_std: series.rho_std,
+        p_t: summary["p_t"].as_f64(),
+        p_n: summary["p_n"].as_f64(),
+        regime: series.regime,
+        large_from: summary["large_particles_from"].as_f64(),
+        thickness: series.thickness,
+    }))
+}
+
+/// What a member's `series.csv` adds to its summary.
+struct Frames {
+    /// (distance \[L\], h_TBL/H, its moving average) of every frame.
+    thickness: Vec<(f64, f64, f64)>,
+    /// Standard deviation of ρ_TBL/ρ0 over the steady-state frames.
+    rho_std: Option<f64>,
+    /// The most frequent regime over the steady-state frames.
+    regime: String,
+}
+
+/// Reads the frames of the run in `dir`: the thickness of all, and the spread of
+/// ρ_TBL/ρ0 and the regimes of those within the steady-state distances `range` \[L\].
+fn read_frames(dir: &Path, range: [f64; 2]) -> anyhow::Result<Frames> {
     let (header, rows) = read_series(&dir.join("series.csv"))?;
     let col = |n: &str| header.iter().position(|h| h == n);
     let (Some(c_d), Some(c_h), Some(c_a), Some(c_rho), Some(c_reg)) = (
@@ -125,26 +180,11 @@ fn read_member(dir: &Path) -> anyhow::Result<Option<Result>> {
         .max_by_key(|(_, &n)| n)
         .map(|(r, _)| r.clone())
         .unwrap_or_else(|| "n/a".into());
-    Ok(Some(Result {
-        label: dir
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default(),
-        pressure: tidy(sliding.pressure),
-        d_star: tidy(config.material()?.critical_length()),
-        strength: tidy(config.material.strength),
-        status,
-        distance: thickness.last().map_or(0.0, |t| t.0),
-        frames_used: summary["frames_used"].as_u64().unwrap_or(0),
-        h_tbl: summary["h_tbl_over_h"].as_f64(),
-        rho: summary["rho_tbl_over_rho0"].as_f64(),
-        rho_std,
-        p_t: summary["p_t"].as_f64(),
-        p_n: summary["p_n"].as_f64(),
-        regime,
-        large_from: summary["large_particles_from"].as_f64(),
+    Ok(Frames {
         thickness,
-    }))
+        rho_std,
+        regime,
+    })
 }
 
 fn opt(v: Option<f64>, digits: usize) -> String {
@@ -154,7 +194,7 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 /// Separator of the shared leading cells (replaced by each table's own).
 const SEP: &str = "\u{1f}";
 
-fn tables(results: &[Result]) -> (String, String) {
+fn tables(results: &[ReportRow]) -> (String, String) {
     let mut csv = String::from(
         "member,p_n_imposed,d_star,sigma_m,status,distance,frames_used,h_tbl_over_h,rho_tbl_over_rho0,rho_tbl_std,p_t,p_n,tau_m_rho_tbl,p_t_over_tau_m_rho_tbl,regime,large_particles_from\n",
     );
@@ -212,7 +252,7 @@ fn tables(results: &[Result]) -> (String, String) {
 }
 
 /// The value of `key` closest to `reference` among the results.
-fn nearest(results: &[Result], key: impl Fn(&Result) -> f64, reference: f64) -> Option<f64> {
+fn nearest(results: &[ReportRow], key: impl Fn(&ReportRow) -> f64, reference: f64) -> Option<f64> {
     results
         .iter()
         .map(&key)
@@ -221,8 +261,8 @@ fn nearest(results: &[Result], key: impl Fn(&Result) -> f64, reference: f64) -> 
 
 /// Lines of ρ_TBL/ρ0 against p_N, one per distinct value of `group`.
 fn density_lines(
-    results: &[&Result],
-    group: impl Fn(&Result) -> f64,
+    results: &[&ReportRow],
+    group: impl Fn(&ReportRow) -> f64,
     label: impl Fn(f64) -> String,
 ) -> Vec<Series> {
     let mut values: Vec<f64> = results.iter().map(|r| group(r)).collect();
@@ -232,7 +272,7 @@ fn density_lines(
         .iter()
         .enumerate()
         .map(|(k, &v)| {
-            let mut rs: Vec<&&Result> = results
+            let mut rs: Vec<&&ReportRow> = results
                 .iter()
                 .filter(|r| close(group(r), v) && r.rho.is_some())
                 .collect();
@@ -254,11 +294,11 @@ fn density_lines(
 
 /// Writes the figures (Fig. 4, 5a, 5b and p_T against τ_m ρ_TBL/ρ0) into `out`;
 /// returns their stems.
-fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+fn figures(results: &[ReportRow], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let d_ref = nearest(results, |r| r.d_star, REFERENCE_DSTAR).unwrap_or(REFERENCE_DSTAR);
     let s_ref = nearest(results, |r| r.strength, REFERENCE_STRENGTH).unwrap_or(REFERENCE_STRENGTH);
-    let at_d: Vec<&Result> = results.iter().filter(|r| close(r.d_star, d_ref)).collect();
-    let at_s: Vec<&Result> = results
+    let at_d: Vec<&ReportRow> = results.iter().filter(|r| close(r.d_star, d_ref)).collect();
+    let at_s: Vec<&ReportRow> = results
         .iter()
         .filter(|r| close(r.strength, s_ref))
         .collect();
@@ -282,12 +322,12 @@ fn figures(results: &[Result], out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 
 /// Fig. 4: h_TBL/H over the distance, raw and averaged, of the runs `at_d` (those at
 /// d* = `d_ref`) at their highest p_N, by σ_m; returns the figure's stem.
-fn fig4_thickness(at_d: &[&Result], d_ref: f64, out: &Path) -> anyhow::Result<PathBuf> {
+fn fig4_thickness(at_d: &[&ReportRow], d_ref: f64, out: &Path) -> anyhow::Result<PathBuf> {
     let p_max = at_d
         .iter()
         .map(|r| r.pressure)
         .fold(f64::NEG_INFINITY, f64::max);
-    let mut fig4: Vec<&Result> = at_d
+    let mut fig4: Vec<&ReportRow> = at_d
         .iter()
         .copied()
         .filter(|r| close(r.pressure, p_max))
@@ -349,7 +389,7 @@ fn density_figure(
 
 /// p_T against τ_m ρ_TBL/ρ0, marked by regime, with the line of equality; returns the
 /// figure's stem.
-fn friction_figure(results: &[Result], out: &Path) -> anyhow::Result<PathBuf> {
+fn friction_figure(results: &[ReportRow], out: &Path) -> anyhow::Result<PathBuf> {
     let regimes = [
         ("mixed", Marker::Circle, 0),
         ("shear-band", Marker::Triangle, 1),
@@ -388,9 +428,42 @@ fn friction_figure(results: &[Result], out: &Path) -> anyhow::Result<PathBuf> {
     Ok(stem)
 }
 
-/// Writes the report of a sweep folder.
-pub fn report(args: &ReportOptions) -> anyhow::Result<()> {
-    let dir = &args.sweep_dir;
+/// A sweep's report: its members' rows and what was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Report {
+    /// One row per member, sorted by p_N, d* and σ_m.
+    pub rows: Vec<ReportRow>,
+    /// The table as Markdown (the text of `results.md`).
+    pub markdown: String,
+    /// The folder written to.
+    pub out: PathBuf,
+    /// `results.csv` and `results.md`.
+    pub tables: [PathBuf; 2],
+    /// The figures' stems (each written as `.png` and `.svg`).
+    pub figures: Vec<PathBuf>,
+}
+
+/// One line for the terminal: the members, the tables and the figures written.
+impl std::fmt::Display for Report {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} members → {}/results.{{csv,md}} and {} figures (PNG + SVG): {}",
+            self.rows.len(),
+            self.out.display(),
+            self.figures.len(),
+            self.figures
+                .iter()
+                .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    }
+}
+
+/// The rows of the members in the folders of `dir`, sorted by p_N, d* and σ_m; fails
+/// when there is none.
+fn read_members(dir: &Path) -> anyhow::Result<Vec<ReportRow>> {
     let entries =
         std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
     let mut folders: Vec<PathBuf> = entries
@@ -415,26 +488,29 @@ pub fn report(args: &ReportOptions) -> anyhow::Result<()> {
             .partial_cmp(&(b.pressure, b.d_star, b.strength))
             .unwrap_or(std::cmp::Ordering::Equal)
     });
+    Ok(results)
+}
+
+/// Writes the report of a sweep folder: `results.csv`, `results.md` and the figures,
+/// into `args.out` (default SWEEP_DIR/report).
+pub fn report(args: &ReportOptions) -> anyhow::Result<Report> {
+    let dir = &args.sweep_dir;
+    let rows = read_members(dir)?;
     let out = args.out.clone().unwrap_or_else(|| dir.join("report"));
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let (csv, md) = tables(&results);
+    let (csv, markdown) = tables(&rows);
     let write = |name: &str, text: &str| {
         let p = out.join(name);
-        std::fs::write(&p, text).with_context(|| format!("cannot write {}", p.display()))
+        std::fs::write(&p, text).with_context(|| format!("cannot write {}", p.display()))?;
+        Ok::<_, anyhow::Error>(p)
     };
-    write("results.csv", &csv)?;
-    write("results.md", &md)?;
-    let figs = figures(&results, &out)?;
-    print!("{md}");
-    eprintln!(
-        "{} members → {}/results.{{csv,md}} and {} figures (PNG + SVG): {}",
-        results.len(),
-        out.display(),
-        figs.len(),
-        figs.iter()
-            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    Ok(())
+    let tables = [write("results.csv", &csv)?, write("results.md", &markdown)?];
+    let figures = figures(&rows, &out)?;
+    Ok(Report {
+        rows,
+        markdown,
+        out,
+        tables,
+        figures,
+    })
 }

@@ -7,10 +7,77 @@
 //! by `sweep_jobs.rs`.
 
 use super::options::SweepOptions;
-use super::sweep_plan::{load, run_options, state_of, MemberState, Sweep};
-use crate::runner::ViewFactory;
+use super::sweep_jobs::SweepRun;
+use super::sweep_plan::{load, run_options, state_of, MemberState, Planned, Sweep};
+use super::StudyProgress;
+use crate::runner::{RunOutcome, ViewFactory};
 use anyhow::{bail, Context};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// What `sweep` did, as its options asked.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SweepOutcome {
+    /// [`SweepOptions::emit_slurm`]: the Slurm array script, to print as it is.
+    SlurmScript(String),
+    /// [`SweepOptions::list`]: every member and where it stands.
+    Members(Vec<SweepMember>),
+    /// [`SweepOptions::member`]: the member was done already; nothing ran.
+    AlreadyDone(SweepMember),
+    /// [`SweepOptions::member`]: the member ran (or resumed) in this process.
+    MemberRan {
+        /// The member, as it stood before the run.
+        member: SweepMember,
+        /// How its run ended.
+        run: RunOutcome,
+    },
+    /// The unfinished members ran as child processes.
+    Ran(SweepRun),
+}
+
+/// A member of a sweep and where it stands.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepMember {
+    /// Its position in the sweep file's order, the K of `--member K` [-].
+    pub index: usize,
+    /// Its label, the name of its folder.
+    pub label: String,
+    /// Its overrides: the sweep file's, then the command's `--set`.
+    pub set: Vec<String>,
+    /// Its run length [steps].
+    pub run_steps: u64,
+    /// Its run folder, `<out>/<label>`.
+    pub dir: PathBuf,
+    /// Where it stands on disk.
+    pub state: MemberState,
+}
+
+/// The member's line of `sweep --list`: index, label, run length, state, overrides.
+impl std::fmt::Display for SweepMember {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{:>3}  {:<32} {:>10} steps  {}  [{}]",
+            self.index,
+            self.label,
+            self.run_steps,
+            self.state.as_str(),
+            self.set.join(" ")
+        )
+    }
+}
+
+/// The member planned as `p`, with its state on disk.
+fn member_of(p: &Planned) -> anyhow::Result<SweepMember> {
+    Ok(SweepMember {
+        index: p.member.index,
+        label: p.member.label.clone(),
+        set: p.member.set.clone(),
+        run_steps: p.run_steps,
+        dir: p.dir.clone(),
+        state: state_of(p)?,
+    })
+}
+
 fn write_index(sweep: &Sweep) -> anyhow::Result<()> {
     std::fs::create_dir_all(&sweep.out)
         .with_context(|| format!("cannot create {}", sweep.out.display()))?;
@@ -30,30 +97,28 @@ fn write_index(sweep: &Sweep) -> anyhow::Result<()> {
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// Runs the sweep as `args` ask: every member in child processes, or member
-/// `args.member` in this process (its views from `views`, as `run` makes them).
+/// Runs the sweep as `args` ask: every unfinished member in child processes
+/// (`args.jobs` at a time, saying through `progress` which start and end, and how far
+/// the sweep is every 30 s), or member `args.member` in this process (its views from
+/// `views`, as `run` makes them); or only lists the members or writes the Slurm
+/// script. Fails when a member failed (unless interrupted) or has failed before
+/// (`--member`).
 pub fn sweep(
     args: &SweepOptions,
     command_line: &str,
     views: &mut ViewFactory<'_>,
-) -> anyhow::Result<()> {
+    progress: &dyn StudyProgress,
+) -> anyhow::Result<SweepOutcome> {
     let sweep = load(args)?;
     if args.emit_slurm {
-        print!("{}", slurm_script(&sweep, args)?);
-        return Ok(());
+        return Ok(SweepOutcome::SlurmScript(slurm_script(&sweep, args)?));
     }
+    // Only the member run reads its own folder: a scheduler's other tasks may be
+    // writing theirs.
+    let all =
+        || -> anyhow::Result<Vec<SweepMember>> { sweep.members.iter().map(member_of).collect() };
     if args.list {
-        for p in &sweep.members {
-            println!(
-                "{:>3}  {:<32} {:>10} steps  {}  [{}]",
-                p.member.index,
-                p.member.label,
-                p.run_steps,
-                state_of(p)?.as_str(),
-                p.member.set.join(" ")
-            );
-        }
-        return Ok(());
+        return Ok(SweepOutcome::Members(all()?));
     }
     write_index(&sweep)?;
     if let Some(k) = args.member {
@@ -64,11 +129,9 @@ pub fn sweep(
                 args.file.display()
             );
         };
-        return match state_of(p)? {
-            MemberState::Done => {
-                eprintln!("member {k} `{}`: already done", p.member.label);
-                Ok(())
-            }
+        let member = member_of(p)?;
+        return match member.state {
+            MemberState::Done => Ok(SweepOutcome::AlreadyDone(member)),
             MemberState::Failed => bail!(
                 "member {k} `{}` blew up earlier; see {}",
                 p.member.label,
@@ -77,11 +140,12 @@ pub fn sweep(
             _ => {
                 let mut a = run_options(&sweep, p, args.quiet)?;
                 a.command_line = command_line.to_string();
-                crate::runner::run(&a, views).map(|_| ())
+                let run = crate::runner::run(&a, views)?;
+                Ok(SweepOutcome::MemberRan { member, run })
             }
         };
     }
-    super::sweep_jobs::run_all(&sweep, args)
+    super::sweep_jobs::run_all(&sweep, all()?, args, progress).map(SweepOutcome::Ran)
 }
 
 fn slurm_script(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<String> {

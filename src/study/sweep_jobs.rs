@@ -3,7 +3,9 @@
 //! forwarded to them (they write checkpoints; the same command resumes them).
 
 use super::options::SweepOptions;
+use super::sweep::SweepMember;
 use super::sweep_plan::{command_for, last_series_step, run_options, state_of, MemberState, Sweep};
+use super::StudyProgress;
 use crate::output::human_duration;
 use crate::runner::interrupt_flag;
 use anyhow::{bail, Context};
@@ -19,22 +21,107 @@ struct Running {
     started: Instant,
 }
 
-/// Runs the sweep's unfinished members as child processes; returns when all have ended
-/// or after an interruption.
-pub(super) fn run_all(sweep: &Sweep, args: &SweepOptions) -> anyhow::Result<()> {
-    let (mut jobs, failed) = Jobs::new(sweep, args)?;
+/// A sweep's members run as child processes: which there were, how those started
+/// ended, and how long it took.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepRun {
+    /// The sweep's name (its file's `name`).
+    pub name: String,
+    /// The sweep's output folder.
+    pub out: PathBuf,
+    /// Every member, as it stood when the sweep started: the done ones were not run,
+    /// the failed ones skipped, the others started (unless interrupted first).
+    pub members: Vec<SweepMember>,
+    /// The members started, in the order they ended.
+    pub ended: Vec<MemberEnd>,
+    /// Interrupted: the running members wrote checkpoints and the queued ones were not
+    /// started; the same command resumes them.
+    pub interrupted: bool,
+    /// Wall time from the first start to the last end [s].
+    pub seconds: f64,
+}
+
+/// How a member's child process ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MemberEnd {
+    /// The member's index in the sweep [-].
+    pub index: usize,
+    /// Its label.
+    pub label: String,
+    /// Its exit status when it failed ("exit status: 1"); None when it exited
+    /// successfully.
+    pub failure: Option<String>,
+    /// Where it stands after the end (done, or resumable after an interruption).
+    pub state: MemberState,
+    /// Its wall time [s].
+    pub seconds: f64,
+}
+
+impl SweepRun {
+    /// The members that were done before the sweep started.
+    pub fn already_done(&self) -> impl Iterator<Item = &SweepMember> {
+        self.members.iter().filter(|m| m.state == MemberState::Done)
+    }
+
+    /// The members skipped because they blew up in an earlier sweep.
+    pub fn skipped(&self) -> impl Iterator<Item = &SweepMember> {
+        self.members
+            .iter()
+            .filter(|m| m.state == MemberState::Failed)
+    }
+}
+
+/// The sweep's last line: interrupted, or finished and how to report it.
+impl std::fmt::Display for SweepRun {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let elapsed = human_duration(self.seconds);
+        if self.interrupted {
+            write!(
+                f,
+                "sweep interrupted after {elapsed}: members wrote checkpoints; run the same command again to resume"
+            )
+        } else {
+            write!(
+                f,
+                "sweep `{}` finished in {elapsed}; tables and figures: thirdbody report {}",
+                self.name,
+                self.out.display()
+            )
+        }
+    }
+}
+
+/// Runs the sweep's unfinished members (`members`: every member's state) as child
+/// processes; returns when all have ended or after an interruption. Fails when a
+/// member failed, unless interrupted.
+pub(super) fn run_all(
+    sweep: &Sweep,
+    members: Vec<SweepMember>,
+    args: &SweepOptions,
+    progress: &dyn StudyProgress,
+) -> anyhow::Result<SweepRun> {
+    let (mut jobs, failed) = Jobs::new(sweep, &members, args, progress)?;
     jobs.announce(&failed);
     let interrupted = interrupt_flag();
     jobs.t0 = Instant::now();
     jobs.last_line = Instant::now();
     jobs.run(&interrupted)?;
-    jobs.finish(interrupted.load(Ordering::SeqCst))
+    let interrupted = interrupted.load(Ordering::SeqCst);
+    jobs.check(interrupted)?;
+    Ok(SweepRun {
+        name: sweep.file.name.clone(),
+        out: sweep.out.clone(),
+        members,
+        seconds: jobs.t0.elapsed().as_secs_f64(),
+        ended: jobs.ended,
+        interrupted,
+    })
 }
 
 /// The state of the child processes of a sweep.
 struct Jobs<'a> {
     sweep: &'a Sweep,
-    quiet: bool,
+    progress: &'a dyn StudyProgress,
     /// Members run at once.
     jobs: usize,
     /// Threads of each member.
@@ -51,15 +138,22 @@ struct Jobs<'a> {
     at_start: u64,
     /// The lines of the members that failed.
     errors: Vec<String>,
+    /// How the members started ended.
+    ended: Vec<MemberEnd>,
     t0: Instant,
     /// When the last progress line was printed.
     last_line: Instant,
 }
 
 impl<'a> Jobs<'a> {
-    /// Sorts the members by state: the unfinished ones queued, the done and resumable
-    /// ones' steps counted; returns the failed ones too.
-    fn new(sweep: &'a Sweep, args: &SweepOptions) -> anyhow::Result<(Self, Vec<usize>)> {
+    /// Sorts the members by state (`members`): the unfinished ones queued, the done and
+    /// resumable ones' steps counted; returns the failed ones too.
+    fn new(
+        sweep: &'a Sweep,
+        members: &[SweepMember],
+        args: &SweepOptions,
+        progress: &'a dyn StudyProgress,
+    ) -> anyhow::Result<(Self, Vec<usize>)> {
         let jobs = args.jobs.max(1);
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
         let threads = (args.threads.unwrap_or(cores) / jobs).max(1);
@@ -67,8 +161,8 @@ impl<'a> Jobs<'a> {
         let mut queue = Vec::new();
         let mut done_steps = vec![0u64; sweep.members.len()];
         let mut failed = Vec::new();
-        for (k, p) in sweep.members.iter().enumerate() {
-            match state_of(p)? {
+        for (k, (p, m)) in sweep.members.iter().zip(members).enumerate() {
+            match m.state {
                 MemberState::Done => done_steps[k] = p.run_steps,
                 MemberState::Failed => failed.push(k),
                 MemberState::Resumable(s) => {
@@ -80,7 +174,7 @@ impl<'a> Jobs<'a> {
         }
         let jobs = Jobs {
             sweep,
-            quiet: args.quiet,
+            progress,
             jobs,
             threads,
             exe,
@@ -90,17 +184,16 @@ impl<'a> Jobs<'a> {
             at_start: done_steps.iter().sum(),
             done_steps,
             errors: Vec::new(),
+            ended: Vec::new(),
             t0: Instant::now(),
             last_line: Instant::now(),
         };
         Ok((jobs, failed))
     }
 
-    /// Prints a line unless quiet.
+    /// Says a line through the progress.
     fn say(&self, s: String) {
-        if !self.quiet {
-            eprintln!("{s}");
-        }
+        self.progress.note(&s);
     }
 
     /// Says what the sweep will do and warns of the `failed` members; leaves the queue
@@ -119,11 +212,11 @@ impl<'a> Jobs<'a> {
             sweep.out.display()
         ));
         for &k in failed {
-            eprintln!(
+            self.progress.warning(&format!(
                 "warning: member {k} `{}` blew up earlier and is skipped (see {})",
                 sweep.members[k].member.label,
                 sweep.members[k].dir.display()
-            );
+            ));
         }
         self.queue.reverse();
     }
@@ -215,21 +308,28 @@ impl<'a> Jobs<'a> {
         if state == MemberState::Done {
             self.done_steps[r.index] = p.run_steps;
         }
+        let end = MemberEnd {
+            index: r.index,
+            label: p.member.label.clone(),
+            failure: (!code.success()).then(|| code.to_string()),
+            state,
+            seconds: r.started.elapsed().as_secs_f64(),
+        };
         let line = format!(
             "member {} `{}`: {} after {}",
             r.index,
             p.member.label,
-            if code.success() {
-                state.as_str()
-            } else {
-                format!("failed ({code})")
+            match &end.failure {
+                None => state.as_str(),
+                Some(code) => format!("failed ({code})"),
             },
-            human_duration(r.started.elapsed().as_secs_f64())
+            human_duration(end.seconds)
         );
-        if !code.success() {
+        if end.failure.is_some() {
             self.errors
                 .push(format!("{line}; see {}", p.dir.join("run.log").display()));
         }
+        self.ended.push(end);
         self.say(line);
         Ok(())
     }
@@ -254,27 +354,15 @@ impl<'a> Jobs<'a> {
         )
     }
 
-    /// Says how the sweep ended; fails when a member failed (unless interrupted).
-    fn finish(&self, interrupted: bool) -> anyhow::Result<()> {
-        let elapsed = human_duration(self.t0.elapsed().as_secs_f64());
-        if interrupted {
-            self.say(format!(
-                "sweep interrupted after {elapsed}: members wrote checkpoints; run the same command again to resume"
-            ));
-            return Ok(());
-        }
-        if !self.errors.is_empty() {
+    /// Fails when a member failed, unless the sweep was `interrupted`.
+    fn check(&self, interrupted: bool) -> anyhow::Result<()> {
+        if !interrupted && !self.errors.is_empty() {
             bail!(
                 "{} member(s) failed:\n{}",
                 self.errors.len(),
                 self.errors.join("\n")
             );
         }
-        self.say(format!(
-            "sweep `{}` finished in {elapsed}; tables and figures: thirdbody report {}",
-            self.sweep.file.name,
-            self.sweep.out.display()
-        ));
         Ok(())
     }
 }

@@ -29,12 +29,13 @@ pub(super) struct Planned {
     pub(super) dir: PathBuf,
 }
 
-/// Where a member stands.
+/// Where a sweep member stands, as its folder shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum MemberState {
+pub enum MemberState {
     /// Not started (or started and killed before its first checkpoint).
     Pending,
-    /// Has a checkpoint short of its end.
+    /// Has a checkpoint short of its end, at this step (the last row of its
+    /// `series.csv`) [-].
     Resumable(u64),
     /// Completed its run length.
     Done,
@@ -43,7 +44,9 @@ pub(super) enum MemberState {
 }
 
 impl MemberState {
-    pub(super) fn as_str(self) -> String {
+    /// The state as `sweep --list` shows it ("pending", "resumable at step 1200",
+    /// "done", "failed (…)").
+    pub fn as_str(self) -> String {
         match self {
             MemberState::Pending => "pending".into(),
             MemberState::Resumable(s) => format!("resumable at step {s}"),

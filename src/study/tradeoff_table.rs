@@ -263,13 +263,28 @@ fn mean_line(name: &str, unit: &str, m: Option<&crate::analysis::BlockMean>) -> 
     }
 }
 
-/// The Markdown section of one scene: what the reference measured with its noise, and
-/// the table of variants.
+/// The Markdown section of one scene: what the reference measured with its noise, the
+/// table of variants, and each variant's overrides with the ones left out or stopped.
 pub fn markdown(s: &SceneResult) -> String {
-    let reference = s.reference();
-    let st = &reference.steady;
     let mut out = format!("## {}\n\n`{}`\n\n", s.name, s.source);
-    out += &format!(
+    out += &reference_summary(s.reference());
+    out += VARIANTS_LEGEND;
+    out += "| variant | regime | N | skin used (d0) | steps per list build | particle-steps | \
+        CPU s | wall s | speed-up (CPU) | speed-up (p-steps) | p_T % | ρ_TBL/ρ0 % | h_TBL/H % | \
+        energy residual % | fast? |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for r in &s.rows {
+        out += &variant_line(r);
+    }
+    out += &variant_notes(s);
+    out
+}
+
+/// What the reference measured: the steady state's extent, the three quantities with
+/// their standard errors, and its energy-balance residual.
+fn reference_summary(reference: &Row) -> String {
+    let st = &reference.steady;
+    let mut out = format!(
         "Reference ({}), steady state = frames with sliding distance ≥ {:.2} L ({} frames, \
          standard errors from {STEADY_STATE_BLOCKS} block means):\n\n",
         reference.variant.overrides.join(" "),
@@ -289,7 +304,12 @@ pub fn markdown(s: &SceneResult) -> String {
             .energy_residual()
             .map_or("n/a".into(), |r| format!("{:.2}%", 100.0 * r))
     );
-    out += "Errors are (variant − reference)/reference in % ± one standard error of the \
+    out
+}
+
+/// How to read the table of variants.
+const VARIANTS_LEGEND: &str =
+    "Errors are (variant − reference)/reference in % ± one standard error of the \
         difference (both runs' block noise); **bold** when larger than two standard errors \
         (a measured difference), plain when within the noise. Speed-ups are against the \
         default (CPU time of the steps, 1 thread; particle-steps). `fast?`: every error \
@@ -297,39 +317,40 @@ pub fn markdown(s: &SceneResult) -> String {
         (`noise`: the noise does not decide). `skin used`: the Verlet skin after the \
         thin-box cap (a listed pair keeps its periodic image, so B/2 ≥ 2 r_max + δ_cut + \
         skin).\n\n";
-    out += "| variant | regime | N | skin used (d0) | steps per list build | particle-steps | \
-        CPU s | wall s | speed-up (CPU) | speed-up (p-steps) | p_T % | ρ_TBL/ρ0 % | h_TBL/H % | \
-        energy residual % | fast? |\n";
-    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for r in &s.rows {
-        let regime = match (r.steady.regime, &r.trial.failure) {
-            (_, Some(_)) => format!(
-                "blew up at {:.2} L",
-                r.trial.points.last().map_or(0.0, |p| p.distance)
-            ),
-            (Some(g), None) => format!("{} ({:.0}%)", g.as_str(), 100.0 * r.steady.regime_share),
-            (None, None) => "–".into(),
-        };
-        out += &format!(
-            "| {} | {regime} | {} | {:.3} | {:.1} | {:.2e} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            r.variant.name,
-            r.trial.particles,
-            r.trial.skin,
-            r.trial.steps as f64 / r.trial.list_builds.max(1) as f64,
-            r.trial.particle_steps(),
-            r.trial.cpu_seconds.map_or("–".into(), seconds),
-            seconds(r.trial.wall_seconds),
-            r.speedup_cpu.map_or("–".into(), |v| format!("{v:.2}")),
-            r.speedup_steps.map_or("–".into(), |v| format!("{v:.2}")),
-            percent(r.errors[0]),
-            percent(r.errors[1]),
-            percent(r.errors[2]),
-            r.energy_residual()
-                .map_or("–".into(), |v| format!("{:.2}", 100.0 * v)),
-            r.verdict_text()
-        );
-    }
-    out += "\nOverrides of each variant: ";
+
+/// One variant's line of the table.
+fn variant_line(r: &Row) -> String {
+    let regime = match (r.steady.regime, &r.trial.failure) {
+        (_, Some(_)) => format!(
+            "blew up at {:.2} L",
+            r.trial.points.last().map_or(0.0, |p| p.distance)
+        ),
+        (Some(g), None) => format!("{} ({:.0}%)", g.as_str(), 100.0 * r.steady.regime_share),
+        (None, None) => "–".into(),
+    };
+    format!(
+        "| {} | {regime} | {} | {:.3} | {:.1} | {:.2e} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        r.variant.name,
+        r.trial.particles,
+        r.trial.skin,
+        r.trial.steps as f64 / r.trial.list_builds.max(1) as f64,
+        r.trial.particle_steps(),
+        r.trial.cpu_seconds.map_or("–".into(), seconds),
+        seconds(r.trial.wall_seconds),
+        r.speedup_cpu.map_or("–".into(), |v| format!("{v:.2}")),
+        r.speedup_steps.map_or("–".into(), |v| format!("{v:.2}")),
+        percent(r.errors[0]),
+        percent(r.errors[1]),
+        percent(r.errors[2]),
+        r.energy_residual()
+            .map_or("–".into(), |v| format!("{:.2}", 100.0 * v)),
+        r.verdict_text()
+    )
+}
+
+/// Each variant's overrides, then the variants left out and those that stopped early.
+fn variant_notes(s: &SceneResult) -> String {
+    let mut out = String::from("\nOverrides of each variant: ");
     let list: Vec<String> = s
         .rows
         .iter()
