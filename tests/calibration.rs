@@ -1,6 +1,7 @@
 //! The calibration scenes (SPEC §7): the material test's machinery on a crystal whose
 //! moduli are known exactly, the DEM solid's E and ν on a small packing, and a small
-//! junction sweep.
+//! junction sweep; the calibration studies run from a script, read through their typed
+//! results.
 
 use glam::DVec3;
 use thirdbody::config::{JunctionConfig, SceneConfig, StrainConfig, StrainTest, JUNCTION_SCENE};
@@ -8,9 +9,10 @@ use thirdbody::measure::{
     affine_moduli, bracket, tension_properties, JunctionOutcome, JunctionResult, DEFAULT_FIT_STRAIN,
 };
 use thirdbody::model::{LargePairRule, Material, PairLaw};
+use thirdbody::runner::SceneChoice;
 use thirdbody::scene::{time_step, StrainLoad, StrainSample};
 use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSettings};
-use thirdbody::study::run_junction;
+use thirdbody::study::{self, run_junction, LineKind};
 
 mod common;
 use common::{build, scene_config};
@@ -397,4 +399,126 @@ fn a_junction_sweep_brackets_the_target_d_star() {
     assert_eq!(outcomes[1].1, JunctionOutcome::WearParticle);
     let b = bracket(&outcomes);
     assert!(b.lower.unwrap() < 0.1 && 0.1 <= b.upper.unwrap(), "{b:?}");
+}
+
+/// A script's junction sweep: `study::junction_sweep` on the small junction scene, its
+/// narration collected instead of printed. The typed result holds both realisations
+/// of the size (x = 0.5 and 0.0 of L_x) and their tally; each test's outcome line
+/// arrived as a partial result, in the order the tests ran; a junction of d*/2 makes
+/// no wear particle and is sheared at a stress far below E, so the sweep's lower bound
+/// is that size and it has no upper one.
+#[test]
+fn a_script_reads_the_junction_sweeps_typed_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("small-junction.toml");
+    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
+    let options = study::JunctionSweepOptions {
+        scene: study::SceneOptions {
+            choice: SceneChoice {
+                path: Some(scene),
+                set: vec!["junction.travel=0.2".into()],
+                seed: None,
+            },
+            threads: None,
+        },
+        sizes: vec![0.05],
+        realisations: 2,
+        out: Some(dir.path().join("j")),
+        ..Default::default()
+    };
+    let progress = study::Collected::default();
+    let sweep = study::junction_sweep(&options, "test", &progress).unwrap();
+    assert!((sweep.target - 0.1).abs() < 1e-12, "d* = {}", sweep.target);
+    let positions: Vec<f64> = sweep.runs.iter().map(|r| r.position).collect();
+    assert_eq!(positions, [0.5, 0.0]);
+    for run in &sweep.runs {
+        assert_eq!(run.result.size, 0.05);
+        assert_ne!(run.result.outcome, JunctionOutcome::WearParticle, "{run:?}");
+        let stress = run.result.peak_junction_stress;
+        assert!(stress > 0.0 && stress < 0.1, "{run:?}");
+        assert!(run.particles > 0);
+    }
+    let [tally] = sweep.tallies.as_slice() else {
+        panic!("{:?}", sweep.tallies)
+    };
+    assert_eq!((tally.size, tally.runs, tally.wear_particle), (0.05, 2, 0));
+    assert_eq!(
+        (sweep.bracket.lower, sweep.bracket.upper),
+        (Some(0.05), None)
+    );
+    let lines = progress.lines();
+    let partial: Vec<&String> = lines
+        .iter()
+        .filter(|(kind, _)| *kind == LineKind::Partial)
+        .map(|(_, line)| line)
+        .collect();
+    assert_eq!(partial.len(), 2, "{lines:?}");
+    for (line, run) in partial.iter().zip(&sweep.runs) {
+        assert!(line.starts_with("d = 0.0500 L (0.50 d*"), "{line}");
+        let at = format!(
+            "x = {:.3} L_x): {}",
+            run.position,
+            run.result.outcome.as_str()
+        );
+        assert!(line.contains(&at), "{line}");
+    }
+    assert!(lines
+        .iter()
+        .any(|(kind, line)| *kind == LineKind::Note && line.starts_with("packing: ")));
+    let summary = sweep.to_string();
+    assert!(
+        summary.starts_with("junction sweep `small-junction`"),
+        "{summary}"
+    );
+    assert!(summary.contains("wear particle 0/2"), "{summary}");
+    assert!(summary.ends_with(&format!("outputs in {}", sweep.out.display())));
+    assert_eq!(calibration_json(&sweep.out)["realisations"], 2);
+}
+
+/// A script's tension test: `study::material_test` on a 6 d0 cube (about 250
+/// particles) with nothing shown. The typed result carries the fitted properties,
+/// which obey the affine bounds (E ≤ E_aff, ¼ − 0.02 < ν < ½, as
+/// `a_small_packing_obeys_the_affine_bounds`), the rows of the table built from them,
+/// and every sample, as written to stress_strain.csv.
+#[test]
+fn a_script_reads_the_tension_tests_typed_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let options = study::MaterialTestOptions {
+        scene: study::SceneOptions {
+            choice: SceneChoice {
+                set: vec![
+                    "bulk.size=[0.06, 0.06, 0.06]".into(),
+                    "strain.max_strain=0.006".into(),
+                    "strain.rate=0.02".into(),
+                ],
+                ..Default::default()
+            },
+            threads: None,
+        },
+        out: Some(dir.path().join("t")),
+    };
+    let test = study::material_test(&options, StrainTest::Tension, "test", &study::Silent).unwrap();
+    let study::MeasuredProperties::Tension(t) = test.measured else {
+        panic!("{:?}", test.measured)
+    };
+    let e_aff = test.affine.youngs_modulus;
+    assert!(
+        t.youngs_modulus > 0.0 && t.youngs_modulus <= 1.02 * e_aff,
+        "{t:?}, E_aff = {e_aff}"
+    );
+    assert!(
+        t.poisson_ratio > 0.25 - 0.02 && t.poisson_ratio < 0.5,
+        "{t:?}"
+    );
+    let e = &test.comparisons[0];
+    assert_eq!(e.quantity, "Young's modulus E");
+    assert_eq!((e.measured, e.target), (Some(t.youngs_modulus), Some(1.0)));
+    assert_eq!(e.ratio(), Some(t.youngs_modulus));
+    let last = test.samples.last().unwrap();
+    assert!(last.strain[0] >= 0.006 - 1e-9, "{last:?}");
+    let csv = std::fs::read_to_string(test.out.join("stress_strain.csv")).unwrap();
+    assert_eq!(csv.lines().count(), test.samples.len() + 1);
+    let table = test.to_string();
+    assert!(table.starts_with("tension test `tension` (<embedded tension scene>)\n"));
+    assert!(table.ends_with(&format!("outputs in {}", test.out.display())));
 }

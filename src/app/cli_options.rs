@@ -21,7 +21,6 @@ impl From<&MaterialTestArgs> for MaterialTestOptions {
         MaterialTestOptions {
             scene: SceneOptions::from(&a.scene),
             out: a.out.clone(),
-            quiet: a.quiet,
         }
     }
 }
@@ -35,7 +34,6 @@ impl From<&JunctionSweepArgs> for JunctionSweepOptions {
             refine: a.refine,
             realisations: a.realisations,
             out: a.out.clone(),
-            quiet: a.quiet,
         }
     }
 }

@@ -10,15 +10,31 @@ use super::terminal_progress::TerminalProgress;
 use crate::config::StrainTest;
 use crate::study;
 
-/// `thirdbody calibrate tension|shear|junction`.
+/// `thirdbody calibrate tension|shear|junction`: the table or the bracket on standard
+/// output (each junction test's line as it ends), the rest on standard error.
 pub fn calibrate(args: &CalibrateArgs, command_line: &str) -> anyhow::Result<()> {
     match &args.test {
-        CalibrateTest::Tension(a) => {
-            study::material_test(&a.into(), StrainTest::Tension, command_line)
+        CalibrateTest::Tension(a) => material_test(a, StrainTest::Tension, command_line),
+        CalibrateTest::Shear(a) => material_test(a, StrainTest::Shear, command_line),
+        CalibrateTest::Junction(a) => {
+            let progress = TerminalProgress::new(a.quiet);
+            let sweep = study::junction_sweep(&a.into(), command_line, &progress)?;
+            println!("{sweep}");
+            Ok(())
         }
-        CalibrateTest::Shear(a) => study::material_test(&a.into(), StrainTest::Shear, command_line),
-        CalibrateTest::Junction(a) => study::junction_sweep(&a.into(), command_line).map(|_| ()),
     }
+}
+
+/// `thirdbody calibrate tension|shear`.
+fn material_test(
+    a: &super::cli::MaterialTestArgs,
+    test: StrainTest,
+    command_line: &str,
+) -> anyhow::Result<()> {
+    let progress = TerminalProgress::new(a.quiet);
+    let result = study::material_test(&a.into(), test, command_line, &progress)?;
+    println!("{result}");
+    Ok(())
 }
 
 /// `thirdbody sweep`: a member run in this process (`--member K`) gets the viewers `run`

@@ -5,10 +5,11 @@
 //! The charts are in `junction_charts.rs`.
 
 use super::calibrate_report::RunInfo;
-use super::calibration_scene::{build_calibration_scene, load_calibration_scene, progress_bar};
+use super::calibration_scene::{build_calibration_scene, load_calibration_scene};
 use super::junction_charts::{outcome_chart, probability_chart, stress_chart};
 pub use super::junction_run::JunctionRun;
 use super::options::JunctionSweepOptions;
+use super::StudyProgress;
 use crate::config::{SceneConfig, JUNCTION_SCENE};
 use crate::measure::{
     bracket, tally, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult, SizeTally,
@@ -37,7 +38,9 @@ const CHECK_COLUMNS: [&str; 10] = [
     "debris_side",
 ];
 
-/// What a junction sweep measured.
+/// What a junction sweep measured. Its `Display` is the terminal's summary: the
+/// bracket against the target, each size's tally (with several realisations) and the
+/// output folder.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JunctionSweep {
     /// The scene's name.
@@ -60,11 +63,14 @@ pub struct JunctionSweep {
     pub out: PathBuf,
 }
 
-/// Runs the sweep, writes calibration.json, junction_checks.csv and the charts, prints
-/// the bracket, and returns what it measured.
+/// Runs the sweep, writes config.toml, calibration.json, junction_checks.csv and the
+/// charts, and returns what it measured. Says through `progress` what each test's
+/// packing reached, with a bar over each test's steps, and gives each test's outcome
+/// line as a partial result as soon as the test ends.
 pub fn junction_sweep(
     args: &JunctionSweepOptions,
     command_line: &str,
+    progress: &dyn StudyProgress,
 ) -> anyhow::Result<JunctionSweep> {
     let threads = set_threads(args.scene.threads)?;
     let (base, source) = load_calibration_scene(&args.scene, EMBEDDED, &[])?;
@@ -81,6 +87,7 @@ pub fn junction_sweep(
     dir.write("config.toml", &base.to_toml())?;
     let mut tests = Tests {
         args,
+        progress,
         source: &source,
         command_line,
         threads,
@@ -94,7 +101,6 @@ pub fn junction_sweep(
     let json = calibration_json(&sweep, info);
     dir.write("calibration.json", &serde_json::to_string_pretty(&json)?)?;
     draw_charts(&dir, &sweep, wear_fraction)?;
-    print_summary(&sweep);
     Ok(sweep)
 }
 
@@ -135,9 +141,11 @@ impl Plan {
     }
 }
 
-/// Runs the tests of a sweep, each written to junction_checks.csv and printed.
+/// Runs the tests of a sweep, each written to junction_checks.csv and given to
+/// `progress` as a partial result.
 struct Tests<'a> {
     args: &'a JunctionSweepOptions,
+    progress: &'a dyn StudyProgress,
     source: &'a str,
     command_line: &'a str,
     threads: usize,
@@ -180,12 +188,13 @@ impl Tests<'_> {
         Ok(runs)
     }
 
-    /// Tests size `d` at `position`, writes its checks and prints its outcome.
+    /// Tests size `d` at `position`, writes its checks and reports its outcome.
     fn run(&mut self, d: f64, position: f64) -> anyhow::Result<JunctionRun> {
         let f = self.run_test(d, position)?;
         self.csv
             .write_many(&check_rows(&f.result, d, position, f.thickness))?;
-        print_test(&f, d, position, self.target);
+        self.progress
+            .partial(&test_line(&f, d, position, self.target));
         self.info.get_or_insert_with(|| {
             RunInfo::new(
                 &f.config,
@@ -218,10 +227,10 @@ impl Tests<'_> {
             .junction
             .clone()
             .context("the scene lost its [junction]")?;
-        let mut scene = build_calibration_scene(&config, self.args.quiet)?;
+        let mut scene = build_calibration_scene(&config, self.progress)?;
         let thickness = scene.sim.domain.lengths.z;
         let steps = crate::scene::run_and_frame_steps(&config, scene.sim.settings.dt)?.0;
-        let bar = progress_bar(self.args.quiet, steps, "steps");
+        let bar = self.progress.bar(steps, "steps");
         let start = scene.sim.step;
         let t0 = Instant::now();
         let result = run_junction(
@@ -275,10 +284,11 @@ fn check_rows(result: &JunctionResult, d: f64, position: f64, thickness: f64) ->
         .collect()
 }
 
-/// Prints one test's outcome.
-fn print_test(f: &Finished, d: f64, position: f64, target: f64) {
+/// One test's outcome line: its size against the target d*, its outcome, its largest
+/// detached cluster, its peak stress, particles and wall time.
+fn test_line(f: &Finished, d: f64, position: f64, target: f64) -> String {
     let result = &f.result;
-    println!(
+    format!(
         "d = {d:.4} L ({:.2} d*, x = {position:.3} L_x): {}, largest detached cluster {} particles, side {:.2} d{}, peak junction stress {:.4} E, {} particles, {:.0} s",
         d / target,
         result.outcome.as_str(),
@@ -292,7 +302,7 @@ fn print_test(f: &Finished, d: f64, position: f64, target: f64) {
         result.peak_junction_stress,
         f.scene.sim.len(),
         f.wall
-    );
+    )
 }
 
 impl JunctionSweep {
@@ -400,55 +410,68 @@ fn draw_charts(dir: &RunDir, s: &JunctionSweep, wear_fraction: f64) -> anyhow::R
     Ok(())
 }
 
-/// Prints the bracket against the target and, with several realisations, the tallies.
-fn print_summary(s: &JunctionSweep) {
-    let (b, target) = (&s.bracket, s.target);
-    let fmt = |v: Option<f64>| {
-        v.map(|x| format!("{x:.4} L ({:.2} d*)", x / target))
-            .unwrap_or_else(|| "none".into())
-    };
-    println!(
-        "junction sweep `{}` ({}), target d* = 32γE/σ_m² = {target:.4} L",
-        s.name, s.source
-    );
-    println!(
-        "  largest size without wear particle below the first: {}",
-        fmt(b.lower)
-    );
-    println!(
-        "  smallest size giving a wear particle:               {}",
-        fmt(b.upper)
-    );
-    println!(
-        "  estimate (geometric mean):                          {}",
-        fmt(b.estimate)
-    );
-    if s.realisations > 1 {
-        print_tallies(s);
+impl std::fmt::Display for JunctionSweep {
+    /// The bracket against the target and, with several realisations, the tallies; the
+    /// last line (the output folder) without its line break.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (b, target) = (&self.bracket, self.target);
+        let size = |v: Option<f64>| {
+            v.map(|x| format!("{x:.4} L ({:.2} d*)", x / target))
+                .unwrap_or_else(|| "none".into())
+        };
+        writeln!(
+            f,
+            "junction sweep `{}` ({}), target d* = 32γE/σ_m² = {target:.4} L",
+            self.name, self.source
+        )?;
+        writeln!(
+            f,
+            "  largest size without wear particle below the first: {}",
+            size(b.lower)
+        )?;
+        writeln!(
+            f,
+            "  smallest size giving a wear particle:               {}",
+            size(b.upper)
+        )?;
+        writeln!(
+            f,
+            "  estimate (geometric mean):                          {}",
+            size(b.estimate)
+        )?;
+        if self.realisations > 1 {
+            self.write_tallies(f)?;
+        }
+        writeln!(
+            f,
+            "  target inside the bracket: {}; outcomes monotonic in d: {}",
+            self.target_inside_bracket, b.monotonic
+        )?;
+        write!(f, "outputs in {}", self.out.display())
     }
-    println!(
-        "  target inside the bracket: {}; outcomes monotonic in d: {}",
-        s.target_inside_bracket, b.monotonic
-    );
-    println!("outputs in {}", s.out.display());
 }
 
-/// Prints each size's tally.
-fn print_tallies(s: &JunctionSweep) {
-    println!(
-        "  realisations per size: {} (a size counts as making wear particles from half of them)",
-        s.realisations
-    );
-    for t in &s.tallies {
-        println!(
-            "    d = {:.4} L ({:.2} d*): wear particle {}/{}, separated {}, plastic flow {}",
-            t.size,
-            t.size / s.target,
-            t.wear_particle,
-            t.runs,
-            t.separated,
-            t.plastic_flow
-        );
+impl JunctionSweep {
+    /// Each size's tally, a line each.
+    fn write_tallies(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "  realisations per size: {} (a size counts as making wear particles from half of them)",
+            self.realisations
+        )?;
+        for t in &self.tallies {
+            writeln!(
+                f,
+                "    d = {:.4} L ({:.2} d*): wear particle {}/{}, separated {}, plastic flow {}",
+                t.size,
+                t.size / self.target,
+                t.wear_particle,
+                t.runs,
+                t.separated,
+                t.plastic_flow
+            )?;
+        }
+        Ok(())
     }
 }
 

@@ -1,5 +1,5 @@
-//! The calibration reports: measured values next to their targets (printed and in
-//! calibration.json), the run's metadata, and the charts.
+//! The calibration reports: measured values next to their targets (the terminal's
+//! table and calibration.json), the run's metadata, and the charts.
 
 use crate::config::SceneConfig;
 use crate::measure::{shear_of, AffineModuli, ShearProperties, TensionProperties};
@@ -143,7 +143,8 @@ impl Comparison {
         })
     }
 
-    fn ratio(&self) -> Option<f64> {
+    /// Measured over target, when both are known and the target is not 0.
+    pub fn ratio(&self) -> Option<f64> {
         match (self.measured, self.target) {
             (Some(m), Some(t)) if t != 0.0 => Some(m / t),
             _ => None,
@@ -151,17 +152,24 @@ impl Comparison {
     }
 }
 
-/// Prints the table of measured values and targets.
-pub fn print_comparison(title: &str, rows: &[Comparison]) {
+/// Writes the table of measured values and targets under `title`, a line each, the
+/// last without its line break (the terminal's table of `calibrate tension|shear`).
+pub fn write_comparison(
+    f: &mut std::fmt::Formatter<'_>,
+    title: &str,
+    rows: &[Comparison],
+) -> std::fmt::Result {
     let num = |v: Option<f64>| v.map(|x| format!("{x:.4e}")).unwrap_or_else(|| "—".into());
-    println!("{title}");
-    println!(
+    writeln!(f, "{title}")?;
+    write!(
+        f,
         "  {:<30} {:>12} {:>12} {:>8}  unit",
         "quantity", "measured", "target", "ratio"
-    );
+    )?;
     for r in rows {
-        println!(
-            "  {:<30} {:>12} {:>12} {:>8}  {}",
+        write!(
+            f,
+            "\n  {:<30} {:>12} {:>12} {:>8}  {}",
             r.quantity,
             num(r.measured),
             num(r.target),
@@ -169,8 +177,9 @@ pub fn print_comparison(title: &str, rows: &[Comparison]) {
                 .map(|x| format!("{x:.3}"))
                 .unwrap_or_else(|| "—".into()),
             r.unit
-        );
+        )?;
     }
+    Ok(())
 }
 
 /// What every calibration report records about its run.
@@ -237,7 +246,8 @@ fn series(label: &str, colour: (u8, u8, u8), points: Vec<(f64, f64)>, style: Sty
     }
 }
 
-/// Charts of a tension test: stress–strain, and lateral against axial strain.
+/// Charts of a tension test: stress–strain (`stress_strain.png`), and lateral against
+/// axial strain (`lateral_strain.png`), each with its file name.
 pub fn tension_charts(
     samples: &[StrainSample],
     t: &TensionProperties,
@@ -245,10 +255,38 @@ pub fn tension_charts(
     name: &str,
 ) -> Vec<(String, Chart)> {
     let e_max = samples.last().map(|s| s.strain[0]).unwrap_or(0.0);
-    let curve =
-        |f: &dyn Fn(&StrainSample) -> f64| samples.iter().map(|s| (s.strain[0], f(s))).collect();
     let reach = (1.5 * t.strain_at_peak).min(e_max);
-    let stress = Chart {
+    vec![
+        (
+            "stress_strain.png".into(),
+            tension_stress_chart(samples, t, m, name, (e_max, reach)),
+        ),
+        (
+            "lateral_strain.png".into(),
+            lateral_strain_chart(samples, t, m, name, reach),
+        ),
+    ]
+}
+
+/// `f` of every sample against its axial strain ε_xx.
+fn against_axial_strain(
+    samples: &[StrainSample],
+    f: &dyn Fn(&StrainSample) -> f64,
+) -> Vec<(f64, f64)> {
+    samples.iter().map(|s| (s.strain[0], f(s))).collect()
+}
+
+/// The stresses against ε_xx, with the initial slope and the targets E and σ_m;
+/// `(e_max, reach)`: the last strain and the slope lines' extent.
+fn tension_stress_chart(
+    samples: &[StrainSample],
+    t: &TensionProperties,
+    m: &Material,
+    name: &str,
+    (e_max, reach): (f64, f64),
+) -> Chart {
+    let curve = |f: &dyn Fn(&StrainSample) -> f64| against_axial_strain(samples, f);
+    Chart {
         title: format!("{name}: uniaxial tension"),
         x_label: "axial strain ε_xx".into(),
         y_label: "stress [E]".into(),
@@ -298,8 +336,20 @@ pub fn tension_charts(
         ],
         x_range: Some((0.0, e_max.max(1e-9))),
         y_range: None,
-    };
-    let lateral = Chart {
+    }
+}
+
+/// The lateral strains against ε_xx up to `reach`, with the fitted and the target
+/// ratio.
+fn lateral_strain_chart(
+    samples: &[StrainSample],
+    t: &TensionProperties,
+    m: &Material,
+    name: &str,
+    reach: f64,
+) -> Chart {
+    let curve = |f: &dyn Fn(&StrainSample) -> f64| against_axial_strain(samples, f);
+    Chart {
         title: format!("{name}: lateral strain"),
         x_label: "axial strain ε_xx".into(),
         y_label: "lateral strain −ε".into(),
@@ -335,14 +385,10 @@ pub fn tension_charts(
         ],
         x_range: Some((0.0, reach.max(1e-9))),
         y_range: None,
-    };
-    vec![
-        ("stress_strain.png".into(), stress),
-        ("lateral_strain.png".into(), lateral),
-    ]
+    }
 }
 
-/// The chart of a shear test: τ against γ.
+/// The chart of a shear test, τ against γ (`stress_strain.png`, with its file name).
 pub fn shear_charts(
     samples: &[StrainSample],
     s: &ShearProperties,

@@ -1,12 +1,11 @@
 //! The scene of a calibration test: the scene file given, or the test's embedded one,
-//! with the command line's overrides; built with its packing report; and the tests'
-//! progress bar.
+//! with the command line's overrides; built with its packing report.
 
 use super::options::SceneOptions;
+use super::StudyProgress;
 use crate::config::SceneConfig;
 use crate::runner::{load_scene, PackingCache};
 use crate::scene::{build_scene, Scene};
-use indicatif::{ProgressBar, ProgressStyle};
 
 /// Loads the scene file, or the embedded `(text, name)` when none is given, with the
 /// command line's overrides and then `extra` ones.
@@ -29,31 +28,15 @@ pub fn load_calibration_scene(
     Ok((config, embedded.1.to_string()))
 }
 
-/// A progress bar (hidden when quiet).
-pub fn progress_bar(quiet: bool, len: u64, unit: &str) -> ProgressBar {
-    let bar = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(len)
-    };
-    let template =
-        format!("{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}");
-    bar.set_style(
-        ProgressStyle::with_template(&template)
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar
-}
-
-/// Builds a scene with cached packings, saying what the packing reached.
-pub fn build_calibration_scene(config: &SceneConfig, quiet: bool) -> anyhow::Result<Scene> {
+/// Builds a scene with cached packings. Says through `progress` what each packing
+/// reached (a note) and when one stopped short of its stress tolerance (a warning),
+/// with a spinner while a packing is generated.
+pub fn build_calibration_scene(
+    config: &SceneConfig,
+    progress: &dyn StudyProgress,
+) -> anyhow::Result<Scene> {
     let mut cache = PackingCache::default_location();
-    let spinner = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new_spinner()
-    };
+    let spinner = progress.spinner();
     let scene = build_scene(config, &mut cache, &mut |p| {
         spinner.set_message(format!(
             "generating packing: stage {} step {} mean stress {:+.2e} E",
@@ -63,21 +46,19 @@ pub fn build_calibration_scene(config: &SceneConfig, quiet: bool) -> anyhow::Res
     })?;
     spinner.finish_and_clear();
     for r in &scene.packings {
-        if !quiet {
-            eprintln!(
-                "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",
-                r.steps,
-                if cache.hits > 0 { " (cached)" } else { "" },
-                r.fraction,
-                r.coordination,
-                r.mean_stress
-            );
-        }
+        progress.note(&format!(
+            "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",
+            r.steps,
+            if cache.hits > 0 { " (cached)" } else { "" },
+            r.fraction,
+            r.coordination,
+            r.mean_stress
+        ));
         if !r.converged {
-            eprintln!(
+            progress.warning(&format!(
                 "warning: the packing did not reach the stress tolerance {:.1e} E (mean stress {:+.2e} E)",
                 config.packing.stress_tolerance, r.mean_stress
-            );
+            ));
         }
     }
     Ok(scene)

@@ -7,6 +7,8 @@ use super::junction_run::JunctionRun;
 use crate::measure::{DStarBracket, JunctionOutcome, SizeTally};
 use crate::output::{Chart, ChartSeries as Series, Style};
 
+/// junction.png: each test's largest detached cluster side / d against its size d,
+/// marked by outcome, with the wear threshold, the target d* and the bracket.
 pub(super) fn outcome_chart(
     results: &[JunctionRun],
     b: &DStarBracket,
@@ -15,47 +17,58 @@ pub(super) fn outcome_chart(
     realisations: usize,
     name: &str,
 ) -> Chart {
-    let pick = |o: JunctionOutcome| -> Vec<(f64, f64)> {
-        results
-            .iter()
-            .map(|r| &r.result)
-            .filter(|r| r.outcome == o)
-            .map(|r| (r.size, r.largest_debris_side / r.size))
-            .collect()
-    };
     let d_max = d_max(results.iter().map(|r| r.result.size), target);
     let y_max = results
         .iter()
         .map(|r| r.result.largest_debris_side / r.result.size)
         .fold(1.2, f64::max)
         * 1.05;
-    let mut series = vec![
-        Series {
-            label: "plastic flow".into(),
-            colour: BLUE,
-            points: pick(JunctionOutcome::PlasticFlow),
-            style: Style::Markers,
-        },
-        Series {
-            label: "wear particle".into(),
-            colour: RED,
-            points: pick(JunctionOutcome::WearParticle),
-            style: Style::Markers,
-        },
-        Series {
-            label: "separated (no wear particle)".into(),
-            colour: PURPLE,
-            points: pick(JunctionOutcome::Separated),
-            style: Style::Markers,
-        },
-        Series {
-            label: format!("wear threshold {wear_fraction} d"),
-            colour: GREY,
-            points: vec![(0.0, wear_fraction), (d_max, wear_fraction)],
-            style: Style::Dashed,
-        },
-    ];
+    let mut series = outcome_markers(results);
+    series.push(Series {
+        label: format!("wear threshold {wear_fraction} d"),
+        colour: GREY,
+        points: vec![(0.0, wear_fraction), (d_max, wear_fraction)],
+        style: Style::Dashed,
+    });
     series.extend(target_and_bracket_lines(b, target, y_max));
+    Chart {
+        title: format!("{name}: junction outcome against size"),
+        x_label: "junction size d [L]".into(),
+        y_label: "largest detached cluster side / d".into(),
+        series,
+        notes: outcome_notes(b, target, realisations),
+        x_range: Some((0.0, d_max)),
+        y_range: Some((0.0, y_max)),
+    }
+}
+
+/// The tests as markers, (d, largest detached side / d), one series per outcome.
+fn outcome_markers(results: &[JunctionRun]) -> Vec<Series> {
+    let markers = |label: &str, colour, o: JunctionOutcome| Series {
+        label: label.to_string(),
+        colour,
+        points: results
+            .iter()
+            .map(|r| &r.result)
+            .filter(|r| r.outcome == o)
+            .map(|r| (r.size, r.largest_debris_side / r.size))
+            .collect(),
+        style: Style::Markers,
+    };
+    vec![
+        markers("plastic flow", BLUE, JunctionOutcome::PlasticFlow),
+        markers("wear particle", RED, JunctionOutcome::WearParticle),
+        markers(
+            "separated (no wear particle)",
+            PURPLE,
+            JunctionOutcome::Separated,
+        ),
+    ]
+}
+
+/// The outcome chart's notes: the target, the bracket, the estimate and, with several
+/// realisations, where their counts are.
+fn outcome_notes(b: &DStarBracket, target: f64, realisations: usize) -> Vec<String> {
     let mut notes = vec![
         format!("target d* = {target:.4} L"),
         bracket_note(b),
@@ -69,15 +82,7 @@ pub(super) fn outcome_chart(
             "{realisations} realisations per size: markers overlap (counts: junction_probability.png)"
         ));
     }
-    Chart {
-        title: format!("{name}: junction outcome against size"),
-        x_label: "junction size d [L]".into(),
-        y_label: "largest detached cluster side / d".into(),
-        series,
-        notes,
-        x_range: Some((0.0, d_max)),
-        y_range: Some((0.0, y_max)),
-    }
+    notes
 }
 
 /// Dashed vertical lines from 0 to `y_max`: the target d* (green) and the bracket's
@@ -153,6 +158,8 @@ pub(super) fn probability_chart(
     }
 }
 
+/// junction_stress.png: the shear stress on each test's junction, shear force / (d B)
+/// \[E\], against the top body's travel / d.
 pub(super) fn stress_chart(results: &[JunctionRun], name: &str) -> Chart {
     let palette = [
         BLUE,

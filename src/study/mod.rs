@@ -26,7 +26,7 @@ mod tradeoff_trial;
 mod tradeoff_variants;
 
 pub use analyze::{analyze, Analysis};
-pub use calibrate::material_test;
+pub use calibrate::{material_test, Comparison, MaterialTest, MeasuredProperties};
 pub use calibrate_junction::{junction_sweep, JunctionRun, JunctionSweep};
 pub use junction_test::run_junction;
 pub use options::{

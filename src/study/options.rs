@@ -21,8 +21,6 @@ pub struct MaterialTestOptions {
     pub scene: SceneOptions,
     /// Output folder (default `runs/calibrate-<test>-<scene>-<time>`).
     pub out: Option<PathBuf>,
-    /// Quiet: no progress bar.
-    pub quiet: bool,
 }
 
 /// `calibrate junction`: the junction sweep over the size d.
@@ -42,8 +40,6 @@ pub struct JunctionSweepOptions {
     pub realisations: u32,
     /// Output folder (default `runs/calibrate-junction-<scene>-<time>`).
     pub out: Option<PathBuf>,
-    /// Quiet: no progress bar.
-    pub quiet: bool,
 }
 
 /// `sweep`: the members of a sweep file.
