@@ -475,6 +475,33 @@ fn a_script_reads_the_junction_sweeps_typed_result() {
     assert_eq!(calibration_json(&sweep.out)["realisations"], 2);
 }
 
+/// A script's sweep with no realisation (the options' default) is refused before
+/// anything runs, with the accepted range, instead of testing nothing.
+#[test]
+fn a_junction_sweep_without_realisations_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("small-junction.toml");
+    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
+    let options = study::JunctionSweepOptions {
+        scene: study::SceneOptions {
+            choice: SceneChoice {
+                path: Some(scene),
+                ..SceneChoice::default()
+            },
+            threads: None,
+        },
+        sizes: vec![0.05],
+        out: Some(dir.path().join("j")),
+        ..Default::default()
+    };
+    let e = study::junction_sweep(&options, "test", &study::Silent).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "realisations = 0: a junction sweep tests each size 1 to 64 times"
+    );
+    assert!(!dir.path().join("j").exists());
+}
+
 /// A script's tension test: `study::material_test` on a 6 d0 cube (about 250
 /// particles) with nothing shown. The typed result carries the fitted properties,
 /// which obey the affine bounds (E ≤ E_aff, ¼ − 0.02 < ν < ½, as

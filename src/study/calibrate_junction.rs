@@ -119,7 +119,13 @@ struct Plan {
 impl Plan {
     fn new(args: &JunctionSweepOptions, base: &SceneConfig) -> anyhow::Result<Self> {
         let target = base.material()?.critical_length();
-        let realisations = args.realisations as usize; // ≥ 1 (the argument's range)
+        if !(1..=64).contains(&args.realisations) {
+            anyhow::bail!(
+                "realisations = {}: a junction sweep tests each size 1 to 64 times",
+                args.realisations
+            );
+        }
+        let realisations = args.realisations as usize;
         let first_position = base.junction.as_ref().map_or(0.5, |j| j.position);
         // Realisation k's junction centre, a k/N turn of the periodic x axis on.
         let positions = (0..realisations)

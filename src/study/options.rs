@@ -36,7 +36,7 @@ pub struct JunctionSweepOptions {
     pub refine: u32,
     /// Realisations per size: the junction cut at N x positions of the same packing,
     /// junction.position + k/N of L_x (k = 0…N−1). A size counts as making wear
-    /// particles when at least half its realisations do.
+    /// particles when at least half its realisations do. 1 to 64.
     pub realisations: u32,
     /// Output folder (default `runs/calibrate-junction-<scene>-<time>`).
     pub out: Option<PathBuf>,
