@@ -1,6 +1,7 @@
 //! `thirdbody bench`: throughput of the simulation step on a scene.
 
 use super::bench_scaling::BenchScaling;
+use super::bench_stages::{BenchScene, StageTimes};
 use super::options::BenchOptions;
 use crate::config::SceneConfig;
 use crate::output::process_cpu_seconds;
@@ -9,7 +10,7 @@ use crate::runner::{particle_steps_per_second, set_threads, PackingCache};
 use crate::scene::build_scene;
 use crate::sim::{Simulation, StepTimers};
 use anyhow::bail;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// What `bench` measured: the plain timing, or the speed-up over one thread.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,17 +28,6 @@ impl std::fmt::Display for Bench {
             Bench::Scaling(s) => s.fmt(f),
         }
     }
-}
-
-/// The scene timed: its name and size.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BenchScene {
-    /// The scene file (or embedded scene), or `DIR at step N` for `--from`.
-    pub source: String,
-    /// The scene's `name`.
-    pub name: String,
-    /// Particles.
-    pub particles: usize,
 }
 
 /// Builds the scene (packings from the cache), or restores a run's checkpoint with
@@ -103,35 +93,6 @@ fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, S
             let mut cache = PackingCache::default_location();
             let built = build_scene(&config, &mut cache, &mut |_| {})?;
             Ok((config, name, built.sim))
-        }
-    }
-}
-
-/// Time per step of each stage of the step \[ms\].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StageTimes {
-    /// The neighbour list: sorting and building \[ms\].
-    pub neighbours: f64,
-    /// Sorting the particles into cells \[ms\].
-    pub sort: f64,
-    /// Building the list \[ms\].
-    pub list: f64,
-    /// The pair forces \[ms\].
-    pub forces: f64,
-    /// The integration \[ms\].
-    pub integration: f64,
-}
-
-impl StageTimes {
-    /// The timers' totals over `steps` steps, per step \[ms\].
-    pub fn per_step(t: &StepTimers, steps: u64) -> Self {
-        let per = |d: Duration| d.as_secs_f64() / steps.max(1) as f64 * 1e3;
-        StageTimes {
-            neighbours: per(t.neighbours),
-            sort: per(t.neighbour_sort),
-            list: per(t.list_build()),
-            forces: per(t.forces),
-            integration: per(t.integration),
         }
     }
 }

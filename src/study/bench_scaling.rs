@@ -10,7 +10,7 @@
 //! thread's is the host's ceiling for that many threads (shared caches, memory
 //! bandwidth, clock), which no parallel step can beat.
 
-use super::bench::{BenchScene, StageTimes};
+use super::bench_stages::{BenchScene, StageTimes};
 use crate::runner::particle_steps_per_second;
 use crate::sim::{BlowUp, Simulation, StepTimers};
 use std::time::{Duration, Instant};

@@ -36,9 +36,9 @@ pub use options::{
 pub use progress::{Collected, LineKind, Silent, StudyProgress};
 pub use report::{report, Report, ReportRow};
 pub use run_tables::{RunTables, SeriesPoint};
-pub use sweep::{sweep, SweepMember, SweepOutcome};
+pub use sweep::{sweep, SweepOutcome};
 pub use sweep_jobs::{MemberEnd, SweepRun};
-pub use sweep_plan::MemberState;
+pub use sweep_plan::{MemberState, SweepMember};
 pub use tradeoff::{tradeoff, Tradeoff};
 pub use tradeoff_table::{Row as TradeoffRow, SceneResult};
 pub use tradeoff_trial::{run_trial, Trial};
@@ -46,9 +46,11 @@ pub use tradeoff_variants::{Role as VariantRole, Variant};
 
 mod bench;
 mod bench_scaling;
+mod bench_stages;
 mod video_from_dumps;
 
-pub use bench::{bench, Bench, BenchScene, BenchTiming, StageTimes};
+pub use bench::{bench, Bench, BenchTiming};
 pub use bench_scaling::BenchScaling;
+pub use bench_stages::{BenchScene, StageTimes};
 pub use options::{BenchOptions, VideoOptions};
 pub use video_from_dumps::{video_from_dumps, RenderedVideo};

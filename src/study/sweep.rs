@@ -8,11 +8,11 @@
 
 use super::options::SweepOptions;
 use super::sweep_jobs::SweepRun;
-use super::sweep_plan::{load, run_options, state_of, MemberState, Planned, Sweep};
+use super::sweep_plan::{load, member_of, run_options, MemberState, Sweep, SweepMember};
 use super::StudyProgress;
 use crate::runner::{RunOutcome, ViewFactory};
 use anyhow::{bail, Context};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// What `sweep` did, as its options asked.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,50 +32,6 @@ pub enum SweepOutcome {
     },
     /// The unfinished members ran as child processes.
     Ran(SweepRun),
-}
-
-/// A member of a sweep and where it stands.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepMember {
-    /// Its position in the sweep file's order, the K of `--member K` [-].
-    pub index: usize,
-    /// Its label, the name of its folder.
-    pub label: String,
-    /// Its overrides: the sweep file's, then the command's `--set`.
-    pub set: Vec<String>,
-    /// Its run length [steps].
-    pub run_steps: u64,
-    /// Its run folder, `<out>/<label>`.
-    pub dir: PathBuf,
-    /// Where it stands on disk.
-    pub state: MemberState,
-}
-
-/// The member's line of `sweep --list`: index, label, run length, state, overrides.
-impl std::fmt::Display for SweepMember {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{:>3}  {:<32} {:>10} steps  {}  [{}]",
-            self.index,
-            self.label,
-            self.run_steps,
-            self.state.as_str(),
-            self.set.join(" ")
-        )
-    }
-}
-
-/// The member planned as `p`, with its state on disk.
-fn member_of(p: &Planned) -> anyhow::Result<SweepMember> {
-    Ok(SweepMember {
-        index: p.member.index,
-        label: p.member.label.clone(),
-        set: p.member.set.clone(),
-        run_steps: p.run_steps,
-        dir: p.dir.clone(),
-        state: state_of(p)?,
-    })
 }
 
 fn write_index(sweep: &Sweep) -> anyhow::Result<()> {

@@ -3,8 +3,9 @@
 //! forwarded to them (they write checkpoints; the same command resumes them).
 
 use super::options::SweepOptions;
-use super::sweep::SweepMember;
-use super::sweep_plan::{command_for, last_series_step, run_options, state_of, MemberState, Sweep};
+use super::sweep_plan::{
+    command_for, last_series_step, run_options, state_of, MemberState, Sweep, SweepMember,
+};
 use super::StudyProgress;
 use crate::output::human_duration;
 use crate::runner::interrupt_flag;

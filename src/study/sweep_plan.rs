@@ -207,3 +207,47 @@ pub(super) fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) ->
     }
     c
 }
+
+/// A member of a sweep and where it stands.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepMember {
+    /// Its position in the sweep file's order, the K of `--member K` [-].
+    pub index: usize,
+    /// Its label, the name of its folder.
+    pub label: String,
+    /// Its overrides: the sweep file's, then the command's `--set`.
+    pub set: Vec<String>,
+    /// Its run length [steps].
+    pub run_steps: u64,
+    /// Its run folder, `<out>/<label>`.
+    pub dir: PathBuf,
+    /// Where it stands on disk.
+    pub state: MemberState,
+}
+
+/// The member's line of `sweep --list`: index, label, run length, state, overrides.
+impl std::fmt::Display for SweepMember {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{:>3}  {:<32} {:>10} steps  {}  [{}]",
+            self.index,
+            self.label,
+            self.run_steps,
+            self.state.as_str(),
+            self.set.join(" ")
+        )
+    }
+}
+
+/// The member planned as `p`, with its state on disk.
+pub(super) fn member_of(p: &Planned) -> anyhow::Result<SweepMember> {
+    Ok(SweepMember {
+        index: p.member.index,
+        label: p.member.label.clone(),
+        set: p.member.set.clone(),
+        run_steps: p.run_steps,
+        dir: p.dir.clone(),
+        state: state_of(p)?,
+    })
+}
