@@ -36,7 +36,8 @@
 //!   run`, [`runner::Session`] the panel's scene, [`runner::PackingCache`] keeps
 //!   packings on disk.
 //! * [`study`]: the calibration tests, the speed-for-accuracy trade, sweeps, their
-//!   reports and re-analysis, each a function of typed options.
+//!   reports and re-analysis, `bench` and videos from dumps, each a function of typed
+//!   options that reports through a [`study::StudyProgress`] and returns a typed result.
 //! * [`app`]: the `thirdbody` command line: it parses, fills the library's options and
 //!   prints.
 //! * `gui` (feature `gui`): the egui panel on a running scene.

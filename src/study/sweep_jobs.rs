@@ -38,7 +38,7 @@ pub struct SweepRun {
     /// Interrupted: the running members wrote checkpoints and the queued ones were not
     /// started; the same command resumes them.
     pub interrupted: bool,
-    /// Wall time from the first start to the last end [s].
+    /// Wall time from the first start to the last end \[s\].
     pub seconds: f64,
 }
 
@@ -54,7 +54,7 @@ pub struct MemberEnd {
     pub failure: Option<String>,
     /// Where it stands after the end (done, or resumable after an interruption).
     pub state: MemberState,
-    /// Its wall time [s].
+    /// Its wall time \[s\].
     pub seconds: f64,
 }
 

@@ -217,7 +217,7 @@ pub struct SweepMember {
     pub label: String,
     /// Its overrides: the sweep file's, then the command's `--set`.
     pub set: Vec<String>,
-    /// Its run length [steps].
+    /// Its run length \[steps\].
     pub run_steps: u64,
     /// Its run folder, `<out>/<label>`.
     pub dir: PathBuf,
