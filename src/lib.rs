@@ -37,7 +37,7 @@
 //!   packings on disk.
 //! * [`study`]: the calibration tests, the speed-for-accuracy trade, sweeps, their
 //!   reports and re-analysis, `bench` and videos from dumps, each a function of typed
-//!   options that reports through a [`study::StudyProgress`] and returns a typed result.
+//!   options that reports through a [`runner::Progress`] and returns a typed result.
 //! * [`app`]: the `thirdbody` command line: it parses, fills the library's options and
 //!   prints.
 //! * `gui` (feature `gui`): the egui panel on a running scene.

@@ -10,9 +10,10 @@ use thirdbody::measure::{
 };
 use thirdbody::model::{LargePairRule, Material, PairLaw};
 use thirdbody::runner::SceneChoice;
+use thirdbody::runner::{Collected, LineKind, Silent};
 use thirdbody::scene::{time_step, StrainLoad, StrainSample};
 use thirdbody::sim::{Domain, Particles, Precision, Simulation, SimulationSettings};
-use thirdbody::study::{self, run_junction, LineKind};
+use thirdbody::study::{self, run_junction};
 
 mod common;
 use common::{build, scene_config};
@@ -426,7 +427,7 @@ fn a_script_reads_the_junction_sweeps_typed_result() {
         out: Some(dir.path().join("j")),
         ..Default::default()
     };
-    let progress = study::Collected::default();
+    let progress = Collected::default();
     let sweep = study::junction_sweep(&options, "test", &progress).unwrap();
     assert!((sweep.target - 0.1).abs() < 1e-12, "d* = {}", sweep.target);
     let positions: Vec<f64> = sweep.runs.iter().map(|r| r.position).collect();
@@ -494,7 +495,7 @@ fn a_junction_sweep_without_realisations_is_refused() {
         out: Some(dir.path().join("j")),
         ..Default::default()
     };
-    let e = study::junction_sweep(&options, "test", &study::Silent).unwrap_err();
+    let e = study::junction_sweep(&options, "test", &Silent).unwrap_err();
     assert_eq!(
         e.to_string(),
         "realisations = 0: a junction sweep tests each size 1 to 64 times"
@@ -524,7 +525,7 @@ fn a_script_reads_the_tension_tests_typed_result() {
         },
         out: Some(dir.path().join("t")),
     };
-    let test = study::material_test(&options, StrainTest::Tension, "test", &study::Silent).unwrap();
+    let test = study::material_test(&options, StrainTest::Tension, "test", &Silent).unwrap();
     let study::MeasuredProperties::Tension(t) = test.measured else {
         panic!("{:?}", test.measured)
     };

@@ -25,6 +25,7 @@ fn cached(config: &thirdbody::config::SceneConfig) -> Scene {
         dir: Some(std::env::temp_dir().join("thirdbody-test-cache")),
         hits: 0,
         misses: 0,
+        warnings: Vec::new(),
     };
     build_scene(config, &mut cache, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"))
 }
@@ -102,6 +103,7 @@ fn fails_loudly(extra: &[&str], what: &str) {
         dir: Some(std::env::temp_dir().join("thirdbody-test-cache")),
         hits: 0,
         misses: 0,
+        warnings: Vec::new(),
     };
     let blow_up = match build_scene(&config, &mut cache, &mut |_| {}) {
         Err(thirdbody::scene::SceneError::Packing(b)) => b,

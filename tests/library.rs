@@ -9,7 +9,7 @@ use thirdbody::config::SceneConfig;
 use thirdbody::output::{FrameSink, RunDir};
 use thirdbody::runner::{
     run, Flow, FrameDue, FrameObserver, Observer, Reached, RunOptions, RunStatus, Runner,
-    SceneChoice, Trigger,
+    SceneChoice, Silent, Trigger,
 };
 use thirdbody::window_capture::WindowCapture;
 
@@ -27,7 +27,6 @@ fn tiny(steps: u64, out: &std::path::Path) -> RunOptions {
         },
         out: Some(out.to_path_buf()),
         steps: Some(steps),
-        quiet: true,
         ..RunOptions::default()
     }
 }
@@ -45,16 +44,15 @@ fn a_library_run_and_its_continuation_match_one_run() {
                     _: &dyn Fn(String)|
      -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
     let views = &mut none;
-    let a = run(&tiny(120, &one), views).unwrap();
+    let a = run(&tiny(120, &one), views, &Silent).unwrap();
     assert_eq!((a.status.as_str(), a.steps), ("completed", 120));
-    run(&tiny(70, &two), views).unwrap();
+    run(&tiny(70, &two), views, &Silent).unwrap();
     let resume = RunOptions {
         resume: Some(two.clone()),
         steps: Some(120),
-        quiet: true,
         ..RunOptions::default()
     };
-    let b = run(&resume, views).unwrap();
+    let b = run(&resume, views, &Silent).unwrap();
     assert_eq!((b.status.as_str(), b.steps), ("completed", 50));
     for d in [&one, &two] {
         let s = RunStatus::read(d).expect("status.json");
@@ -170,7 +168,7 @@ fn the_run_loop_calls_each_observer_on_its_trigger_and_moves_no_bit() {
 /// particles, its `Display` ending in the rate it returns.
 #[test]
 fn studies_called_from_a_script_return_what_they_measured() {
-    use thirdbody::study::{self, Bench, Silent};
+    use thirdbody::study::{self, Bench};
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let mut options = tiny(300, &out);
@@ -180,7 +178,7 @@ fn studies_called_from_a_script_return_what_they_measured() {
                     _: (DVec3, DVec3),
                     _: &dyn Fn(String)|
      -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
-    run(&options, &mut none).unwrap();
+    run(&options, &mut none, &Silent).unwrap();
 
     let analysis = study::analyze(&study::AnalyzeOptions {
         run_dir: out.clone(),
@@ -217,14 +215,17 @@ fn studies_called_from_a_script_return_what_they_measured() {
     let pngs = std::fs::read_dir(&frames).unwrap().count();
     assert_eq!(pngs, dumps);
 
-    let bench = study::bench(&study::BenchOptions {
-        scene: study::SceneOptions {
-            choice: options.scene.clone(),
-            threads: None,
+    let bench = study::bench(
+        &study::BenchOptions {
+            scene: study::SceneOptions {
+                choice: options.scene.clone(),
+                threads: None,
+            },
+            steps: 20,
+            ..Default::default()
         },
-        steps: 20,
-        ..Default::default()
-    })
+        &Silent,
+    )
     .unwrap();
     let Bench::Timing(t) = &bench else {
         panic!("bench without --scaling gives a timing")

@@ -7,9 +7,8 @@ use glam::DVec3;
 use std::path::Path;
 use thirdbody::config::SceneConfig;
 use thirdbody::output::{FrameSink, RunDir};
-use thirdbody::study::{
-    self, Collected, MemberState, ReportOptions, Silent, SweepOptions, SweepOutcome,
-};
+use thirdbody::runner::{Collected, LineKind, Silent};
+use thirdbody::study::{self, MemberState, ReportOptions, SweepOptions, SweepOutcome};
 
 /// Two tiny members (p_N = 0.01 and 0.02 E) of the embedded scene, 150 steps each.
 fn write_sweep(dir: &Path) -> std::path::PathBuf {
@@ -58,7 +57,6 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
         out: Some(out.clone()),
         threads: Some(1),
         slurm_time: "01:00:00".into(),
-        quiet: true,
         ..SweepOptions::default()
     };
     let before = listed(&options);
@@ -94,6 +92,23 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
             other => panic!("member {k} gave {other:?}"),
         }
     }
+    // A member run in this process speaks through the sweep's channel: its header, its
+    // packing and its last line, for each member, and no warning.
+    let lines = said.lines();
+    let notes = |prefix: &str| {
+        lines
+            .iter()
+            .filter(|(kind, l)| *kind == LineKind::Note && l.starts_with(prefix))
+            .count()
+    };
+    assert_eq!(notes("thirdbody "), 2, "{lines:?}");
+    assert_eq!(notes("packing 0: "), 2, "{lines:?}");
+    assert_eq!(notes("completed at step 150 of 150"), 2, "{lines:?}");
+    assert!(
+        lines.iter().all(|(kind, _)| *kind == LineKind::Note),
+        "{lines:?}"
+    );
+    let said = Collected::default();
     let again = SweepOptions {
         member: Some(0),
         ..options.clone()
@@ -103,7 +118,7 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
         matches!(&outcome, SweepOutcome::AlreadyDone(m) if m.label == "p0.01"),
         "{outcome:?}"
     );
-    // A member run says nothing on the study's channel (the run itself is quiet).
+    // A member already done runs nothing and says nothing.
     assert!(said.lines().is_empty(), "{:?}", said.lines());
     assert!(listed(&options)
         .iter()

@@ -25,6 +25,7 @@ fn cached(config: &SceneConfig) -> Scene {
         dir: Some(std::env::temp_dir().join("thirdbody-test-cache")),
         hits: 0,
         misses: 0,
+        warnings: Vec::new(),
     };
     build_scene(config, &mut cache, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"))
 }

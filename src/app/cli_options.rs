@@ -50,7 +50,6 @@ impl From<&SweepArgs> for SweepOptions {
             set: a.set.clone(),
             threads: a.threads,
             slurm_time: a.slurm_time.clone(),
-            quiet: a.quiet,
         }
     }
 }

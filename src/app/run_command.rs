@@ -2,6 +2,7 @@
 //! for as view sinks, then the library's [`crate::runner::run`].
 
 use super::cli::{RunArgs, SceneArgs};
+use super::terminal_progress::TerminalProgress;
 use crate::runner::{set_threads, RunOptions, RunOutcome, SceneChoice};
 
 /// The scene the command line names.
@@ -20,7 +21,6 @@ pub fn run_options(args: &RunArgs, command_line: &str) -> RunOptions {
         out: args.target.out.clone(),
         distance: args.target.distance,
         steps: args.target.steps,
-        quiet: args.quiet,
         checkpoint_every: args.checkpoint_every,
         resume: args.resume.clone(),
         video: args.video.clone(),
@@ -32,13 +32,18 @@ pub fn run_options(args: &RunArgs, command_line: &str) -> RunOptions {
 pub fn run(args: &RunArgs, command_line: &str) -> anyhow::Result<RunOutcome> {
     set_threads(args.target.scene.threads)?;
     let options = run_options(args, command_line);
+    let progress = TerminalProgress::new(args.quiet);
     #[cfg(feature = "rerun")]
     {
         let viewer = &args.target.viewer;
-        crate::runner::run(&options, &mut |config, dir, cell, say| {
-            super::viewer::start_sinks(viewer, config, dir, cell, say)
-        })
+        crate::runner::run(
+            &options,
+            &mut |config, dir, cell, say| {
+                super::viewer::start_sinks(viewer, config, dir, cell, say)
+            },
+            &progress,
+        )
     }
     #[cfg(not(feature = "rerun"))]
-    crate::runner::run(&options, &mut |_, _, _, _| Ok(Vec::new()))
+    crate::runner::run(&options, &mut |_, _, _, _| Ok(Vec::new()), &progress)
 }

@@ -2,6 +2,7 @@
 //! ([`crate::runner`]).
 
 use super::cli::{CheckArgs, ExportArgs};
+use super::terminal_progress::TerminalProgress;
 use crate::runner;
 
 /// `thirdbody check SCENE...`.
@@ -11,6 +12,7 @@ pub fn check(args: &CheckArgs) -> anyhow::Result<()> {
 
 /// `thirdbody export`.
 pub fn export(args: &ExportArgs) -> anyhow::Result<()> {
-    eprintln!("{}", runner::export_particles(&args.into())?);
+    let exported = runner::export_particles(&args.into(), &TerminalProgress::new(false))?;
+    eprintln!("{exported}");
     Ok(())
 }

@@ -117,7 +117,10 @@ pub fn analyze(args: &AnalyzeArgs) -> anyhow::Result<()> {
 
 /// `thirdbody bench` (and `bench --scaling`).
 pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
-    println!("{}", study::bench(&args.into())?);
+    println!(
+        "{}",
+        study::bench(&args.into(), &TerminalProgress::new(false))?
+    );
     Ok(())
 }
 

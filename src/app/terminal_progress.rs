@@ -1,32 +1,56 @@
-//! The terminal's [`StudyProgress`]: notes on standard error unless quiet, warnings on
+//! The terminal's [`Progress`]: notes on standard error unless quiet, warnings on
 //! standard error always, partial results on standard output, indicatif bars and
-//! spinners (hidden when quiet).
+//! spinners (hidden when quiet). While a bar is drawing, notes and warnings are printed
+//! above it (`ProgressBar::println`), so they do not tear it.
 
-use crate::study::StudyProgress;
+use crate::runner::Progress;
 use indicatif::{ProgressBar, ProgressStyle};
+use std::sync::Mutex;
 
-/// Prints a study's narration to the terminal.
-#[derive(Debug, Clone, Copy, Default)]
+/// Prints what a run or a study says to the terminal.
+#[derive(Debug, Default)]
 pub struct TerminalProgress {
     /// No notes and no bars (warnings and results still print).
     pub quiet: bool,
+    /// The last bar handed out, while it draws.
+    drawing: Mutex<Option<ProgressBar>>,
 }
 
 impl TerminalProgress {
     /// The terminal, quiet or not.
     pub fn new(quiet: bool) -> Self {
-        Self { quiet }
+        Self {
+            quiet,
+            drawing: Mutex::new(None),
+        }
+    }
+
+    /// Prints a line on standard error, above the bar that is drawing if there is one.
+    fn line(&self, line: &str) {
+        let drawing = self.drawing.lock().ok();
+        match drawing.as_ref().and_then(|d| d.as_ref()) {
+            Some(bar) if !bar.is_hidden() && !bar.is_finished() => bar.println(line),
+            _ => eprintln!("{line}"),
+        }
+    }
+
+    /// Keeps `bar` as the one that draws, and hands it out.
+    fn drawing(&self, bar: ProgressBar) -> ProgressBar {
+        if let Ok(mut d) = self.drawing.lock() {
+            *d = Some(bar.clone());
+        }
+        bar
     }
 }
 
-impl StudyProgress for TerminalProgress {
+impl Progress for TerminalProgress {
     fn note(&self, line: &str) {
         if !self.quiet {
-            eprintln!("{line}");
+            self.line(line);
         }
     }
     fn warning(&self, line: &str) {
-        eprintln!("{line}");
+        self.line(line);
     }
     fn partial(&self, line: &str) {
         println!("{line}");
@@ -37,20 +61,20 @@ impl StudyProgress for TerminalProgress {
         }
         let bar = ProgressBar::new(len);
         let template = format!(
-            "{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · ETA {{eta}} {{msg}}"
+            "{{elapsed_precise}} [{{bar:30}}] {{pos}}/{{len}} {unit} · {{per_sec}} · ETA {{eta}} {{msg}}"
         );
         bar.set_style(
             ProgressStyle::with_template(&template)
                 .unwrap_or_else(|_| ProgressStyle::default_bar())
                 .progress_chars("=> "),
         );
-        bar
+        self.drawing(bar)
     }
     fn spinner(&self) -> ProgressBar {
         if self.quiet {
             ProgressBar::hidden()
         } else {
-            ProgressBar::new_spinner()
+            self.drawing(ProgressBar::new_spinner())
         }
     }
 }

@@ -88,6 +88,9 @@ pub enum Event {
     Resetting,
     /// Packing generation progress during a reset.
     Progress(String),
+    /// A line the scene's run says: a regime change, a particle lost through a rigid
+    /// layer, a packing-cache warning (these start with `warning:`).
+    Said(String),
     /// The scene was built anew; its outputs go to `run_dir`.
     ResetDone {
         /// The new run folder.

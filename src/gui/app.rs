@@ -143,6 +143,10 @@ impl<'a> PanelApp<'a> {
                     format!("step {step}: run length reached, paused (Resume goes on)"),
                 ),
                 Event::Resetting => self.say(Color32::GRAY, "building the scene anew…".into()),
+                Event::Said(line) if line.starts_with("warning:") => {
+                    self.say(Color32::YELLOW, line)
+                }
+                Event::Said(line) => self.say(Color32::GRAY, line),
                 Event::Progress(p) => {
                     if self
                         .log

@@ -3,7 +3,7 @@
 //! XYZ file.
 
 use super::options::ExportOptions;
-use super::{load_scene, restore_checkpoint, PackingCache};
+use super::{load_scene, restore_checkpoint, PackingCache, Progress};
 use crate::config::SceneConfig;
 use crate::frame::ParticleDump;
 use crate::output::{write_lammps_data, write_xyz, DumpWear};
@@ -39,9 +39,13 @@ impl std::fmt::Display for Exported {
     }
 }
 
-/// Writes the export file and says what it holds.
-pub fn export_particles(options: &ExportOptions) -> anyhow::Result<Exported> {
-    let (config, dump, title) = exported_state(options)?;
+/// Writes the export file and says what it holds; the packing cache's warnings go to
+/// `progress`.
+pub fn export_particles(
+    options: &ExportOptions,
+    progress: &dyn Progress,
+) -> anyhow::Result<Exported> {
+    let (config, dump, title) = exported_state(options, progress)?;
     let path = &options.out;
     let xyz = path
         .extension()
@@ -56,7 +60,10 @@ pub fn export_particles(options: &ExportOptions) -> anyhow::Result<Exported> {
 
 /// The particles to export, their scene and the data file's title: the checkpoint's
 /// state, or the scene as built.
-fn exported_state(options: &ExportOptions) -> anyhow::Result<(SceneConfig, ParticleDump, String)> {
+fn exported_state(
+    options: &ExportOptions,
+    progress: &dyn Progress,
+) -> anyhow::Result<(SceneConfig, ParticleDump, String)> {
     match &options.checkpoint {
         Some(dir) => {
             let r = restore_checkpoint(dir)?;
@@ -73,7 +80,9 @@ fn exported_state(options: &ExportOptions) -> anyhow::Result<(SceneConfig, Parti
             let scene = &options.scene;
             let (config, source) = load_scene(scene.path.as_deref(), &scene.set, scene.seed)?;
             let mut cache = PackingCache::default_location();
-            let built = build_scene(&config, &mut cache, &mut |_| {})?;
+            let built = build_scene(&config, &mut cache, &mut |_| {});
+            cache.report_warnings(progress);
+            let built = built?;
             let title = format!(
                 "`{}` from {source}, seed {}, as built",
                 config.name, config.seed

@@ -8,6 +8,7 @@
 //! line (the application fills [`RunOptions`]) or of the viewers (it takes their sinks
 //! from a [`ViewFactory`]).
 
+mod bar_position;
 mod checkpoint_file;
 mod checkpoints;
 mod dumps;
@@ -26,6 +27,7 @@ mod prepared;
 mod progress;
 mod recorded_frames;
 mod recorder;
+mod recorder_lines;
 mod recorder_state;
 mod recording;
 mod restore;
@@ -50,6 +52,8 @@ pub use memory::{available_memory, check_scene_size};
 pub use options::{CheckOptions, ExportOptions, RunOptions, SceneChoice};
 pub use packing_cache::PackingCache;
 pub use pool::{in_pool, particle_steps_per_second, set_threads};
+pub use progress::{Collected, LineKind, Progress, Silent};
+pub use recorder_lines::{recorder_lines, LineReceiver, LineSender};
 pub use restore::{check_time_step, restore_checkpoint, RestoredCheckpoint};
 pub use run::{run, RunOutcome, ViewFactory};
 pub use run_loop::{

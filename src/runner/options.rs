@@ -34,8 +34,6 @@ pub struct RunOptions {
     pub distance: Option<f64>,
     /// Steps to run (overrides `run.*`; with `resume`, a new total from step 0).
     pub steps: Option<u64>,
-    /// No progress bar and no messages; warnings and errors only.
-    pub quiet: bool,
     /// Checkpoints every so often (one is always written at the end).
     pub checkpoint_every: Option<Every>,
     /// Continue the run in this folder from its checkpoint.

@@ -12,6 +12,9 @@ pub struct PackingCache {
     pub hits: usize,
     /// Packings generated.
     pub misses: usize,
+    /// What went wrong with the cache without stopping the build (a corrupt file
+    /// ignored, a packing that could not be saved), for the caller to show.
+    pub warnings: Vec<String>,
 }
 
 impl PackingCache {
@@ -36,6 +39,14 @@ impl PackingCache {
             dir,
             hits: 0,
             misses: 0,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// Hands the warnings gathered so far to `progress`.
+    pub fn report_warnings(&mut self, progress: &dyn crate::runner::Progress) {
+        for w in self.warnings.drain(..) {
+            progress.warning(&w);
         }
     }
 
@@ -58,10 +69,10 @@ impl PackingSource for PackingCache {
                     self.hits += 1;
                     return Ok(p);
                 }
-                eprintln!(
+                self.warnings.push(format!(
                     "warning: ignoring corrupt cached packing {}",
                     path.display()
-                );
+                ));
             }
         }
         let packing = generate_packing(spec, progress)?;
@@ -79,10 +90,10 @@ impl PackingSource for PackingCache {
                 std::fs::rename(&tmp, &path)
             };
             if let Err(e) = write() {
-                eprintln!(
+                self.warnings.push(format!(
                     "warning: could not cache the packing in {}: {e}",
                     path.display()
-                );
+                ));
             }
         }
         Ok(packing)

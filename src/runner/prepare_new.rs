@@ -4,22 +4,20 @@
 
 use super::prepared::Prepared;
 use super::run_metadata::run_metadata;
-use super::{load_scene, PackingCache, RunOptions};
+use super::{load_scene, PackingCache, Progress, RunOptions};
 use crate::config::SceneConfig;
 use crate::output::RunDir;
 use crate::scene::{build_scene, PackingProgress, Scene};
-use indicatif::ProgressBar;
 use std::time::Instant;
 
 /// A new run of the scene the command line names, ready to step.
-pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<Prepared> {
+pub(super) fn prepare_new(
+    args: &RunOptions,
+    threads: usize,
+    progress: &dyn Progress,
+) -> anyhow::Result<Prepared> {
     let (config, source) = load_run_scene(args)?;
-    let quiet = args.quiet;
-    let say = |s: String| {
-        if !quiet {
-            eprintln!("{s}");
-        }
-    };
+    let say = |s: String| progress.note(&s);
     say(format!(
         "thirdbody {}: scene `{}` from {source}, seed {}, {threads} threads",
         env!("CARGO_PKG_VERSION"),
@@ -27,8 +25,8 @@ pub(super) fn prepare_new(args: &RunOptions, threads: usize) -> anyhow::Result<P
         config.seed
     ));
     let t_build = Instant::now();
-    let (scene, cached) = build_with_spinner(&config, quiet)?;
-    report_packings(&scene, &config, cached, &say)?;
+    let (scene, cached) = build_with_spinner(&config, progress)?;
+    report_packings(&scene, &config, cached, progress)?;
     let dir = create_run_dir(args, &config, &source, &scene, threads, t_build)?;
     say(format!(
         "{} particles, dt = {:.3e}, {} steps, frame every {} steps → {}",
@@ -72,21 +70,20 @@ fn load_run_scene(args: &RunOptions) -> anyhow::Result<(SceneConfig, String)> {
 
 /// Builds the scene (packings from the cache) with a spinner while packings are
 /// generated; says whether they came from the cache.
-fn build_with_spinner(config: &SceneConfig, quiet: bool) -> anyhow::Result<(Scene, bool)> {
+fn build_with_spinner(
+    config: &SceneConfig,
+    progress: &dyn Progress,
+) -> anyhow::Result<(Scene, bool)> {
     let mut cache = PackingCache::default_location();
-    let spinner = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new_spinner()
-    };
+    let spinner = progress.spinner();
     let trace = std::env::var_os("THIRDBODY_TRACE_PACKING").is_some();
     let mut on_packing = |p: PackingProgress| {
         if trace {
-            eprintln!(
+            progress.note(&format!(
                 "packing stage {} step {} fraction {:.4} KE {:.3e} stress diag {:+.2e} {:+.2e} {:+.2e}",
                 p.stage, p.steps, p.fraction, p.kinetic_energy,
                 p.stress_diagonal[0], p.stress_diagonal[1], p.stress_diagonal[2]
-            );
+            ));
         }
         spinner.set_message(format!(
             "generating packing: stage {} step {} mean stress {:+.2e} E",
@@ -94,8 +91,10 @@ fn build_with_spinner(config: &SceneConfig, quiet: bool) -> anyhow::Result<(Scen
         ));
         spinner.tick();
     };
-    let scene = build_scene(config, &mut cache, &mut on_packing)?;
+    let scene = build_scene(config, &mut cache, &mut on_packing);
     spinner.finish_and_clear();
+    cache.report_warnings(progress);
+    let scene = scene?;
     Ok((scene, cache.hits > 0))
 }
 
@@ -105,8 +104,9 @@ fn report_packings(
     scene: &Scene,
     config: &SceneConfig,
     cached: bool,
-    say: &dyn Fn(String),
+    progress: &dyn Progress,
 ) -> anyhow::Result<()> {
+    let say = |s: String| progress.note(&s);
     for (k, r) in scene.packings.iter().enumerate() {
         say(format!(
             "packing {k}: {} steps{}, solid fraction {:.4}, coordination {:.2} (contacts {:.2}), mean stress {:+.2e} E",
@@ -124,19 +124,19 @@ fn report_packings(
             r.stress[2][0], r.stress[2][1], r.stress[2][2]
         ));
         if !r.converged {
-            eprintln!(
+            progress.warning(&format!(
                 "warning: packing {k} did not reach the stress tolerance {:.1e} E within {} steps (mean stress {:+.2e} E)",
                 config.packing.stress_tolerance, config.packing.max_steps, r.mean_stress
-            );
+            ));
         }
     }
     if scene.large_pair_fraction > 0.0 {
-        eprintln!(
+        progress.warning(&format!(
             "warning: {:.1}% of size pairs exceed d_m = {:.3e} L; large-pair rule `{}` applies",
             100.0 * scene.large_pair_fraction,
             config.material()?.max_pair_diameter(),
             config.material.large_pair_rule.as_str()
-        );
+        ));
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 use super::checkpoint_file::read_checkpoint;
 use super::prepared::Prepared;
 use super::restore::{check_time_step, decode_simulation, without_run};
-use super::RunOptions;
+use super::{Progress, RunOptions};
 use crate::checkpoint::Checkpoint;
 use crate::config::{RunConfig, SceneConfig};
 use crate::output::{timestamp, RunDir};
@@ -18,6 +18,7 @@ pub(super) fn prepare_resume(
     args: &RunOptions,
     dir: &Path,
     threads: usize,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Option<Prepared>> {
     if args.scene.selects_a_scene() {
         bail!(
@@ -31,11 +32,11 @@ pub(super) fn prepare_resume(
     check_time_step(&sim, &config, &ck_name)?;
     check_belongs(dir, &config)?;
     if checkpoint.program_version != env!("CARGO_PKG_VERSION") {
-        eprintln!(
+        progress.warning(&format!(
             "warning: the checkpoint was written by thirdbody {}, this is {}; bit-identical continuation is only guaranteed with the same program",
             checkpoint.program_version,
             env!("CARGO_PKG_VERSION")
-        );
+        ));
     }
     // A new total length, if asked (and different).
     let mut run_steps = checkpoint.run_steps;
@@ -49,13 +50,11 @@ pub(super) fn prepare_resume(
         }
     }
     if sim.step >= run_steps {
-        if !args.quiet {
-            eprintln!(
-                "{}: already at step {} of {run_steps}, nothing to do",
-                dir.display(),
-                sim.step
-            );
-        }
+        progress.note(&format!(
+            "{}: already at step {} of {run_steps}, nothing to do",
+            dir.display(),
+            sim.step
+        ));
         return Ok(None);
     }
     let run_dir = RunDir {
@@ -65,16 +64,14 @@ pub(super) fn prepare_resume(
         run_dir.write("config.toml", &config.to_toml())?;
     }
     note_resume(&run_dir, &args.command_line, threads, sim.step, run_steps)?;
-    if !args.quiet {
-        eprintln!(
-            "thirdbody {}: resuming `{}` in {} at step {} of {run_steps} ({} particles, {threads} threads)",
-            env!("CARGO_PKG_VERSION"),
-            config.name,
-            dir.display(),
-            sim.step,
-            sim.len()
-        );
-    }
+    progress.note(&format!(
+        "thirdbody {}: resuming `{}` in {} at step {} of {run_steps} ({} particles, {threads} threads)",
+        env!("CARGO_PKG_VERSION"),
+        config.name,
+        dir.display(),
+        sim.step,
+        sim.len()
+    ));
     Ok(Some(Prepared {
         config,
         sim,

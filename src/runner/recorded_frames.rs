@@ -3,7 +3,7 @@
 
 use super::link::RecorderLink;
 use super::recorder::Record;
-use super::{next_multiple, Flow, FrameDue, FrameObserver, Runner};
+use super::{next_multiple, Flow, FrameDue, FrameObserver, LineReceiver, Progress, Runner};
 use indicatif::ProgressBar;
 use std::time::Instant;
 
@@ -15,6 +15,10 @@ pub struct RecordedFrames<'a> {
     pub frame_steps: u64,
     /// Shows the last frame's distance and p_T (sliding scenes).
     pub bar: ProgressBar,
+    /// The recorder's lines, handed to `progress` at every frame.
+    pub lines: &'a LineReceiver,
+    /// Where the run's lines go.
+    pub progress: &'a dyn Progress,
     /// Wall time spent capturing frames [s].
     pub capture_seconds: f64,
 }
@@ -39,6 +43,8 @@ impl FrameObserver for RecordedFrames<'_> {
             FrameDue::Regular => Record::Frame(Box::new(frame)),
             FrameDue::Stop => Record::Stop(Box::new(frame)),
         };
-        Ok(self.link.send(record))
+        let flow = self.link.send(record);
+        self.lines.forward(self.progress);
+        Ok(flow)
     }
 }

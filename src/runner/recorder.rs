@@ -12,6 +12,7 @@
 use super::checkpoint_file::write_checkpoint;
 use super::recorder_state::State;
 pub use super::recording::Recording;
+use super::LineSender;
 use crate::checkpoint::Checkpoint;
 use crate::config::SceneConfig;
 use crate::frame::{Frame, ParticleDump};
@@ -19,7 +20,6 @@ use crate::measure::{Summary, SummaryPoint};
 use crate::output::{dump_file_name, write_xyz, DumpWear, FrameSink, MeasuredFrame, RunDir};
 use crate::scene::SceneKind;
 use anyhow::Context;
-use indicatif::ProgressBar;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender};
 use std::sync::{Arc, Mutex};
@@ -108,11 +108,11 @@ impl Recorder {
         dir: &RunDir,
         first: &Frame,
         context: CheckpointContext,
-        bar: ProgressBar,
+        lines: LineSender,
         sinks: Vec<FrameSink>,
     ) -> anyhow::Result<Self> {
         let state = State::create(config, dir, first)?;
-        let recorder = Self::spawn(config, dir, state, context, bar, sinks)?;
+        let recorder = Self::spawn(config, dir, state, context, lines, sinks)?;
         recorder.send(Record::Frame(Box::new(first.clone())))?;
         Ok(recorder)
     }
@@ -127,12 +127,12 @@ impl Recorder {
         state: &[u8],
         resumed_step: u64,
         context: CheckpointContext,
-        bar: ProgressBar,
+        lines: LineSender,
         sinks: Vec<FrameSink>,
     ) -> anyhow::Result<(Self, Vec<u8>)> {
         let state = State::decode(state, config, dir)?;
         let run_state = state.run_state.clone();
-        let recorder = Self::spawn(config, dir, state, context, bar, sinks)?;
+        let recorder = Self::spawn(config, dir, state, context, lines, sinks)?;
         recorder
             .shared
             .update(|k| k.checkpoint_step = Some(resumed_step));
@@ -144,7 +144,7 @@ impl Recorder {
         dir: &RunDir,
         mut state: State,
         mut context: CheckpointContext,
-        bar: ProgressBar,
+        lines: LineSender,
         mut sinks: Vec<FrameSink>,
     ) -> anyhow::Result<Self> {
         let m = config.measurements.clone();
@@ -177,7 +177,7 @@ impl Recorder {
                             &mut sinks,
                             &m,
                             &dir,
-                            &bar,
+                            &lines,
                             &kept,
                         )?;
                     }
@@ -266,12 +266,12 @@ fn handle(
     sinks: &mut [FrameSink],
     m: &crate::config::MeasurementsConfig,
     dir: &RunDir,
-    bar: &ProgressBar,
+    lines: &LineSender,
     kept: &Shared,
 ) -> anyhow::Result<()> {
     match record {
         Record::Frame(frame) => {
-            let observation = state.record(&frame, m, bar, out)?;
+            let observation = state.record(&frame, m, lines, out)?;
             kept.update(|k| k.frame_step = Some(frame.step));
             offer(sinks, frame, observation, out);
         }

@@ -7,6 +7,7 @@ use super::tables::{
     encode_table, EventsTable, ProfilesTable, Table, WearTable, EVENTS_FILE, EVENT_COLUMNS,
     PROFILES_FILE, WEAR_COLUMNS, WEAR_FILE,
 };
+use super::LineSender;
 use crate::codec::{DecodeError, Reader, Writer};
 use crate::config::SceneConfig;
 use crate::frame::Frame;
@@ -15,7 +16,6 @@ use crate::measure::{
 };
 use crate::output::{series_columns, series_row, RunDir, SeriesWriter, PROFILE_COLUMNS};
 use anyhow::Context;
-use indicatif::ProgressBar;
 use std::path::PathBuf;
 
 /// The recorder's own state, all of it in the checkpoint but `last_wear`.
@@ -159,7 +159,7 @@ impl State {
         &mut self,
         frame: &Frame,
         m: &crate::config::MeasurementsConfig,
-        bar: &ProgressBar,
+        lines: &LineSender,
         out: &mut Recording,
     ) -> anyhow::Result<Option<Observation>> {
         // A frame after a stop row (a panel's scene stepped on after single steps or
@@ -181,7 +181,7 @@ impl State {
             self.profiles.as_mut().map(|t| t as &mut dyn Table),
         ];
         for t in tables.into_iter().flatten() {
-            t.record(frame, observation.as_ref(), bar)?;
+            t.record(frame, observation.as_ref(), lines)?;
         }
         if let Some(o) = &observation {
             self.observations.push(SummaryPoint::from(o));

@@ -2,17 +2,18 @@
 //! run loop ([`Runner`]), with frames, dumps and checkpoints as the run goes, and write
 //! `status.json` at the end.
 
+use super::bar_position::BarPosition;
 use super::checkpoints::{checkpoint_record, CheckpointSchedule, Checkpoints};
 use super::dumps::Dumps;
 use super::link::RecorderLink;
 use super::prepare_new::prepare_new;
 use super::prepare_resume::prepare_resume;
 use super::prepared::Prepared;
-use super::progress::Progress;
 use super::recorded_frames::RecordedFrames;
 use super::recorder::{write_summary, CheckpointContext, Kept, Record, Recorder, Recording};
 use super::status::{RunStatus, StageSeconds, STATUS_FILE};
 use super::{interrupt_flag, set_threads, AdvanceError, Every, Reached, RunOptions, Runner};
+use super::{recorder_lines, LineReceiver, LineSender, Progress};
 use crate::config::SceneConfig;
 use crate::frame::ParticleDump;
 use crate::output::human_duration;
@@ -22,7 +23,7 @@ use crate::sim::Simulation;
 use crate::window_capture::{window_steps, WindowCapture};
 use anyhow::Context;
 use glam::DVec3;
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 use std::path::PathBuf;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
@@ -44,17 +45,22 @@ pub struct RunOutcome {
 pub type ViewFactory<'a> = dyn FnMut(&SceneConfig, &RunDir, (DVec3, DVec3), &dyn Fn(String)) -> anyhow::Result<Vec<FrameSink>>
     + 'a;
 
-/// Runs a scene as `options` ask, or resumes one (`options.resume`). A blow-up ends
-/// the run with an error after the rows already written are flushed and `status.json`
-/// records what happened.
-pub fn run(options: &RunOptions, views: &mut ViewFactory<'_>) -> anyhow::Result<RunOutcome> {
+/// Runs a scene as `options` ask, or resumes one (`options.resume`), saying what it does
+/// through `progress` (the scene, the packings, regime changes, the steady state, the
+/// outputs; warnings; a bar over the steps). A blow-up ends the run with an error after
+/// the rows already written are flushed and `status.json` records what happened.
+pub fn run(
+    options: &RunOptions,
+    views: &mut ViewFactory<'_>,
+    progress: &dyn Progress,
+) -> anyhow::Result<RunOutcome> {
     let threads = set_threads(None)?;
     if let Some(path) = &options.video {
         // Refuse an unsupported file type before the scene is built.
         crate::output::video::VideoTarget::from_path(path)?;
     }
     let prepared = match &options.resume {
-        Some(dir) => match prepare_resume(options, dir, threads)? {
+        Some(dir) => match prepare_resume(options, dir, threads, progress)? {
             Some(p) => p,
             None => {
                 return Ok(RunOutcome {
@@ -64,25 +70,14 @@ pub fn run(options: &RunOptions, views: &mut ViewFactory<'_>) -> anyhow::Result<
                 })
             }
         },
-        None => prepare_new(options, threads)?,
+        None => prepare_new(options, threads, progress)?,
     };
-    drive(prepared, options, views)
+    drive(prepared, options, views, progress)
 }
 
-/// The progress bar of a run (hidden when quiet).
-fn progress_bar(quiet: bool, run_steps: u64, step: u64) -> ProgressBar {
-    let bar = if quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::new(run_steps)
-    };
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {pos}/{len} steps · {per_sec} · ETA {eta} {msg}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
-    );
+/// The progress bar of a run, from `step` to `run_steps`.
+fn progress_bar(progress: &dyn Progress, run_steps: u64, step: u64) -> ProgressBar {
+    let bar = progress.bar(run_steps, "steps");
     bar.set_position(step);
     bar.reset_eta();
     bar
@@ -126,7 +121,7 @@ struct Started {
 fn start_recording(
     p: Prepared,
     sinks: Vec<FrameSink>,
-    bar: &ProgressBar,
+    lines: LineSender,
 ) -> anyhow::Result<Started> {
     let Prepared {
         config,
@@ -150,7 +145,7 @@ fn start_recording(
         None => {
             let mut window = WindowCapture::new(steps);
             let first = Runner::new(&mut sim, &kind, &mut window).capture_frame();
-            let r = Recorder::start(&config, &dir, &first, context, bar.clone(), sinks)?;
+            let r = Recorder::start(&config, &dir, &first, context, lines, sinks)?;
             if dump_steps(&config, sim.settings.dt).is_some() {
                 r.send(Record::Dump(Box::new(ParticleDump::capture(&sim, &kind))))?;
             }
@@ -161,7 +156,7 @@ fn start_recording(
             let ck = dir.file(super::checkpoint_file::CHECKPOINT_FILE);
             let refused = || format!("{}: refused", ck.display());
             let (r, run_state) =
-                Recorder::resume(&config, &dir, &state, sim.step, context, bar.clone(), sinks)
+                Recorder::resume(&config, &dir, &state, sim.step, context, lines, sinks)
                     .with_context(refused)?;
             let window = if run_state.is_empty() {
                 WindowCapture::new(steps)
@@ -197,28 +192,25 @@ fn drive(
     p: Prepared,
     options: &RunOptions,
     views: &mut ViewFactory<'_>,
+    progress: &dyn Progress,
 ) -> anyhow::Result<RunOutcome> {
-    let quiet = options.quiet;
-    let say = |s: String| {
-        if !quiet {
-            eprintln!("{s}");
-        }
-    };
+    let say = |s: String| progress.note(&s);
     let dt = p.sim.settings.dt;
     let schedule = checkpoint_schedule(p.checkpoint_every, dt, &p.kind)?;
     let dumps = dump_steps(&p.config, dt);
-    let bar = progress_bar(quiet, p.run_steps, p.sim.step);
+    let bar = progress_bar(progress, p.run_steps, p.sim.step);
     let resumed_from = p.recorder_state.as_ref().map(|_| p.sim.step);
     let mut sinks = views(&p.config, &p.dir, crate::frame::cell(&p.sim, &p.kind), &say)?;
-    let video = super::video_sink::start_video_sink(options.video.as_deref(), &p.config, &say)?;
+    let video = super::video_sink::start_video_sink(options.video.as_deref(), &p.config, progress)?;
     let video_stats = video.map(|v| {
         sinks.push(v.sink);
         v.stats
     });
-    let mut run = start_recording(p, sinks, &bar)?;
+    let (sender, lines) = recorder_lines();
+    let mut run = start_recording(p, sinks, sender)?;
     let t0 = Instant::now();
     let start_step = run.sim.step;
-    let stepped = step_recorded(&mut run, schedule, dumps, &bar)?;
+    let stepped = step_recorded(&mut run, schedule, dumps, &bar, (&lines, progress))?;
     bar.finish_and_clear();
     let Started {
         recorder,
@@ -229,6 +221,7 @@ fn drive(
         ..
     } = run;
     let (recording, kept) = recorder.finish_kept();
+    lines.forward(progress);
     let recording = match recording {
         Ok(r) if !stepped.output_failed => r,
         Ok(_) => return Err(output_failure(None, kept, &dir, sim.step, run_steps)),
@@ -259,7 +252,7 @@ fn drive(
         anyhow::bail!("{e}\n(outputs so far are in {})", dir.path.display());
     }
     for s in &recording.sinks {
-        report_sink(s, &say);
+        report_sink(s, progress);
     }
     if let Some((_, line)) = &video {
         say(line.clone());
@@ -291,6 +284,7 @@ fn step_recorded(
     schedule: CheckpointSchedule,
     dumps: Option<u64>,
     bar: &ProgressBar,
+    (lines, progress): (&LineReceiver, &dyn Progress),
 ) -> anyhow::Result<Stepped> {
     let interrupted = interrupt_flag();
     let link = RecorderLink::new(&run.recorder);
@@ -298,6 +292,8 @@ fn step_recorded(
         link: &link,
         frame_steps: run.frame_steps,
         bar: bar.clone(),
+        lines,
+        progress,
         capture_seconds: 0.0,
     };
     let mut dump_observer = Dumps {
@@ -305,7 +301,7 @@ fn step_recorded(
         every: dumps,
     };
     let mut checkpoints = Checkpoints::new(&link, schedule, run.run_steps);
-    let mut progress = Progress { bar: bar.clone() };
+    let mut progress = BarPosition { bar: bar.clone() };
     let mut runner = Runner::new(&mut run.sim, &run.kind, &mut run.window);
     let reached = runner.advance_to(
         run.run_steps,
@@ -430,15 +426,15 @@ fn output_failure(
 }
 
 /// One line per view sink: frames written and dropped, and any error (always shown).
-fn report_sink(s: &crate::output::SinkReport, say: &dyn Fn(String)) {
+fn report_sink(s: &crate::output::SinkReport, progress: &dyn Progress) {
     let dropped = if s.frames_dropped > 0 {
         format!(", {} dropped (viewer busy)", s.frames_dropped)
     } else {
         String::new()
     };
-    say(format!("{}: {} frames{dropped}", s.name, s.frames_written));
+    progress.note(&format!("{}: {} frames{dropped}", s.name, s.frames_written));
     if let Some(e) = &s.error {
-        eprintln!("warning: {} stopped early: {e}", s.name);
+        progress.warning(&format!("warning: {} stopped early: {e}", s.name));
     }
 }
 

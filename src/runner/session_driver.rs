@@ -9,13 +9,12 @@ use super::recorder::{write_summary, CheckpointContext, Record, Recorder};
 use super::run_metadata::run_metadata;
 use super::session_types::{SessionOptions, SessionReport, SinkFactory, Status, Waker};
 use super::status::{RunStatus, STATUS_FILE};
-use super::{in_pool, LiveRun, PackingCache};
+use super::{in_pool, recorder_lines, LineKind, LineReceiver, LiveRun, PackingCache};
 use crate::config::SceneConfig;
 use crate::control::{scene_file_text, Control, Event};
 use crate::output::{RunDir, SeriesWriter};
 use crate::scene::{build_scene, PackingProgress, SceneKind};
 use anyhow::Context;
-use indicatif::ProgressBar;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, TryRecvError};
@@ -48,6 +47,8 @@ struct Segment {
     first_step: u64,
     /// The session's stepping seconds when the segment started [s].
     stepping_at_start: f64,
+    /// What its recorder says (regime changes, lost particles), for the panel's log.
+    lines: LineReceiver,
 }
 
 /// The session thread's state.
@@ -89,6 +90,7 @@ impl Driver {
             report: SessionReport::default(),
             chunk: 1,
         };
+        d.say(Vec::new());
         let out = d.options.out.clone();
         d.begin_segment(out)?;
         d.publish(0.0);
@@ -97,6 +99,16 @@ impl Driver {
 
     fn emit(&self, e: Event) {
         let _ = self.events.send(e);
+    }
+
+    /// The recorder's lines and the packing cache's warnings, to the panel's log.
+    fn say(&mut self, lines: Vec<(LineKind, String)>) {
+        for (_, line) in lines {
+            self.emit(Event::Said(line));
+        }
+        for w in std::mem::take(&mut self.cache.warnings) {
+            self.emit(Event::Said(w));
+        }
     }
 
     /// Creates the run folder and recorder of the current scene and records its first
@@ -122,8 +134,8 @@ impl Driver {
         let first = self.live.capture();
         let sinks = (self.sinks)(&config, &dir, &first)?;
         let context = self.checkpoint_context();
-        let recorder =
-            Recorder::start(&config, &dir, &first, context, ProgressBar::hidden(), sinks)?;
+        let (sender, lines) = recorder_lines();
+        let recorder = Recorder::start(&config, &dir, &first, context, sender, sinks)?;
         self.report.run_dirs.push(dir.path.clone());
         self.segment = Some(Segment {
             dir,
@@ -133,6 +145,7 @@ impl Driver {
             started: Instant::now(),
             first_step: self.live.simulation().step,
             stepping_at_start: self.report.stepping_seconds,
+            lines,
         });
         Ok(())
     }
@@ -143,6 +156,7 @@ impl Driver {
             return Ok(());
         };
         let recording = seg.recorder.finish()?;
+        self.say(seg.lines.take());
         let config = self.live.config();
         if !recording.observations.is_empty() {
             write_summary(&seg.dir, config, &recording.observations)?;
@@ -374,6 +388,8 @@ impl Driver {
                     open = false;
                 }
             }
+            let said = self.segment.as_ref().map(|g| g.lines.take());
+            self.say(said.unwrap_or_default());
             let elapsed = since_status.elapsed().as_secs_f64();
             if elapsed >= STATUS_SECONDS || !self.live.wants_step() {
                 self.publish(steps_since_status as f64 / elapsed.max(1e-9));

@@ -3,11 +3,11 @@
 //! recorder hands it every measured frame, and a checkpoint holds its length
 //! ([`Table::encode_state`]), so a resumed run cuts it back and appends to it.
 
+use super::LineSender;
 use crate::codec::Writer;
 use crate::frame::Frame;
 use crate::measure::Observation;
 use crate::output::{profile_rows, SeriesWriter};
-use indicatif::ProgressBar;
 
 /// File name of the profiles table.
 pub const PROFILES_FILE: &str = "profiles.csv";
@@ -36,12 +36,12 @@ pub const EVENT_COLUMNS: [&str; 6] = ["step", "time", "distance", "event", "from
 /// A table written from measured frames.
 pub trait Table {
     /// Writes the rows `frame` (measured as `observation`, None for a frame that is not
-    /// measured) gives this table; messages of note go to `bar`.
+    /// measured) gives this table; messages of note go to `lines`.
     fn record(
         &mut self,
         frame: &Frame,
         observation: Option<&Observation>,
-        bar: &ProgressBar,
+        lines: &LineSender,
     ) -> anyhow::Result<()>;
 
     /// The file's writer.
@@ -66,12 +66,7 @@ pub fn encode_table(w: &mut Writer, table: Option<&dyn Table>) {
 pub struct ProfilesTable(pub SeriesWriter);
 
 impl Table for ProfilesTable {
-    fn record(
-        &mut self,
-        _: &Frame,
-        o: Option<&Observation>,
-        _: &ProgressBar,
-    ) -> anyhow::Result<()> {
+    fn record(&mut self, _: &Frame, o: Option<&Observation>, _: &LineSender) -> anyhow::Result<()> {
         if let Some(o) = o {
             self.0.write_many(&profile_rows(o))?;
         }
@@ -87,12 +82,7 @@ impl Table for ProfilesTable {
 pub struct WearTable(pub SeriesWriter);
 
 impl Table for WearTable {
-    fn record(
-        &mut self,
-        _: &Frame,
-        o: Option<&Observation>,
-        _: &ProgressBar,
-    ) -> anyhow::Result<()> {
+    fn record(&mut self, _: &Frame, o: Option<&Observation>, _: &LineSender) -> anyhow::Result<()> {
         let Some(o) = o else {
             return Ok(());
         };
@@ -126,7 +116,7 @@ impl Table for WearTable {
 }
 
 /// `events.csv`: the particles that left the system since the last frame, with a
-/// warning each (printed even without a progress bar: -q, or no terminal), and a change
+/// warning each (shown even when quiet), and a change
 /// of regime at the frame, with a line.
 pub struct EventsTable(pub SeriesWriter);
 
@@ -135,7 +125,7 @@ impl Table for EventsTable {
         &mut self,
         frame: &Frame,
         o: Option<&Observation>,
-        bar: &ProgressBar,
+        lines: &LineSender,
     ) -> anyhow::Result<()> {
         for l in &frame.newly_lost {
             let distance = frame.sliding.map_or(0.0, |s| s.distance);
@@ -154,14 +144,10 @@ impl Table for EventsTable {
                 "warning: particle {} left the system through a rigid layer at step {} (y = {:.4} L, v_y = {:.3e} √(E/ρ)); frozen there and counted in `lost_particles`",
                 l.id, l.step, l.position.y, l.velocity.y
             );
-            if bar.is_hidden() {
-                eprintln!("{warning}");
-            } else {
-                bar.println(warning);
-            }
+            lines.warning(warning);
         }
         if let Some(o) = o {
-            self.record_regime(o, bar)?;
+            self.record_regime(o, lines)?;
         }
         Ok(())
     }
@@ -173,7 +159,7 @@ impl Table for EventsTable {
 
 impl EventsTable {
     /// A change of regime at this frame: a row and a line.
-    fn record_regime(&mut self, o: &Observation, bar: &ProgressBar) -> anyhow::Result<()> {
+    fn record_regime(&mut self, o: &Observation, lines: &LineSender) -> anyhow::Result<()> {
         let Some((from, to)) = o.regime_change else {
             return Ok(());
         };
@@ -185,7 +171,7 @@ impl EventsTable {
             from.as_str().into(),
             to.as_str().into(),
         ])?;
-        bar.println(format!(
+        lines.note(format!(
             "regime: {} → {} at step {} (distance {:.3} L)",
             from.as_str(),
             to.as_str(),

@@ -1,6 +1,7 @@
 //! The `--video` sink of a run: frames rendered while the run goes, on a file sink's
 //! own thread (it never drops a frame), and the report of what it rendered.
 
+use super::Progress;
 use crate::config::SceneConfig;
 use crate::output::video::{VideoConsumer, VideoStats, VideoStyle, VideoTarget};
 use crate::output::{Delivery, FrameSink};
@@ -24,7 +25,7 @@ pub struct VideoSink {
 pub fn start_video_sink(
     path: Option<&Path>,
     config: &SceneConfig,
-    say: &dyn Fn(String),
+    progress: &dyn Progress,
 ) -> anyhow::Result<Option<VideoSink>> {
     let Some(path) = path else {
         return Ok(None);
@@ -38,10 +39,10 @@ pub fn start_video_sink(
     let target = VideoTarget::from_path(path)?;
     let (consumer, stats, note) = VideoConsumer::open(VideoStyle::of(config), &target)?;
     if let Some(n) = note {
-        eprintln!("{n}");
+        progress.warning(&n);
     }
     let v = &config.video;
-    say(format!(
+    progress.note(&format!(
         "video: {}×{} at {} fps, every {} frame(s) → {}",
         v.width,
         v.height,

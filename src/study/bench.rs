@@ -5,6 +5,7 @@ use super::bench_stages::{BenchScene, StageTimes};
 use super::options::BenchOptions;
 use crate::config::SceneConfig;
 use crate::output::process_cpu_seconds;
+use crate::runner::Progress;
 use crate::runner::{check_time_step, restore_checkpoint};
 use crate::runner::{particle_steps_per_second, set_threads, PackingCache};
 use crate::scene::build_scene;
@@ -35,9 +36,11 @@ impl std::fmt::Display for Bench {
 /// memory per particle and the throughput (with `scaling`, the speed-up over one thread
 /// instead: `bench_scaling.rs`). Its `Display` prints them, ending with
 /// `particle-steps/s: <number>` (or `speed-up: <number>`).
-pub fn bench(options: &BenchOptions) -> anyhow::Result<Bench> {
+///
+/// The packing cache's warnings (a corrupt file ignored) go to `progress`.
+pub fn bench(options: &BenchOptions, progress: &dyn Progress) -> anyhow::Result<Bench> {
     let threads = set_threads(options.scene.threads)?;
-    let (config, source, mut sim) = bench_state(options)?;
+    let (config, source, mut sim) = bench_state(options, progress)?;
     let sim = &mut sim;
     if options.energy_balance {
         sim.open_energy_ledger();
@@ -76,7 +79,10 @@ pub fn bench(options: &BenchOptions) -> anyhow::Result<Bench> {
 }
 
 /// The simulation to time: a run's checkpoint (`from`), or the scene as built.
-fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, Simulation)> {
+fn bench_state(
+    options: &BenchOptions,
+    progress: &dyn Progress,
+) -> anyhow::Result<(SceneConfig, String, Simulation)> {
     let scene = &options.scene;
     match &options.from {
         Some(dir) => {
@@ -91,8 +97,9 @@ fn bench_state(options: &BenchOptions) -> anyhow::Result<(SceneConfig, String, S
         None => {
             let (config, name) = scene.choice.load()?;
             let mut cache = PackingCache::default_location();
-            let built = build_scene(&config, &mut cache, &mut |_| {})?;
-            Ok((config, name, built.sim))
+            let built = build_scene(&config, &mut cache, &mut |_| {});
+            cache.report_warnings(progress);
+            Ok((config, name, built?.sim))
         }
     }
 }

@@ -7,7 +7,6 @@ pub use super::calibrate_report::Comparison;
 use super::calibrate_report::{shear_charts, tension_charts, write_comparison, RunInfo};
 use super::calibration_scene::{build_calibration_scene, load_calibration_scene};
 use super::options::MaterialTestOptions;
-use super::StudyProgress;
 use crate::config::{SceneConfig, StrainConfig, StrainTest, SHEAR_SCENE, TENSION_SCENE};
 use crate::measure::{
     affine_moduli, shear_properties, tension_properties, AffineModuli, ShearProperties,
@@ -16,6 +15,7 @@ use crate::measure::{
 use crate::model::Material;
 use crate::output::{Chart, RunDir, SeriesWriter};
 use crate::runner::set_threads;
+use crate::runner::Progress;
 use crate::scene::{Scene, StrainLoad, StrainSample};
 use anyhow::Context;
 use std::path::PathBuf;
@@ -93,7 +93,7 @@ pub fn material_test(
     args: &MaterialTestOptions,
     test: StrainTest,
     command_line: &str,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<MaterialTest> {
     let threads = set_threads(args.scene.threads)?;
     let (config, source, strain) = load_test_scene(args, test)?;
@@ -177,7 +177,7 @@ fn run_load(
     load: &StrainLoad,
     scene: &mut Scene,
     steps: u64,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<(Vec<StrainSample>, f64)> {
     let bar = progress.bar(steps, "steps");
     let start = scene.sim.step;

@@ -9,13 +9,13 @@ use super::calibration_scene::{build_calibration_scene, load_calibration_scene};
 use super::junction_charts::{outcome_chart, probability_chart, stress_chart};
 pub use super::junction_run::JunctionRun;
 use super::options::JunctionSweepOptions;
-use super::StudyProgress;
 use crate::config::{SceneConfig, JUNCTION_SCENE};
 use crate::measure::{
     bracket, tally, DStarBracket, JunctionCheck, JunctionOutcome, JunctionResult, SizeTally,
 };
 use crate::output::{draw_chart, RunDir, SeriesWriter};
 use crate::runner::set_threads;
+use crate::runner::Progress;
 use crate::scene::Scene;
 use crate::study::run_junction;
 use anyhow::Context;
@@ -70,7 +70,7 @@ pub struct JunctionSweep {
 pub fn junction_sweep(
     args: &JunctionSweepOptions,
     command_line: &str,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<JunctionSweep> {
     let threads = set_threads(args.scene.threads)?;
     let (base, source) = load_calibration_scene(&args.scene, EMBEDDED, &[])?;
@@ -151,7 +151,7 @@ impl Plan {
 /// `progress` as a partial result.
 struct Tests<'a> {
     args: &'a JunctionSweepOptions,
-    progress: &'a dyn StudyProgress,
+    progress: &'a dyn Progress,
     source: &'a str,
     command_line: &'a str,
     threads: usize,

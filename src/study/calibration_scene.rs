@@ -2,8 +2,8 @@
 //! with the command line's overrides; built with its packing report.
 
 use super::options::SceneOptions;
-use super::StudyProgress;
 use crate::config::SceneConfig;
+use crate::runner::Progress;
 use crate::runner::{load_scene, PackingCache};
 use crate::scene::{build_scene, Scene};
 
@@ -33,7 +33,7 @@ pub fn load_calibration_scene(
 /// with a spinner while a packing is generated.
 pub fn build_calibration_scene(
     config: &SceneConfig,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Scene> {
     let mut cache = PackingCache::default_location();
     let spinner = progress.spinner();
@@ -43,8 +43,10 @@ pub fn build_calibration_scene(
             p.stage, p.steps, p.mean_stress
         ));
         spinner.tick();
-    })?;
+    });
     spinner.finish_and_clear();
+    cache.report_warnings(progress);
+    let scene = scene?;
     for r in &scene.packings {
         progress.note(&format!(
             "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",

@@ -1,8 +1,8 @@
 //! Studies built on runs: the material and junction tests that calibrate the model,
 //! the speed-for-accuracy trade, sweeps, their reports and the re-analysis of a run.
 //! Each is a function of typed options ([`options`]) that reports while it runs
-//! through a [`StudyProgress`] and returns what it found as a typed result; the
-//! command line only fills the options and prints.
+//! through a [`Progress`](crate::runner::Progress) and returns what it found as a
+//! typed result; the command line only fills the options and prints.
 
 mod analyze;
 mod calibrate;
@@ -13,7 +13,6 @@ mod junction_charts;
 mod junction_run;
 mod junction_test;
 pub mod options;
-mod progress;
 mod report;
 mod run_tables;
 mod sweep;
@@ -33,7 +32,6 @@ pub use options::{
     AnalyzeOptions, JunctionSweepOptions, MaterialTestOptions, ReportOptions, SceneOptions,
     SweepOptions, TradeoffOptions,
 };
-pub use progress::{Collected, LineKind, Silent, StudyProgress};
 pub use report::{report, Report, ReportRow};
 pub use run_tables::{RunTables, SeriesPoint};
 pub use sweep::{sweep, SweepOutcome};

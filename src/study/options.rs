@@ -65,10 +65,6 @@ pub struct SweepOptions {
     pub threads: Option<usize>,
     /// Wall-time limit per task in the Slurm script (HH:MM:SS).
     pub slurm_time: String,
-    /// The member run in this process ([`member`](Self::member)) is quiet: its
-    /// `RunOptions::quiet`, no progress bar. (Members run as child processes are always
-    /// quiet; the sweep's own lines go through its `StudyProgress`.)
-    pub quiet: bool,
 }
 
 /// `tradeoff`: the speed-for-accuracy study.

@@ -9,7 +9,7 @@
 use super::options::SweepOptions;
 use super::sweep_jobs::SweepRun;
 use super::sweep_plan::{load, member_of, run_options, MemberState, Sweep, SweepMember};
-use super::StudyProgress;
+use crate::runner::Progress;
 use crate::runner::{RunOutcome, ViewFactory};
 use anyhow::{bail, Context};
 use std::path::Path;
@@ -63,7 +63,7 @@ pub fn sweep(
     args: &SweepOptions,
     command_line: &str,
     views: &mut ViewFactory<'_>,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<SweepOutcome> {
     let sweep = load(args)?;
     if args.emit_slurm {
@@ -94,9 +94,9 @@ pub fn sweep(
                 p.dir.display()
             ),
             _ => {
-                let mut a = run_options(&sweep, p, args.quiet)?;
+                let mut a = run_options(&sweep, p)?;
                 a.command_line = command_line.to_string();
-                let run = crate::runner::run(&a, views)?;
+                let run = crate::runner::run(&a, views, progress)?;
                 Ok(SweepOutcome::MemberRan { member, run })
             }
         };

@@ -6,9 +6,9 @@ use super::options::SweepOptions;
 use super::sweep_plan::{
     command_for, last_series_step, run_options, state_of, MemberState, Sweep, SweepMember,
 };
-use super::StudyProgress;
 use crate::output::human_duration;
 use crate::runner::interrupt_flag;
+use crate::runner::Progress;
 use anyhow::{bail, Context};
 use std::path::PathBuf;
 use std::process::{Child, Stdio};
@@ -99,7 +99,7 @@ pub(super) fn run_all(
     sweep: &Sweep,
     members: Vec<SweepMember>,
     args: &SweepOptions,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<SweepRun> {
     let (mut jobs, failed) = Jobs::new(sweep, &members, args, progress)?;
     jobs.announce(&failed);
@@ -122,7 +122,7 @@ pub(super) fn run_all(
 /// The state of the child processes of a sweep.
 struct Jobs<'a> {
     sweep: &'a Sweep,
-    progress: &'a dyn StudyProgress,
+    progress: &'a dyn Progress,
     /// Members run at once.
     jobs: usize,
     /// Threads of each member.
@@ -153,7 +153,7 @@ impl<'a> Jobs<'a> {
         sweep: &'a Sweep,
         members: &[SweepMember],
         args: &SweepOptions,
-        progress: &'a dyn StudyProgress,
+        progress: &'a dyn Progress,
     ) -> anyhow::Result<(Self, Vec<usize>)> {
         let jobs = args.jobs.max(1);
         let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -263,7 +263,7 @@ impl<'a> Jobs<'a> {
     /// Starts member `k`, its stderr to `run.log` in its folder.
     fn start(&self, k: usize) -> anyhow::Result<Running> {
         let p = &self.sweep.members[k];
-        let a = run_options(self.sweep, p, true)?;
+        let a = run_options(self.sweep, p)?;
         std::fs::create_dir_all(&p.dir)
             .with_context(|| format!("cannot create {}", p.dir.display()))?;
         let log = std::fs::File::create(p.dir.join("run.log"))

@@ -148,7 +148,7 @@ pub(super) fn last_series_step(dir: &Path) -> Option<u64> {
 }
 
 /// The run of a member: a new run, or a resume.
-pub(super) fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Result<RunOptions> {
+pub(super) fn run_options(sweep: &Sweep, p: &Planned) -> anyhow::Result<RunOptions> {
     let resume = matches!(state_of(p)?, MemberState::Resumable(_));
     let checkpoint_every = match &sweep.file.checkpoint_every {
         Some(c) => Some(c.parse().map_err(|e: String| anyhow::anyhow!(e))?),
@@ -157,7 +157,6 @@ pub(super) fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Re
     Ok(if resume {
         RunOptions {
             steps: Some(p.run_steps),
-            quiet,
             checkpoint_every,
             resume: Some(p.dir.clone()),
             ..RunOptions::default()
@@ -170,14 +169,14 @@ pub(super) fn run_options(sweep: &Sweep, p: &Planned, quiet: bool) -> anyhow::Re
                 seed: None,
             },
             out: Some(p.dir.clone()),
-            quiet,
             checkpoint_every,
             ..RunOptions::default()
         }
     })
 }
 
-/// The same run as the command line of a child process on `threads` threads.
+/// The same run as the command line of a child process on `threads` threads, quiet
+/// (its output goes to the member's log).
 pub(super) fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) -> Command {
     let mut c = Command::new(exe);
     c.arg("run");
@@ -202,9 +201,7 @@ pub(super) fn command_for(exe: &Path, a: &RunOptions, threads: Option<usize>) ->
     if let Some(e) = &a.checkpoint_every {
         c.arg("--checkpoint-every").arg(e.to_string());
     }
-    if a.quiet {
-        c.arg("-q");
-    }
+    c.arg("-q");
     c
 }
 

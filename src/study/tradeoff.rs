@@ -10,9 +10,9 @@ use super::tradeoff_plot::{
 use super::tradeoff_table::{csv, markdown, SceneResult};
 use super::tradeoff_trial::{run_trial, Trial};
 use super::tradeoff_variants::{select, standard_variants, Variant};
-use super::StudyProgress;
 use crate::config::SceneConfig;
 use crate::output::RunDir;
+use crate::runner::Progress;
 use crate::runner::{load_scene, set_threads, PackingCache};
 use std::path::{Path, PathBuf};
 
@@ -62,7 +62,7 @@ impl std::fmt::Display for Tradeoff {
 pub fn tradeoff(
     args: &TradeoffOptions,
     command_line: &str,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Tradeoff> {
     if let Some(dir) = &args.replot {
         return replot(dir);
@@ -79,7 +79,9 @@ pub fn tradeoff(
     let mut results = Vec::new();
     let mut charts = Vec::new();
     for path in scenes {
-        results.push(run_scene(path, &common, args, &mut cache, progress)?);
+        let scene = run_scene(path, &common, args, &mut cache, progress);
+        cache.report_warnings(progress);
+        results.push(scene?);
         // Written after every scene, so a long comparison keeps what it has measured.
         charts = write_outputs(&dir, &results, command_line, threads)?;
     }
@@ -111,7 +113,7 @@ fn run_scene(
     common: &[String],
     args: &TradeoffOptions,
     cache: &mut PackingCache,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<SceneResult> {
     let (base, source) = load_scene(path, common, args.seed)?;
     let variants = select(standard_variants(&base), &args.variants)?;
@@ -146,7 +148,7 @@ fn run_variant(
     config: &SceneConfig,
     source: &str,
     cache: &mut PackingCache,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Trial> {
     progress.note(&format!(
         "{}: {} ({})",

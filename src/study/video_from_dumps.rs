@@ -3,13 +3,14 @@
 //! while running, through a file sink on its own thread (it never drops a frame).
 
 use super::options::VideoOptions;
-use super::{RunTables, StudyProgress};
+use super::RunTables;
 use crate::config::SceneConfig;
 use crate::output::video::{
     thread_cpu_seconds, FrameRenderer, Picture, VideoStats, VideoStyle, VideoTarget, VideoWriter,
 };
 use crate::output::{read_xyz, XyzFrame};
 use crate::runner::video_report;
+use crate::runner::Progress;
 use anyhow::Context;
 use indicatif::ProgressBar;
 use std::path::{Path, PathBuf};
@@ -82,7 +83,7 @@ impl std::fmt::Display for RenderedVideo {
 /// bar per frame.
 pub fn video_from_dumps(
     options: &VideoOptions,
-    progress: &dyn StudyProgress,
+    progress: &dyn Progress,
 ) -> anyhow::Result<RenderedVideo> {
     let dir = &options.run_dir;
     let config = read_run_config(dir, &options.set)?;
