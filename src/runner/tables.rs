@@ -181,3 +181,52 @@ impl EventsTable {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::SceneConfig;
+    use crate::frame::FrameContent;
+    use crate::runner::{recorder_lines, LineKind};
+    use crate::scene::{build_scene, GeneratePackings};
+    use crate::sim::LostParticle;
+    use glam::DVec3;
+
+    /// A particle lost since the last frame is a row of `events.csv` and a warning on
+    /// the recorder's lines, with its id, step and height.
+    #[test]
+    fn a_lost_particle_is_a_row_and_a_warning() {
+        let small = [
+            "sliding.length=0.1".to_string(),
+            "sliding.height=0.1".to_string(),
+        ];
+        let config = SceneConfig::default_scene(&small).unwrap();
+        let mut scene = build_scene(&config, &mut GeneratePackings, &mut |_| {}).unwrap();
+        let mut frame = Frame::capture(&mut scene.sim, &scene.kind, FrameContent::default());
+        frame.newly_lost.push(LostParticle {
+            id: 7,
+            step: 40,
+            time: 0.02,
+            position: DVec3::new(0.05, 0.25, 0.0),
+            velocity: DVec3::new(0.0, 0.5, 0.0),
+        });
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(EVENTS_FILE);
+        let mut table = EventsTable(SeriesWriter::create(&path, &EVENT_COLUMNS).unwrap());
+        let (sender, lines) = recorder_lines();
+        table.record(&frame, None, &sender).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let rows: Vec<&str> = text.lines().collect();
+        assert_eq!(rows.len(), 2, "{text}");
+        assert!(rows[1].starts_with("40,2.000000000e-2,"), "{}", rows[1]);
+        assert!(rows[1].contains(",lost particle,id 7,frozen at y = 2.500000e-1 L"));
+        let said = lines.take();
+        assert_eq!(said.len(), 1, "{said:?}");
+        let (kind, line) = &said[0];
+        assert_eq!(*kind, LineKind::Warning);
+        assert!(
+            line.starts_with("warning: particle 7 left the system through a rigid layer at step 40 (y = 0.2500 L"),
+            "{line}"
+        );
+    }
+}
