@@ -3,11 +3,10 @@
 //! XYZ file.
 
 use super::options::ExportOptions;
-use super::{load_scene, restore_checkpoint, PackingCache, Progress};
+use super::{build_cached, load_scene, restore_checkpoint, Progress};
 use crate::config::SceneConfig;
 use crate::frame::ParticleDump;
 use crate::output::{write_lammps_data, write_xyz, DumpWear};
-use crate::scene::build_scene;
 use anyhow::Context;
 use std::io::Write;
 use std::path::Path;
@@ -79,10 +78,7 @@ fn exported_state(
         None => {
             let scene = &options.scene;
             let (config, source) = load_scene(scene.path.as_deref(), &scene.set, scene.seed)?;
-            let mut cache = PackingCache::default_location();
-            let built = build_scene(&config, &mut cache, &mut |_| {});
-            cache.report_warnings(progress);
-            let built = built?;
+            let (built, _) = build_cached(&config, &mut |_| {}, progress)?;
             let title = format!(
                 "`{}` from {source}, seed {}, as built",
                 config.name, config.seed

@@ -9,6 +9,7 @@
 //! from a [`ViewFactory`]).
 
 mod bar_position;
+mod cached_build;
 mod checkpoint_file;
 mod checkpoints;
 mod dumps;
@@ -43,6 +44,7 @@ mod status;
 mod tables;
 mod video_sink;
 
+pub use cached_build::{build_cached, build_with_spinner};
 pub use checkpoint_file::{read_checkpoint, write_checkpoint, CHECKPOINT_FILE};
 pub use export::{export_particles, Exported};
 pub use interrupt::interrupt_flag;

@@ -4,10 +4,10 @@
 
 use super::prepared::Prepared;
 use super::run_metadata::run_metadata;
-use super::{load_scene, PackingCache, Progress, RunOptions};
+use super::{build_with_spinner, load_scene, Progress, RunOptions};
 use crate::config::SceneConfig;
 use crate::output::RunDir;
-use crate::scene::{build_scene, PackingProgress, Scene};
+use crate::scene::Scene;
 use std::time::Instant;
 
 /// A new run of the scene the command line names, ready to step.
@@ -25,7 +25,7 @@ pub(super) fn prepare_new(
         config.seed
     ));
     let t_build = Instant::now();
-    let (scene, cached) = build_with_spinner(&config, progress)?;
+    let (scene, cached) = build_traced(&config, progress)?;
     report_packings(&scene, &config, cached, progress)?;
     let dir = create_run_dir(args, &config, &source, &scene, threads, t_build)?;
     say(format!(
@@ -70,14 +70,9 @@ fn load_run_scene(args: &RunOptions) -> anyhow::Result<(SceneConfig, String)> {
 
 /// Builds the scene (packings from the cache) with a spinner while packings are
 /// generated; says whether they came from the cache.
-fn build_with_spinner(
-    config: &SceneConfig,
-    progress: &dyn Progress,
-) -> anyhow::Result<(Scene, bool)> {
-    let mut cache = PackingCache::default_location();
-    let spinner = progress.spinner();
+fn build_traced(config: &SceneConfig, progress: &dyn Progress) -> anyhow::Result<(Scene, bool)> {
     let trace = std::env::var_os("THIRDBODY_TRACE_PACKING").is_some();
-    let mut on_packing = |p: PackingProgress| {
+    build_with_spinner(config, progress, &mut |p| {
         if trace {
             progress.note(&format!(
                 "packing stage {} step {} fraction {:.4} KE {:.3e} stress diag {:+.2e} {:+.2e} {:+.2e}",
@@ -85,17 +80,7 @@ fn build_with_spinner(
                 p.stress_diagonal[0], p.stress_diagonal[1], p.stress_diagonal[2]
             ));
         }
-        spinner.set_message(format!(
-            "generating packing: stage {} step {} mean stress {:+.2e} E",
-            p.stage, p.steps, p.mean_stress
-        ));
-        spinner.tick();
-    };
-    let scene = build_scene(config, &mut cache, &mut on_packing);
-    spinner.finish_and_clear();
-    cache.report_warnings(progress);
-    let scene = scene?;
-    Ok((scene, cache.hits > 0))
+    })
 }
 
 /// Reports each packing (steps, fraction, coordination, stress) and warns of packings

@@ -476,10 +476,7 @@ fn build_with_progress(
             return;
         }
         last = Instant::now();
-        let text = format!(
-            "generating packing: stage {} step {} mean stress {:+.2e} E",
-            p.stage, p.steps, p.mean_stress
-        );
+        let text = p.line();
         if let Ok(mut s) = status.lock() {
             s.activity = text.clone();
         }

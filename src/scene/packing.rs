@@ -135,6 +135,16 @@ pub struct PackingProgress {
     pub stress_diagonal: [f64; 3],
 }
 
+impl PackingProgress {
+    /// One line for a spinner or a status: the stage, the steps and the mean stress.
+    pub fn line(&self) -> String {
+        format!(
+            "generating packing: stage {} step {} mean stress {:+.2e} E",
+            self.stage, self.steps, self.mean_stress
+        )
+    }
+}
+
 impl PackingSpec {
     /// A stable textual key of every parameter (floats by their bits) and the algorithm
     /// version, hashed with FNV-1a 64: the cache key.

@@ -5,10 +5,8 @@ use super::bench_stages::{BenchScene, StageTimes};
 use super::options::BenchOptions;
 use crate::config::SceneConfig;
 use crate::output::process_cpu_seconds;
-use crate::runner::Progress;
-use crate::runner::{check_time_step, restore_checkpoint};
-use crate::runner::{particle_steps_per_second, set_threads, PackingCache};
-use crate::scene::build_scene;
+use crate::runner::{build_cached, check_time_step, restore_checkpoint};
+use crate::runner::{particle_steps_per_second, set_threads, Progress};
 use crate::sim::{Simulation, StepTimers};
 use anyhow::bail;
 use std::time::Instant;
@@ -96,10 +94,8 @@ fn bench_state(
         }
         None => {
             let (config, name) = scene.choice.load()?;
-            let mut cache = PackingCache::default_location();
-            let built = build_scene(&config, &mut cache, &mut |_| {});
-            cache.report_warnings(progress);
-            Ok((config, name, built?.sim))
+            let (built, _) = build_cached(&config, &mut |_| {}, progress)?;
+            Ok((config, name, built.sim))
         }
     }
 }

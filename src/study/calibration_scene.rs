@@ -3,9 +3,8 @@
 
 use super::options::SceneOptions;
 use crate::config::SceneConfig;
-use crate::runner::Progress;
-use crate::runner::{load_scene, PackingCache};
-use crate::scene::{build_scene, Scene};
+use crate::runner::{build_with_spinner, load_scene, Progress};
+use crate::scene::Scene;
 
 /// Loads the scene file, or the embedded `(text, name)` when none is given, with the
 /// command line's overrides and then `extra` ones.
@@ -35,23 +34,12 @@ pub fn build_calibration_scene(
     config: &SceneConfig,
     progress: &dyn Progress,
 ) -> anyhow::Result<Scene> {
-    let mut cache = PackingCache::default_location();
-    let spinner = progress.spinner();
-    let scene = build_scene(config, &mut cache, &mut |p| {
-        spinner.set_message(format!(
-            "generating packing: stage {} step {} mean stress {:+.2e} E",
-            p.stage, p.steps, p.mean_stress
-        ));
-        spinner.tick();
-    });
-    spinner.finish_and_clear();
-    cache.report_warnings(progress);
-    let scene = scene?;
+    let (scene, cached) = build_with_spinner(config, progress, &mut |_| {})?;
     for r in &scene.packings {
         progress.note(&format!(
             "packing: {} steps{}, solid fraction {:.4}, coordination {:.2}, mean stress {:+.2e} E",
             r.steps,
-            if cache.hits > 0 { " (cached)" } else { "" },
+            if cached { " (cached)" } else { "" },
             r.fraction,
             r.coordination,
             r.mean_stress
