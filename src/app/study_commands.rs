@@ -8,6 +8,7 @@ use super::cli::{
 };
 use super::terminal_progress::TerminalProgress;
 use crate::config::StrainTest;
+use crate::runner::Progress;
 use crate::study;
 
 /// `thirdbody calibrate tension|shear|junction`: the table or the bracket on standard
@@ -60,13 +61,13 @@ pub fn sweep(args: &SweepArgs, command_line: &str) -> anyhow::Result<()> {
         &mut |_, _, _, _| Ok(Vec::new()),
         &progress,
     )?;
-    print_sweep(&outcome, args.quiet);
+    print_sweep(&outcome, &progress);
     Ok(())
 }
 
-/// The Slurm script and the member list on standard output; a member found done, and
-/// the sweep's last line unless `quiet`, on standard error.
-fn print_sweep(outcome: &study::SweepOutcome, quiet: bool) {
+/// The Slurm script and the member list on standard output; a member found done on
+/// standard error, and the sweep's last line as a note.
+fn print_sweep(outcome: &study::SweepOutcome, progress: &TerminalProgress) {
     match outcome {
         study::SweepOutcome::SlurmScript(script) => print!("{script}"),
         study::SweepOutcome::Members(members) => {
@@ -78,8 +79,7 @@ fn print_sweep(outcome: &study::SweepOutcome, quiet: bool) {
             eprintln!("member {} `{}`: already done", m.index, m.label)
         }
         study::SweepOutcome::MemberRan { .. } => {}
-        study::SweepOutcome::Ran(run) if !quiet => eprintln!("{run}"),
-        study::SweepOutcome::Ran(_) => {}
+        study::SweepOutcome::Ran(run) => progress.note(&run.to_string()),
     }
 }
 
@@ -92,8 +92,8 @@ pub fn tradeoff(args: &TradeoffArgs, command_line: &str) -> anyhow::Result<()> {
         for chart in &t.charts {
             eprintln!("{}", chart.display());
         }
-    } else if !args.quiet {
-        eprintln!("{t}");
+    } else {
+        progress.note(&t.to_string());
     }
     Ok(())
 }
@@ -126,9 +126,8 @@ pub fn bench(args: &BenchArgs) -> anyhow::Result<()> {
 
 /// `thirdbody video RUN_DIR`.
 pub fn video(args: &VideoArgs) -> anyhow::Result<()> {
-    let video = study::video_from_dumps(&args.into(), &TerminalProgress::new(args.quiet))?;
-    if !args.quiet {
-        eprintln!("{video}");
-    }
+    let progress = TerminalProgress::new(args.quiet);
+    let video = study::video_from_dumps(&args.into(), &progress)?;
+    progress.note(&video.to_string());
     Ok(())
 }

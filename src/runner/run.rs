@@ -210,7 +210,7 @@ fn drive(
     let mut run = start_recording(p, sinks, sender)?;
     let t0 = Instant::now();
     let start_step = run.sim.step;
-    let stepped = step_recorded(&mut run, schedule, dumps, &bar, (&lines, progress))?;
+    let stepped = step_recorded(&mut run, schedule, dumps, &bar, &lines, progress)?;
     bar.finish_and_clear();
     let Started {
         recorder,
@@ -284,7 +284,8 @@ fn step_recorded(
     schedule: CheckpointSchedule,
     dumps: Option<u64>,
     bar: &ProgressBar,
-    (lines, progress): (&LineReceiver, &dyn Progress),
+    lines: &LineReceiver,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Stepped> {
     let interrupted = interrupt_flag();
     let link = RecorderLink::new(&run.recorder);
@@ -301,13 +302,13 @@ fn step_recorded(
         every: dumps,
     };
     let mut checkpoints = Checkpoints::new(&link, schedule, run.run_steps);
-    let mut progress = BarPosition { bar: bar.clone() };
+    let mut bar_position = BarPosition { bar: bar.clone() };
     let mut runner = Runner::new(&mut run.sim, &run.kind, &mut run.window);
     let reached = runner.advance_to(
         run.run_steps,
         true,
         &mut frames,
-        &mut [&mut dump_observer, &mut checkpoints, &mut progress],
+        &mut [&mut dump_observer, &mut checkpoints, &mut bar_position],
         &mut |_| !interrupted.load(Ordering::SeqCst) && !link.failed(),
     );
     let (status, failure) = match reached {
