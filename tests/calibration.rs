@@ -402,6 +402,27 @@ fn a_junction_sweep_brackets_the_target_d_star() {
     assert!(b.lower.unwrap() < 0.1 && 0.1 <= b.upper.unwrap(), "{b:?}");
 }
 
+/// A sweep of the small junction scene, written to `dir`, at the one size 0.05 L
+/// (d*/2) with the overrides `set`, its outputs in `dir/j`; no realisation (the
+/// options' default).
+fn small_junction_sweep(dir: &std::path::Path, set: &[&str]) -> study::JunctionSweepOptions {
+    let scene = dir.join("small-junction.toml");
+    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
+    study::JunctionSweepOptions {
+        scene: study::SceneOptions {
+            choice: SceneChoice {
+                path: Some(scene),
+                set: set.iter().map(|s| s.to_string()).collect(),
+                seed: None,
+            },
+            threads: None,
+        },
+        sizes: vec![0.05],
+        out: Some(dir.join("j")),
+        ..Default::default()
+    }
+}
+
 /// A script's junction sweep: `study::junction_sweep` on the small junction scene, its
 /// narration collected instead of printed. The typed result holds both realisations
 /// of the size (x = 0.5 and 0.0 of L_x) and their tally; each test's outcome line
@@ -411,21 +432,9 @@ fn a_junction_sweep_brackets_the_target_d_star() {
 #[test]
 fn a_script_reads_the_junction_sweeps_typed_result() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("small-junction.toml");
-    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
     let options = study::JunctionSweepOptions {
-        scene: study::SceneOptions {
-            choice: SceneChoice {
-                path: Some(scene),
-                set: vec!["junction.travel=0.2".into()],
-                seed: None,
-            },
-            threads: None,
-        },
-        sizes: vec![0.05],
         realisations: 2,
-        out: Some(dir.path().join("j")),
-        ..Default::default()
+        ..small_junction_sweep(dir.path(), &["junction.travel=0.2"])
     };
     let progress = Collected::default();
     let sweep = study::junction_sweep(&options, "test", &progress).unwrap();
@@ -481,20 +490,7 @@ fn a_script_reads_the_junction_sweeps_typed_result() {
 #[test]
 fn a_junction_sweep_without_realisations_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("small-junction.toml");
-    std::fs::write(&scene, SMALL_JUNCTION).unwrap();
-    let options = study::JunctionSweepOptions {
-        scene: study::SceneOptions {
-            choice: SceneChoice {
-                path: Some(scene),
-                ..SceneChoice::default()
-            },
-            threads: None,
-        },
-        sizes: vec![0.05],
-        out: Some(dir.path().join("j")),
-        ..Default::default()
-    };
+    let options = small_junction_sweep(dir.path(), &[]);
     let e = study::junction_sweep(&options, "test", &Silent).unwrap_err();
     assert_eq!(
         e.to_string(),

@@ -239,3 +239,35 @@ pub fn assert_same_files(a: &Path, b: &Path, files: &[&str]) {
         );
     }
 }
+
+/// The view sinks of a library run without a viewer: none (a `runner::ViewFactory`).
+pub fn no_views(
+    _: &SceneConfig,
+    _: &thirdbody::output::RunDir,
+    _: (DVec3, DVec3),
+    _: &dyn Fn(String),
+) -> anyhow::Result<Vec<thirdbody::output::FrameSink>> {
+    Ok(Vec::new())
+}
+
+/// Two tiny members (p_N = 0.01 and 0.02 E) of the embedded scene, 150 steps each,
+/// with a checkpoint every 100 steps: `tiny-sweep.toml` in `dir`.
+pub fn write_tiny_sweep(dir: &Path) -> PathBuf {
+    let file = dir.join("tiny-sweep.toml");
+    std::fs::write(
+        &file,
+        r#"
+version = 1
+name = "tiny"
+set = ["sliding.length=0.1", "sliding.height=0.1", "output.frame_steps=25", "run={ steps = 150 }"]
+checkpoint_every = "100"
+
+[[axis]]
+name = "p"
+key = "sliding.pressure"
+values = [0.01, 0.02]
+"#,
+    )
+    .unwrap();
+    file
+}

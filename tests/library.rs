@@ -4,9 +4,8 @@
 
 mod common;
 
-use glam::DVec3;
+use common::no_views;
 use thirdbody::config::SceneConfig;
-use thirdbody::output::{FrameSink, RunDir};
 use thirdbody::runner::{
     run, Flow, FrameDue, FrameObserver, Observer, Reached, RunOptions, RunStatus, Runner,
     SceneChoice, Silent, Trigger,
@@ -38,12 +37,7 @@ fn a_library_run_and_its_continuation_match_one_run() {
     let dir = tempfile::tempdir().unwrap();
     let (one, two) = (dir.path().join("one"), dir.path().join("two"));
     // No viewer: a library caller makes the view sinks it wants (here none).
-    let mut none = |_: &SceneConfig,
-                    _: &RunDir,
-                    _: (DVec3, DVec3),
-                    _: &dyn Fn(String)|
-     -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
-    let views = &mut none;
+    let views = &mut no_views;
     let a = run(&tiny(120, &one), views, &Silent).unwrap();
     assert_eq!((a.status.as_str(), a.steps), ("completed", 120));
     run(&tiny(70, &two), views, &Silent).unwrap();
@@ -173,12 +167,7 @@ fn studies_called_from_a_script_return_what_they_measured() {
     let out = dir.path().join("run");
     let mut options = tiny(300, &out);
     options.scene.set.push("output.dump_steps=100".into());
-    let mut none = |_: &SceneConfig,
-                    _: &RunDir,
-                    _: (DVec3, DVec3),
-                    _: &dyn Fn(String)|
-     -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
-    run(&options, &mut none, &Silent).unwrap();
+    run(&options, &mut no_views, &Silent).unwrap();
 
     let analysis = study::analyze(&study::AnalyzeOptions {
         run_dir: out.clone(),

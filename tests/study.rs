@@ -15,27 +15,6 @@ fn run(cmd: &mut std::process::Command) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned() + &String::from_utf8_lossy(&out.stdout)
 }
 
-/// Two tiny members (p_N = 0.01 and 0.02 E) of the embedded scene, 150 steps each.
-fn write_sweep(dir: &Path) -> std::path::PathBuf {
-    let file = dir.join("tiny-sweep.toml");
-    std::fs::write(
-        &file,
-        r#"
-version = 1
-name = "tiny"
-set = ["sliding.length=0.1", "sliding.height=0.1", "output.frame_steps=25", "run={ steps = 150 }"]
-checkpoint_every = "100"
-
-[[axis]]
-name = "p"
-key = "sliding.pressure"
-values = [0.01, 0.02]
-"#,
-    )
-    .unwrap();
-    file
-}
-
 fn modified(p: &Path) -> std::time::SystemTime {
     std::fs::metadata(p).unwrap().modified().unwrap()
 }
@@ -43,7 +22,7 @@ fn modified(p: &Path) -> std::time::SystemTime {
 #[test]
 fn sweep_runs_skips_finished_members_runs_one_member_and_reports() {
     let tmp = tempfile::tempdir().unwrap();
-    let file = write_sweep(tmp.path());
+    let file = common::write_tiny_sweep(tmp.path());
     let out = tmp.path().join("out");
     run(thirdbody()
         .arg("sweep")

@@ -3,45 +3,19 @@
 //! (`member`), finds them done, writes its Slurm script; `study::report` reads the
 //! finished members back as typed rows, with the files and figures it wrote.
 
-use glam::DVec3;
-use std::path::Path;
-use thirdbody::config::SceneConfig;
-use thirdbody::output::{FrameSink, RunDir};
+mod common;
+
+use common::no_views;
 use thirdbody::runner::{Collected, LineKind, Silent};
 use thirdbody::study::{self, MemberState, ReportOptions, SweepOptions, SweepOutcome};
 
-/// Two tiny members (p_N = 0.01 and 0.02 E) of the embedded scene, 150 steps each.
-fn write_sweep(dir: &Path) -> std::path::PathBuf {
-    let file = dir.join("tiny-sweep.toml");
-    std::fs::write(
-        &file,
-        r#"
-version = 1
-name = "tiny"
-set = ["sliding.length=0.1", "sliding.height=0.1", "output.frame_steps=25", "run={ steps = 150 }"]
-
-[[axis]]
-name = "p"
-key = "sliding.pressure"
-values = [0.01, 0.02]
-"#,
-    )
-    .unwrap();
-    file
-}
-
 /// The members and their states, as `list` gives them.
 fn listed(options: &SweepOptions) -> Vec<study::SweepMember> {
-    let mut none = |_: &SceneConfig,
-                    _: &RunDir,
-                    _: (DVec3, DVec3),
-                    _: &dyn Fn(String)|
-     -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
     let list = SweepOptions {
         list: true,
         ..options.clone()
     };
-    match study::sweep(&list, "test", &mut none, &Silent).unwrap() {
+    match study::sweep(&list, "test", &mut no_views, &Silent).unwrap() {
         SweepOutcome::Members(m) => m,
         other => panic!("--list gave {other:?}"),
     }
@@ -52,7 +26,7 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("out");
     let options = SweepOptions {
-        file: write_sweep(tmp.path()),
+        file: common::write_tiny_sweep(tmp.path()),
         jobs: 1,
         out: Some(out.clone()),
         threads: Some(1),
@@ -72,18 +46,13 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
     );
 
     // Each member in this process, as a scheduler's array task would run it.
-    let mut none = |_: &SceneConfig,
-                    _: &RunDir,
-                    _: (DVec3, DVec3),
-                    _: &dyn Fn(String)|
-     -> anyhow::Result<Vec<FrameSink>> { Ok(Vec::new()) };
     let said = Collected::default();
     for k in 0..2 {
         let one = SweepOptions {
             member: Some(k),
             ..options.clone()
         };
-        match study::sweep(&one, "test", &mut none, &said).unwrap() {
+        match study::sweep(&one, "test", &mut no_views, &said).unwrap() {
             SweepOutcome::MemberRan { member, run } => {
                 assert_eq!(member.index, k);
                 assert_eq!((run.status.as_str(), run.steps), ("completed", 150));
@@ -113,7 +82,7 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
         member: Some(0),
         ..options.clone()
     };
-    let outcome = study::sweep(&again, "test", &mut none, &said).unwrap();
+    let outcome = study::sweep(&again, "test", &mut no_views, &said).unwrap();
     assert!(
         matches!(&outcome, SweepOutcome::AlreadyDone(m) if m.label == "p0.01"),
         "{outcome:?}"
@@ -127,7 +96,7 @@ fn a_script_runs_a_sweep_member_by_member_and_reads_its_report() {
         emit_slurm: true,
         ..options.clone()
     };
-    match study::sweep(&slurm, "test", &mut none, &Silent).unwrap() {
+    match study::sweep(&slurm, "test", &mut no_views, &Silent).unwrap() {
         SweepOutcome::SlurmScript(s) => {
             assert!(s.contains("#SBATCH --array=0-1"), "{s}");
             assert!(s.contains("#SBATCH --time=01:00:00"), "{s}");
